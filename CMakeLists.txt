@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(wtcheck VERSION 0.1.0 LANGUAGES CXX)
+
+option(WTCHECK_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(WTCHECK_WERROR "Treat compiler warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# The floating-point model the paper's argument assumes: every product and sum
+# rounded separately (no FMA contraction), no value-changing optimisations.
+# This is set here, not only in a preset, so a plain `cmake -S . -B build` gets it.
+set(WTCHECK_FP_FLAGS -ffp-contract=off -fno-fast-math)
+add_compile_options(${WTCHECK_FP_FLAGS} -Wall -Wextra)
+if(WTCHECK_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(CGAL REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+include(cmake/BuildInfo.cmake)
+
+add_subdirectory(src)
+add_subdirectory(oracle)
+add_subdirectory(generators)
+add_subdirectory(reports)
+add_subdirectory(src/cli)
+
+if(WTCHECK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

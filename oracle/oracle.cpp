@@ -1,0 +1,305 @@
+// The only translation unit that includes CGAL.
+//
+// Decision path: CGAL's statically filtered orientation predicates on points
+// that are exact in double (float inputs and float-float differences); when a
+// difference is not exact in double (exponent gaps), every sign is computed
+// with exact rationals instead. No constructed point enters a decision.
+#include "oracle/oracle.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Interval_nt.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "geometry/shear_axes.h"
+
+namespace wtcheck::oracle {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P3 = K::Point_3;
+using Q = CGAL::Exact_rational;
+using I = CGAL::Interval_nt_advanced;  // needs upward rounding, set by the caller
+
+constexpr double kEps = 0x1p-24;     // unit roundoff of float
+constexpr double kEta = 0x1p-149;    // smallest subnormal float (covers 2 x half-ulp floors)
+
+constexpr std::string_view kNames[kCategoryCount] = {
+    "interior", "edge", "vertex", "outside", "parallel", "degenerate", "out_of_range"};
+
+// a - b, and whether the double result is exact (TwoSum error term is zero).
+bool exact_diff(double a, double b, double& out) {
+  const double s = a - b;
+  const double bv = s - a;
+  const double av = s - bv;
+  out = s;
+  return (a - av) + (-b - bv) == 0.0;
+}
+
+int sgn(CGAL::Orientation o) { return int(o); }
+int sgn(const Q& q) { return int(CGAL::sign(q)); }
+
+// Signs every decision needs: degenerate triangle, sign(d.n), the edge
+// functions U, V, W and sign(a.n), with n = (B-A) x (C-A), a = A - o.
+struct Signs {
+  bool degenerate = false;
+  int dn = 0;
+  int e[3] = {0, 0, 0};
+  int an = 0;
+};
+
+using V3Q = std::array<Q, 3>;
+V3Q to_q(const Vec3f& v) { return {Q(double(v[0])), Q(double(v[1])), Q(double(v[2]))}; }
+V3Q sub(const V3Q& a, const V3Q& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+V3Q crs(const V3Q& a, const V3Q& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+Q dt(const V3Q& a, const V3Q& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// Exact rationals: used when a float difference is not exact in double.
+Signs signs_exact(const Ray& ray, const Triangle& tri) {
+  const V3Q o = to_q(ray.org), d = to_q(ray.dir);
+  const V3Q A = to_q(tri[0]), B = to_q(tri[1]), C = to_q(tri[2]);
+  const V3Q a = sub(A, o), b = sub(B, o), c = sub(C, o);
+  const V3Q n = crs(sub(B, A), sub(C, A));
+  Signs s;
+  s.degenerate = CGAL::is_zero(n[0]) && CGAL::is_zero(n[1]) && CGAL::is_zero(n[2]);
+  s.dn = sgn(dt(d, n));
+  s.e[0] = sgn(dt(d, crs(c, b)));
+  s.e[1] = sgn(dt(d, crs(a, c)));
+  s.e[2] = sgn(dt(d, crs(b, a)));
+  s.an = sgn(dt(a, n));
+  return s;
+}
+
+// Filtered predicates on exact double points; false when some difference is inexact.
+bool signs_filtered(const Ray& ray, const Triangle& tri, Signs& s) {
+  double a[3], b[3], c[3], e1[3], e2[3];
+  for (int k = 0; k < 3; ++k) {
+    const double ok = ray.org[k];
+    if (!exact_diff(tri[0][k], ok, a[k]) || !exact_diff(tri[1][k], ok, b[k]) ||
+        !exact_diff(tri[2][k], ok, c[k]) || !exact_diff(tri[1][k], tri[0][k], e1[k]) ||
+        !exact_diff(tri[2][k], tri[0][k], e2[k]))
+      return false;
+  }
+  const P3 O(0, 0, 0), D(ray.dir[0], ray.dir[1], ray.dir[2]);
+  const P3 Pa(a[0], a[1], a[2]), Pb(b[0], b[1], b[2]), Pc(c[0], c[1], c[2]);
+  const P3 A(tri[0][0], tri[0][1], tri[0][2]), B(tri[1][0], tri[1][1], tri[1][2]),
+      C(tri[2][0], tri[2][1], tri[2][2]);
+  s.degenerate = CGAL::collinear(A, B, C);
+  // orientation(p, q, r, s) is the sign of det[q - p, r - p, s - p].
+  s.dn = sgn(CGAL::orientation(O, D, P3(e1[0], e1[1], e1[2]), P3(e2[0], e2[1], e2[2])));
+  s.e[0] = sgn(CGAL::orientation(O, D, Pc, Pb));
+  s.e[1] = sgn(CGAL::orientation(O, D, Pa, Pc));
+  s.e[2] = sgn(CGAL::orientation(O, D, Pb, Pa));
+  s.an = sgn(CGAL::orientation(P3(ray.org[0], ray.org[1], ray.org[2]), A, B, C));
+  return true;
+}
+
+// Exact t of the plane hit; requires a non-degenerate, non-parallel pair.
+Q exact_t(const Ray& ray, const Triangle& tri) {
+  const V3Q o = to_q(ray.org), d = to_q(ray.dir), A = to_q(tri[0]);
+  const V3Q n = crs(sub(to_q(tri[1]), A), sub(to_q(tri[2]), A));
+  return dt(sub(A, o), n) / dt(d, n);
+}
+
+// Round an exact rational to the nearest float, ties to even.
+float round_to_float(const Q& q) {
+  const std::pair<double, double> iv = CGAL::to_interval(q);
+  const float lo = float(iv.first), hi = float(iv.second);
+  if (lo == hi) return lo;
+  // lo and hi are adjacent floats (or a float and infinity); compare with the midpoint.
+  if (!std::isfinite(hi) || !std::isfinite(lo)) return std::isfinite(lo) ? hi : lo;
+  const Q mid = (Q(double(lo)) + Q(double(hi))) / 2;
+  const int c = sgn(q - mid);
+  if (c < 0) return lo;
+  if (c > 0) return hi;
+  return (std::bit_cast<std::uint32_t>(lo) & 1u) == 0 ? lo : hi;
+}
+
+int isign(const I& x) { return x.inf() > 0 ? 1 : x.sup() < 0 ? -1 : 0; }
+double mag(const I& x) { return std::max(std::fabs(x.inf()), std::fabs(x.sup())); }
+
+enum class RangeState { inside, outside, uncertain };
+
+// The tolerance band, evaluated with interval arithmetic (caller sets upward rounding).
+// Each sheared vertex coordinate of the paper's transform is enclosed exactly and then
+// widened by Section 3.3's bound 5 eps (|x - Px| + |z - Pz|) plus an absolute floor for
+// subnormal products; the edge functions are evaluated on those boxes. The depth test is
+// further widened by the float evaluation error of T and det (see docs/band.md).
+struct Band {
+  int robust[3];
+  RangeState range;
+};
+
+Band band(const Ray& ray, const Triangle& tri) {
+  const ShearAxes ax = shear_axes(ray.dir);
+  const I dz(ray.dir[ax.kz]);
+  const I Sx = I(ray.dir[ax.kx]) / dz, Sy = I(ray.dir[ax.ky]) / dz;
+  I x[3], y[3], z[3];
+  for (int v = 0; v < 3; ++v) {
+    const I X = I(tri[v][ax.kx]) - I(ray.org[ax.kx]);
+    const I Y = I(tri[v][ax.ky]) - I(ray.org[ax.ky]);
+    const I Z = I(tri[v][ax.kz]) - I(ray.org[ax.kz]);
+    const double mz = mag(Z);
+    // Upward rounding makes these sums and products of non-negative terms upper bounds.
+    const double floor_xy = kEta * (1.0 + 2.0 * mz);
+    const double rx = 5.0 * kEps * (mag(X) + mz) + floor_xy;
+    const double ry = 5.0 * kEps * (mag(Y) + mz) + floor_xy;
+    x[v] = X - Sx * Z + I(-rx, rx);
+    y[v] = Y - Sy * Z + I(-ry, ry);
+    const I zs = Z / dz;
+    const double rz = 4.0 * kEps * mag(zs) + kEta * (1.0 + 2.0 * mz);
+    z[v] = zs + I(-rz, rz);
+  }
+  // U, V, W on the perturbed boxes (edges opposite vertices 0, 1, 2).
+  const I e[3] = {x[2] * y[1] - y[2] * x[1], x[0] * y[2] - y[0] * x[2], x[1] * y[0] - y[1] * x[0]};
+  const double m[3] = {mag(x[2]) * mag(y[1]) + mag(y[2]) * mag(x[1]),
+                       mag(x[0]) * mag(y[2]) + mag(y[0]) * mag(x[2]),
+                       mag(x[1]) * mag(y[0]) + mag(y[1]) * mag(x[0])};
+  Band b;
+  for (int k = 0; k < 3; ++k) b.robust[k] = isign(e[k]);
+  const int sdet = isign(e[0] + e[1] + e[2]);
+  b.range = RangeState::uncertain;
+  if (sdet == 0) return b;
+  // Sign of (T - bound * det), widened by the kernel's own evaluation error of the depth test.
+  auto side = [&](double bound) {
+    I n = I(0);
+    double err_mag = 0.0, err_cnt = 1.0;
+    for (int k = 0; k < 3; ++k) {
+      const I zk = z[k] - I(bound);
+      n += e[k] * zk;
+      err_mag += m[k] * (mag(zk) + std::fabs(bound));
+      err_cnt += mag(zk) + std::fabs(bound);
+    }
+    const double err = 8.0 * kEps * err_mag + 8.0 * kEta * err_cnt;
+    return isign(n + I(-err, err)) * sdet;  // +1: t > bound robustly, -1: t < bound
+  };
+  const int near_side = side(ray.tnear);
+  const int far_side = std::isfinite(ray.tfar) ? side(ray.tfar) : -1;
+  if (near_side > 0 && far_side < 0)
+    b.range = RangeState::inside;
+  else if (near_side < 0 || far_side > 0)
+    b.range = RangeState::outside;
+  return b;
+}
+
+}  // namespace
+
+std::string_view to_string(Category c) { return kNames[int(c)]; }
+
+std::optional<Category> category_from_string(std::string_view s) {
+  for (int i = 0; i < kCategoryCount; ++i)
+    if (kNames[i] == s) return Category(i);
+  return std::nullopt;
+}
+
+PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
+  ++stats.pairs;
+  Signs s;
+  if (!signs_filtered(ray, tri, s)) {
+    ++stats.exact_path;
+    s = signs_exact(ray, tri);
+  }
+  PairResult r;
+  for (int k = 0; k < 3; ++k) r.edge_sign[k] = std::int8_t(s.e[k]);
+  // U + V + W = -d.n, so the front face is met when d.n < 0.
+  r.facing = s.degenerate ? 0 : std::int8_t(-s.dn);
+
+  bool line_hits = false;
+  if (s.degenerate) {
+    r.category = Category::degenerate;
+  } else if (s.dn == 0) {
+    r.category = Category::parallel;
+  } else {
+    const int side = -s.dn;  // every nonzero edge sign must equal this for a hit
+    line_hits = s.e[0] != -side && s.e[1] != -side && s.e[2] != -side;
+    if (!line_hits) r.category = Category::outside;
+  }
+
+  bool need_t = false;
+  if (line_hits) {
+    bool in_range;
+    if (ray.tnear == 0.0f && std::isinf(ray.tfar) && ray.tfar > 0) {
+      // t = (a.n) / (d.n) > 0 exactly when the signs agree.
+      in_range = s.an * s.dn > 0;
+    } else {
+      const Q t = exact_t(ray, tri);
+      in_range = t > Q(double(ray.tnear)) && (std::isinf(ray.tfar) || t < Q(double(ray.tfar)));
+    }
+    if (!in_range) {
+      r.category = Category::out_of_range;
+    } else {
+      const int zeros = (s.e[0] == 0) + (s.e[1] == 0) + (s.e[2] == 0);
+      r.category = zeros == 0 ? Category::interior : zeros == 1 ? Category::edge : Category::vertex;
+      need_t = true;
+    }
+  }
+
+  std::pair<double, double> t_iv{0.0, 0.0};
+  Band b;
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    b = band(ray, tri);
+    if (need_t) {
+      const I A[3] = {I(tri[0][0]), I(tri[0][1]), I(tri[0][2])};
+      I e1[3], e2[3], a[3];
+      for (int k = 0; k < 3; ++k) {
+        e1[k] = I(tri[1][k]) - A[k];
+        e2[k] = I(tri[2][k]) - A[k];
+        a[k] = A[k] - I(ray.org[k]);
+      }
+      const I n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                      e1[0] * e2[1] - e1[1] * e2[0]};
+      const I an = a[0] * n[0] + a[1] * n[1] + a[2] * n[2];
+      const I dn = I(ray.dir[0]) * n[0] + I(ray.dir[1]) * n[1] + I(ray.dir[2]) * n[2];
+      if (isign(dn) != 0) {
+        const I t = an / dn;
+        t_iv = {t.inf(), t.sup()};
+      } else {
+        t_iv = {-1.0, 1.0};  // force the exact path below
+      }
+    }
+  }
+  if (need_t) {
+    const float lo = float(t_iv.first), hi = float(t_iv.second);
+    if (lo == hi) {
+      r.t = lo;
+    } else {
+      ++stats.exact_t;
+      r.t = round_to_float(exact_t(ray, tri));
+    }
+  }
+
+  for (int k = 0; k < 3; ++k) r.edge_robust[k] = std::int8_t(b.robust[k]);
+  r.range_robust = b.range != RangeState::uncertain;
+  const bool all_pos = b.robust[0] > 0 && b.robust[1] > 0 && b.robust[2] > 0;
+  const bool all_neg = b.robust[0] < 0 && b.robust[1] < 0 && b.robust[2] < 0;
+  const bool any_pos = b.robust[0] > 0 || b.robust[1] > 0 || b.robust[2] > 0;
+  const bool any_neg = b.robust[0] < 0 || b.robust[1] < 0 || b.robust[2] < 0;
+  const bool range_in = b.range == RangeState::inside, range_out = b.range == RangeState::outside;
+  // Two-sided: a robust hit has all three edge signs fixed and equal; a robust miss
+  // has two fixed opposite signs or a fixed out-of-range depth.
+  const bool hit2 = (all_pos || all_neg) && range_in;
+  const bool miss2 = (any_pos && any_neg) || range_out;
+  r.in_band = !hit2 && !miss2;
+  // Front faces only: a single fixed negative edge sign is a robust miss.
+  const bool hit1 = all_pos && range_in;
+  const bool miss1 = any_neg || range_out;
+  r.in_band_cull = !hit1 && !miss1;
+  return r;
+}
+
+std::optional<std::string> exact_plane_t(const Ray& ray, const Triangle& tri) {
+  const Signs s = signs_exact(ray, tri);
+  if (s.degenerate || s.dn == 0) return std::nullopt;
+  std::ostringstream os;
+  os << exact_t(ray, tri);
+  return os.str();
+}
+
+}  // namespace wtcheck::oracle

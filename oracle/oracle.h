@@ -1,0 +1,68 @@
+// The exact oracle: classifies one ray against one triangle from the float
+// inputs alone, exactly, and says whether the decision is inside the tolerance
+// band (Section 3.3's vertex perturbation bound). This header has no CGAL in it;
+// CGAL lives in oracle.cpp only.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "geometry/ray.h"
+#include "geometry/triangle.h"
+
+namespace wtcheck::oracle {
+
+// Exact category of the pair; when several apply the first in this order wins:
+// degenerate, parallel, outside, out_of_range, then interior / edge / vertex.
+enum class Category : std::uint8_t {
+  interior,      // the line meets the open triangle, t in (tnear, tfar)
+  edge,          // ... meets the relative interior of exactly one edge
+  vertex,        // ... passes through a vertex
+  outside,       // the line misses the closed triangle
+  parallel,      // dir is exactly parallel to the plane (coplanar rays included)
+  degenerate,    // collinear or coincident vertices
+  out_of_range,  // the line meets the closed triangle at t outside (tnear, tfar)
+};
+inline constexpr int kCategoryCount = 7;
+
+std::string_view to_string(Category c);
+std::optional<Category> category_from_string(std::string_view s);
+inline bool is_hit(Category c) { return c <= Category::vertex; }
+
+struct PairResult {
+  Category category = Category::outside;
+  // Exact signs of the paper's edge functions U, V, W (the edges opposite
+  // vertices 0, 1, 2); their sum has the sign of `facing`.
+  std::int8_t edge_sign[3] = {0, 0, 0};
+  // Sign of each edge function over every vertex perturbation inside the band,
+  // 0 when the enclosure contains zero.
+  std::int8_t edge_robust[3] = {0, 0, 0};
+  // +1: the ray meets the front face (U + V + W > 0); -1: the back face; 0: parallel/degenerate.
+  std::int8_t facing = 0;
+  bool range_robust = false;  // the (tnear, tfar) decision cannot flip inside the band
+  bool in_band = false;       // the two-sided decision can flip inside the band
+  bool in_band_cull = false;  // the front-face-only decision can flip inside the band
+  float t = 0.0f;             // exact t rounded to nearest float; set for hits only
+};
+
+struct Stats {
+  std::uint64_t pairs = 0;
+  std::uint64_t exact_path = 0;  // pairs where an input difference was not exact in double
+  std::uint64_t exact_t = 0;     // hits whose float rounding of t needed exact rationals
+  Stats& operator+=(const Stats& o) {
+    pairs += o.pairs;
+    exact_path += o.exact_path;
+    exact_t += o.exact_t;
+    return *this;
+  }
+};
+
+PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats);
+
+// The exact parameter t where the ray's line meets the triangle's plane, as a
+// rational "p/q", or nullopt when the triangle is degenerate or parallel.
+std::optional<std::string> exact_plane_t(const Ray& ray, const Triangle& tri);
+
+}  // namespace wtcheck::oracle

@@ -1,0 +1,70 @@
+#include "reports/report_json.h"
+
+#include "reports/category_names.h"
+
+namespace wtcheck {
+
+using nlohmann::json;
+
+json report_to_json(const CampaignResult& r) {
+  json rows = json::array();
+  for (const ResultRow& row : r.rows) {
+    const Counts& c = row.counts;
+    rows.push_back({{"kernel", row.kernel},
+                    {"generator", row.generator},
+                    {"cases", c.cases},
+                    {"pairs", c.pairs},
+                    {"false_negatives", c.false_negatives},
+                    {"false_positives", c.false_positives},
+                    {"cracks", c.cracks},
+                    {"double_hits", c.double_hits},
+                    {"boundary_misses", c.boundary_misses},
+                    {"boundary_hits", c.boundary_hits},
+                    {"fallbacks", c.fallbacks},
+                    {"nonfinite_results", c.nonfinite_results},
+                    {"t_error_ulps_max", c.t_error_ulps_max},
+                    {"ns_per_pair", row.ns_per_pair()}});
+  }
+  json gens = json::array();
+  for (const GeneratorSummary& g : r.generators) {
+    json cats = json::object();
+    for (std::size_t i = 0; i < g.categories.size(); ++i) cats[kCategoryNames[i]] = g.categories[i];
+    gens.push_back({{"generator", g.generator},
+                    {"cases", g.cases},
+                    {"pairs", g.pairs},
+                    {"oracle_categories", cats},
+                    {"in_band", g.in_band}});
+  }
+  json kernels = json::array();
+  for (const KernelMeta& k : r.kernels)
+    kernels.push_back({{"name", k.name}, {"culls_backfaces", k.culls_backfaces}});
+  json failures = json::array();
+  for (const FailureRecord& f : r.failures)
+    failures.push_back({{"kernel", f.kernel},
+                        {"verdict", f.verdict},
+                        {"generator", f.generator},
+                        {"index", f.index},
+                        {"file", f.file}});
+  return {{"format", kReportFormat},
+          {"version", r.build.version},
+          {"seed", r.seed},
+          {"build",
+           {{"compiler", r.build.compiler},
+            {"flags", r.build.flags},
+            {"fp_flags", r.build.fp_flags},
+            {"build_type", r.build.build_type}}},
+          {"threads", r.threads},
+          {"cases_per_generator", r.cases_per_generator},
+          {"wall_seconds", r.wall_seconds},
+          {"oracle_ns_per_pair", r.oracle_ns_per_pair()},
+          {"oracle", {{"pairs", r.oracle_pairs}, {"exact_path", r.oracle_exact_path},
+                      {"exact_t", r.oracle_exact_t}}},
+          {"kernels", kernels},
+          {"generators", gens},
+          {"results", rows},
+          {"failures", failures},
+          {"gate", {{"kernels", r.gate_kernels}, {"passed", r.gate_passed()},
+                    {"failed", r.gate_failed}}}};
+}
+
+}  // namespace wtcheck

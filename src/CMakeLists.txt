@@ -1,0 +1,28 @@
+# Shared geometry types (header-only): everything else depends on these.
+add_library(wtcheck_geometry INTERFACE)
+add_library(wtcheck::geometry ALIAS wtcheck_geometry)
+target_include_directories(wtcheck_geometry INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(wtcheck_geometry INTERFACE cxx_std_20)
+
+# Reference kernels and their registry.
+add_library(wtcheck_kernels STATIC kernels/registry.cpp)
+add_library(wtcheck::kernels ALIAS wtcheck_kernels)
+target_link_libraries(wtcheck_kernels PUBLIC wtcheck::geometry)
+
+# Case files and atomic writes.
+add_library(wtcheck_io STATIC io/case_io.cpp io/atomic_file.cpp)
+add_library(wtcheck::io ALIAS wtcheck_io)
+target_link_libraries(wtcheck_io PUBLIC wtcheck::geometry nlohmann_json::nlohmann_json)
+
+# Campaign results: plain data, the only thing report writers see.
+add_library(wtcheck_results INTERFACE)
+add_library(wtcheck::results ALIAS wtcheck_results)
+target_include_directories(wtcheck_results INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The campaign engine: generators -> oracle -> kernels -> verdicts.
+add_library(wtcheck_campaign STATIC
+  campaign/campaign.cpp campaign/verdicts.cpp campaign/patch_topology.cpp)
+add_library(wtcheck::campaign ALIAS wtcheck_campaign)
+target_include_directories(wtcheck_campaign PUBLIC ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(wtcheck_campaign PUBLIC
+  wtcheck::results wtcheck::kernels wtcheck::oracle wtcheck::generators wtcheck::io Threads::Threads)

@@ -1,0 +1,201 @@
+#include "campaign/campaign.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "campaign/verdicts.h"
+#include "io/atomic_file.h"
+#include "io/case_io.h"
+#include "oracle/oracle.h"
+#include "wtcheck/build_info.h"
+
+namespace wtcheck {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr std::uint64_t kChunk = 128;
+
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+// A failure candidate, ordered by where it occurs in the campaign.
+struct Candidate {
+  std::size_t generator;
+  std::uint64_t index;
+  bool operator<(const Candidate& o) const {
+    return generator != o.generator ? generator < o.generator : index < o.index;
+  }
+};
+
+// Keeps the `cap` smallest candidates.
+void keep_smallest(std::vector<Candidate>& v, Candidate c, unsigned cap) {
+  if (v.size() == cap && !(c < v.back())) return;
+  v.insert(std::upper_bound(v.begin(), v.end(), c), c);
+  if (v.size() > cap) v.pop_back();
+}
+
+struct Accum {
+  std::vector<Counts> counts;        // [kernel * G + generator]
+  std::vector<double> kernel_time;   // same index
+  std::vector<GeneratorSummary> gen;
+  std::vector<std::vector<Candidate>> failures;  // [kernel * kVerdictCount + verdict]
+  double oracle_time = 0.0;
+  oracle::Stats oracle_stats;
+};
+
+}  // namespace
+
+BuildMeta this_build() {
+  return {build_info::compiler, build_info::flags, build_info::fp_flags, build_info::build_type,
+          build_info::version};
+}
+
+CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::path& out_dir) {
+  const std::size_t G = cfg.generators.size(), NK = cfg.kernels.size();
+  const std::uint64_t chunks_per_gen = (cfg.cases + kChunk - 1) / kChunk;
+  const std::uint64_t total_chunks = chunks_per_gen * G;
+  const unsigned threads = std::max(1u, cfg.threads);
+  std::atomic<std::uint64_t> next_chunk{0}, done_cases{0};
+
+  std::vector<Accum> acc(threads);
+  for (Accum& a : acc) {
+    a.counts.assign(NK * G, {});
+    a.kernel_time.assign(NK * G, 0.0);
+    a.gen.assign(G, {});
+    a.failures.assign(NK * kVerdictCount, {});
+  }
+
+  const auto start = Clock::now();
+  auto worker = [&](unsigned tid) {
+    Accum& a = acc[tid];
+    std::vector<Case> cases;
+    std::vector<std::vector<oracle::PairResult>> verdicts;
+    std::vector<std::vector<std::optional<KernelHit>>> hits;
+    std::vector<CaseContext> contexts;
+    for (;;) {
+      const std::uint64_t chunk = next_chunk.fetch_add(1);
+      if (chunk >= total_chunks) break;
+      const std::size_t g = std::size_t(chunk / chunks_per_gen);
+      const std::uint64_t first = (chunk % chunks_per_gen) * kChunk;
+      const std::uint64_t n = std::min(kChunk, cfg.cases - first);
+      cases.resize(n);
+      verdicts.resize(n);
+      hits.resize(n);
+      for (std::uint64_t i = 0; i < n; ++i) cases[i] = cfg.generators[g]->make(cfg.seed, first + i);
+
+      // The oracle, once per pair, shared by all kernels.
+      const auto t0 = Clock::now();
+      for (std::uint64_t i = 0; i < n; ++i) {
+        verdicts[i].resize(cases[i].triangles.size());
+        for (std::size_t t = 0; t < cases[i].triangles.size(); ++t)
+          verdicts[i][t] = oracle::classify(cases[i].ray, cases[i].triangles[t], a.oracle_stats);
+      }
+      a.oracle_time += seconds(Clock::now() - t0);
+
+      contexts.clear();
+      GeneratorSummary& gs = a.gen[g];
+      for (std::uint64_t i = 0; i < n; ++i) {
+        contexts.push_back(make_case_context(cases[i].triangles, verdicts[i]));
+        ++gs.cases;
+        for (const oracle::PairResult& r : verdicts[i]) {
+          ++gs.pairs;
+          ++gs.categories[int(r.category)];
+          gs.in_band += r.in_band;
+        }
+      }
+
+      for (std::size_t k = 0; k < NK; ++k) {
+        const KernelInfo& kern = *cfg.kernels[k];
+        KernelStats stats;
+        // Time the kernel alone, over the whole chunk.
+        for (std::uint64_t i = 0; i < n; ++i) hits[i].resize(cases[i].triangles.size());
+        const auto k0 = Clock::now();
+        for (std::uint64_t i = 0; i < n; ++i)
+          kern.impl->intersect(cases[i].ray, cases[i].triangles, hits[i], stats);
+        a.kernel_time[k * G + g] += seconds(Clock::now() - k0);
+        Counts& cnt = a.counts[k * G + g];
+        cnt.fallbacks += stats.fallbacks;
+        for (std::uint64_t i = 0; i < n; ++i) {
+          const CaseOutcome o = judge_case(contexts[i], kern.culls_backfaces, hits[i]);
+          cnt += o.counts;
+          for (int v = 0; v < kVerdictCount; ++v)
+            if (o.failed[v])
+              keep_smallest(a.failures[k * kVerdictCount + v], {g, first + i}, cfg.max_failures);
+        }
+      }
+      const std::uint64_t d = done_cases.fetch_add(n) + n;
+      if (cfg.progress) cfg.progress(d, cfg.cases * G);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+  worker(0);
+  for (std::thread& t : pool) t.join();
+
+  // Merge the per-thread accumulators; sums and maxima do not depend on the order.
+  CampaignResult res;
+  res.seed = cfg.seed;
+  res.threads = threads;
+  res.cases_per_generator = cfg.cases;
+  res.build = this_build();
+  for (const KernelInfo* k : cfg.kernels) res.kernels.push_back({std::string(k->name), k->culls_backfaces});
+  for (std::size_t g = 0; g < G; ++g) {
+    GeneratorSummary s;
+    s.generator = std::string(cfg.generators[g]->name);
+    for (const Accum& a : acc) {
+      s.cases += a.gen[g].cases;
+      s.pairs += a.gen[g].pairs;
+      s.in_band += a.gen[g].in_band;
+      for (int c = 0; c < oracle::kCategoryCount; ++c) s.categories[c] += a.gen[g].categories[c];
+    }
+    res.generators.push_back(s);
+  }
+  oracle::Stats os;
+  for (const Accum& a : acc) {
+    os += a.oracle_stats;
+    res.oracle_seconds += a.oracle_time;
+  }
+  res.oracle_pairs = os.pairs;
+  res.oracle_exact_path = os.exact_path;
+  res.oracle_exact_t = os.exact_t;
+  for (std::size_t k = 0; k < NK; ++k) {
+    for (std::size_t g = 0; g < G; ++g) {
+      ResultRow row{std::string(cfg.kernels[k]->name), std::string(cfg.generators[g]->name), {}, 0.0};
+      for (const Accum& a : acc) {
+        row.counts += a.counts[k * G + g];
+        row.kernel_seconds += a.kernel_time[k * G + g];
+      }
+      res.rows.push_back(row);
+    }
+    for (int v = 0; v < kVerdictCount; ++v) {
+      std::vector<Candidate> all;
+      for (const Accum& a : acc)
+        for (const Candidate& c : a.failures[k * kVerdictCount + v]) keep_smallest(all, c, cfg.max_failures);
+      for (const Candidate& c : all) {
+        FailureRecord f{std::string(cfg.kernels[k]->name), std::string(to_string(Verdict(v))),
+                        std::string(cfg.generators[c.generator]->name), c.index, ""};
+        if (!out_dir.empty()) {
+          const Case cs = cfg.generators[c.generator]->make(cfg.seed, c.index);
+          const std::filesystem::path rel = std::filesystem::path("failures") / f.kernel / f.verdict /
+                                            (case_content_hash(cs) + ".json");
+          write_file_atomic(out_dir / rel, case_to_json(cs).dump(2) + "\n");
+          f.file = rel.generic_string();
+        }
+        res.failures.push_back(f);
+      }
+    }
+  }
+  for (const KernelInfo* k : cfg.gate) {
+    res.gate_kernels.emplace_back(k->name);
+    std::uint64_t bad = 0;
+    for (const ResultRow& r : res.rows)
+      if (r.kernel == k->name) bad += r.counts.false_negatives + r.counts.cracks;
+    if (bad > 0) res.gate_failed.emplace_back(k->name);
+  }
+  res.wall_seconds = seconds(Clock::now() - start);
+  return res;
+}
+
+}  // namespace wtcheck

@@ -1,0 +1,35 @@
+// The campaign engine: generates cases, asks the oracle once per pair, runs
+// every kernel, judges, and collects counts, timings and failure examples.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+#include "campaign/results.h"
+#include "generators/generator.h"
+#include "kernels/registry.h"
+
+namespace wtcheck {
+
+struct CampaignConfig {
+  std::vector<const KernelInfo*> kernels;
+  std::vector<const GeneratorInfo*> generators;
+  std::uint64_t cases = 0;  // per generator
+  std::uint64_t seed = 1;
+  unsigned threads = 1;
+  unsigned max_failures = 5;  // saved examples per kernel and verdict
+  std::vector<const KernelInfo*> gate;
+  // Called from worker threads with (cases done, cases total); may be empty.
+  std::function<void(std::uint64_t, std::uint64_t)> progress;
+};
+
+// Runs the campaign. Failure examples are chosen deterministically (the lowest
+// generator and case indices), so the result does not depend on `threads`;
+// they are saved when `out_dir` is non-empty.
+CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::path& out_dir);
+
+BuildMeta this_build();
+
+}  // namespace wtcheck

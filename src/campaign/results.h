@@ -1,0 +1,100 @@
+// What a campaign computed: plain data, the only input of the report writers.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace wtcheck {
+
+// Verdict counts of one kernel on one generator (see docs/verdicts.md).
+struct Counts {
+  std::uint64_t cases = 0;
+  std::uint64_t pairs = 0;
+  std::uint64_t false_negatives = 0;
+  std::uint64_t false_positives = 0;
+  std::uint64_t cracks = 0;
+  std::uint64_t double_hits = 0;
+  std::uint64_t boundary_misses = 0;
+  std::uint64_t boundary_hits = 0;
+  std::uint64_t fallbacks = 0;
+  std::uint64_t nonfinite_results = 0;
+  std::uint64_t t_error_ulps_max = 0;
+
+  Counts& operator+=(const Counts& o) {
+    cases += o.cases;
+    pairs += o.pairs;
+    false_negatives += o.false_negatives;
+    false_positives += o.false_positives;
+    cracks += o.cracks;
+    double_hits += o.double_hits;
+    boundary_misses += o.boundary_misses;
+    boundary_hits += o.boundary_hits;
+    fallbacks += o.fallbacks;
+    nonfinite_results += o.nonfinite_results;
+    if (o.t_error_ulps_max > t_error_ulps_max) t_error_ulps_max = o.t_error_ulps_max;
+    return *this;
+  }
+  bool operator==(const Counts&) const = default;
+};
+
+struct ResultRow {
+  std::string kernel;
+  std::string generator;
+  Counts counts;
+  double kernel_seconds = 0.0;  // time spent in the kernel itself, summed over threads
+  double ns_per_pair() const { return counts.pairs ? 1e9 * kernel_seconds / double(counts.pairs) : 0.0; }
+};
+
+// What the oracle said about one generator's pairs.
+struct GeneratorSummary {
+  std::string generator;
+  std::uint64_t cases = 0;
+  std::uint64_t pairs = 0;
+  std::array<std::uint64_t, 7> categories{};  // indexed by oracle::Category
+  std::uint64_t in_band = 0;
+  bool operator==(const GeneratorSummary&) const = default;
+};
+
+struct FailureRecord {
+  std::string kernel;
+  std::string verdict;  // false_negative, false_positive, crack, double_hit, nonfinite_result
+  std::string generator;
+  std::uint64_t index = 0;
+  std::string file;  // path relative to the output folder
+};
+
+struct KernelMeta {
+  std::string name;
+  bool culls_backfaces = false;
+};
+
+struct BuildMeta {
+  std::string compiler, flags, fp_flags, build_type, version;
+};
+
+struct CampaignResult {
+  std::uint64_t seed = 0;
+  unsigned threads = 1;
+  std::uint64_t cases_per_generator = 0;
+  double wall_seconds = 0.0;
+  double oracle_seconds = 0.0;
+  std::uint64_t oracle_pairs = 0;
+  std::uint64_t oracle_exact_path = 0;
+  std::uint64_t oracle_exact_t = 0;
+  std::vector<KernelMeta> kernels;
+  std::vector<ResultRow> rows;
+  std::vector<GeneratorSummary> generators;
+  std::vector<FailureRecord> failures;
+  std::vector<std::string> gate_kernels;
+  std::vector<std::string> gate_failed;  // gated kernels with false_negatives + cracks > 0
+  BuildMeta build;
+
+  double oracle_ns_per_pair() const {
+    return oracle_pairs ? 1e9 * oracle_seconds / double(oracle_pairs) : 0.0;
+  }
+  bool gate_passed() const { return gate_failed.empty(); }
+};
+
+}  // namespace wtcheck

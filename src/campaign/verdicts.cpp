@@ -1,0 +1,161 @@
+#include "campaign/verdicts.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "geometry/float_bits.h"
+
+namespace wtcheck {
+
+using oracle::Category;
+
+std::string_view to_string(Verdict v) {
+  constexpr std::string_view names[kVerdictCount] = {"false_negative", "false_positive", "crack",
+                                                     "double_hit", "nonfinite_result"};
+  return names[int(v)];
+}
+
+namespace {
+
+// Sign of the projected orientation (along the ray) of triangle i's apex against
+// its edge k, with the edge taken from its lower to its higher vertex id. For the
+// winding p -> q -> r this is sign(d . n) = -facing, negated when q < p.
+int projected_side(const PatchTopology& topo, std::span<const oracle::PairResult> oracle,
+                   std::size_t i, int k) {
+  const int p = topo.vertex_id[i][(k + 1) % 3], q = topo.vertex_id[i][(k + 2) % 3];
+  const int s = -oracle[i].facing;
+  return p < q ? s : -s;
+}
+
+std::vector<std::array<bool, 3>> open_edges(const PatchTopology& topo,
+                                            std::span<const oracle::PairResult> oracle) {
+  const std::size_t n = topo.edge_id.size();
+  std::vector<std::array<bool, 3>> open(n, {true, true, true});
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const int e = topo.edge_id[i][k];
+      if (e < 0 || topo.edge_use[e] != 2) continue;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j == i) continue;
+        for (int l = 0; l < 3; ++l) {
+          if (topo.edge_id[j][l] != e) continue;
+          const int si = projected_side(topo, oracle, i, k), sj = projected_side(topo, oracle, j, l);
+          open[i][k] = !(si * sj < 0);
+        }
+      }
+    }
+  }
+  return open;
+}
+
+}  // namespace
+
+CaseContext make_case_context(std::span<const Triangle> tris,
+                              std::span<const oracle::PairResult> oracle) {
+  CaseContext ctx{tris, oracle, analyze_patch(tris), {}, {}, {}};
+  std::vector<char> front(tris.size());
+  for (std::size_t i = 0; i < tris.size(); ++i) front[i] = oracle[i].facing > 0;
+  const bool all_front = std::all_of(front.begin(), front.end(), [](char f) { return f != 0; });
+  ctx.front = all_front ? ctx.all : analyze_patch(tris, front);
+  ctx.open_all = open_edges(ctx.all, oracle);
+  ctx.open_front = all_front ? ctx.open_all : open_edges(ctx.front, oracle);
+  return ctx;
+}
+
+namespace {
+
+// The ray passes through the patch's covered region at a point robustly away from
+// its outer boundary, at t robustly in range: every correct kernel must hit something.
+bool must_hit(const CaseContext& ctx, const std::vector<std::array<bool, 3>>& open, bool cull) {
+  for (std::size_t i = 0; i < ctx.triangles.size(); ++i) {
+    const oracle::PairResult& r = ctx.oracle[i];
+    if (!oracle::is_hit(r.category) || !r.range_robust) continue;
+    if (cull && r.facing <= 0) continue;
+    const int side = r.facing;  // the sign every edge function has on the inside
+    bool robust = side != 0;
+    for (int k = 0; k < 3 && robust; ++k)
+      if (open[i][k] && r.edge_robust[k] != side) robust = false;
+    if (robust) return true;
+  }
+  return false;
+}
+
+// The ray exactly meets an edge or vertex shared inside the patch, and the kernel
+// reports more than one of the triangles around that feature.
+bool double_hit(const CaseContext& ctx, const PatchTopology& topo,
+                const std::vector<std::array<bool, 3>>& open,
+                std::span<const std::optional<KernelHit>> hits) {
+  const std::size_t n = ctx.triangles.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const oracle::PairResult& r = ctx.oracle[i];
+    if (r.category != Category::edge && r.category != Category::vertex) continue;
+    if (topo.edge_id[i][0] < 0) continue;  // triangle not part of this topology
+    int zero[2], nz = 0;
+    for (int k = 0; k < 3; ++k)
+      if (r.edge_sign[k] == 0 && nz < 2) zero[nz++] = k;
+    auto count_hits = [&](auto incident) {
+      int c = 0;
+      for (std::size_t j = 0; j < n; ++j)
+        if (topo.edge_id[j][0] >= 0 && incident(j) && hits[j]) ++c;
+      return c;
+    };
+    if (nz == 1) {
+      const int e = topo.edge_id[i][zero[0]];
+      if (open[i][zero[0]]) continue;
+      const auto on_edge = [&](std::size_t j) {
+        return topo.edge_id[j][0] == e || topo.edge_id[j][1] == e || topo.edge_id[j][2] == e;
+      };
+      if (count_hits(on_edge) > 1) return true;
+    } else if (nz == 2) {
+      const int v = topo.vertex_id[i][3 - zero[0] - zero[1]];
+      if (topo.vertex_use[v] < 2) continue;
+      const auto at_vertex = [&](std::size_t j) {
+        return topo.vertex_id[j][0] == v || topo.vertex_id[j][1] == v || topo.vertex_id[j][2] == v;
+      };
+      if (count_hits(at_vertex) > 1) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+CaseOutcome judge_case(const CaseContext& ctx, bool cull,
+                       std::span<const std::optional<KernelHit>> hits) {
+  CaseOutcome out;
+  Counts& c = out.counts;
+  c.cases = 1;
+  c.pairs = ctx.triangles.size();
+  bool any_hit = false;
+  for (std::size_t i = 0; i < ctx.triangles.size(); ++i) {
+    const oracle::PairResult& r = ctx.oracle[i];
+    const bool expected = oracle::is_hit(r.category) && (!cull || r.facing > 0);
+    const bool in_band = cull ? r.in_band_cull : r.in_band;
+    const bool got = hits[i].has_value();
+    any_hit |= got;
+    if (got && !expected) ++(in_band ? c.boundary_hits : c.false_positives);
+    if (!got && expected) ++(in_band ? c.boundary_misses : c.false_negatives);
+    if (got) {
+      const KernelHit& h = *hits[i];
+      if (!std::isfinite(h.t) || !std::isfinite(h.u) || !std::isfinite(h.v)) {
+        ++c.nonfinite_results;
+      } else if (oracle::is_hit(r.category)) {
+        const std::uint64_t e = ulps_between(h.t, r.t);
+        if (e > c.t_error_ulps_max) c.t_error_ulps_max = e;
+      }
+    }
+  }
+  const PatchTopology& topo = cull ? ctx.front : ctx.all;
+  const auto& open = cull ? ctx.open_front : ctx.open_all;
+  if (!any_hit && must_hit(ctx, open, cull)) c.cracks = 1;
+  if (double_hit(ctx, topo, open, hits)) c.double_hits = 1;
+  out.failed[int(Verdict::false_negative)] = c.false_negatives > 0;
+  out.failed[int(Verdict::false_positive)] = c.false_positives > 0;
+  out.failed[int(Verdict::crack)] = c.cracks > 0;
+  out.failed[int(Verdict::double_hit)] = c.double_hits > 0;
+  out.failed[int(Verdict::nonfinite_result)] = c.nonfinite_results > 0;
+  return out;
+}
+
+}  // namespace wtcheck

@@ -1,0 +1,45 @@
+// The judgement of one kernel on one case against the oracle: the single
+// definition of every verdict, shared by campaigns, replay and (later) the
+// shrinker. See docs/verdicts.md.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include "campaign/patch_topology.h"
+#include "campaign/results.h"
+#include "geometry/triangle.h"
+#include "kernels/kernel.h"
+#include "oracle/oracle.h"
+
+namespace wtcheck {
+
+enum class Verdict { false_negative, false_positive, crack, double_hit, nonfinite_result };
+inline constexpr int kVerdictCount = 5;
+std::string_view to_string(Verdict v);
+
+// Everything about a case that does not depend on the kernel.
+struct CaseContext {
+  std::span<const Triangle> triangles;
+  std::span<const oracle::PairResult> oracle;
+  PatchTopology all;    // the whole patch
+  PatchTopology front;  // the front-facing triangles only (for backface-culling kernels)
+  // Per triangle and edge: the edge bounds the patch as the ray sees it. True for
+  // edges used once, and for shared edges whose two triangles project to the same
+  // side of the edge along the ray (a fold seen edge-on: a silhouette).
+  std::vector<std::array<bool, 3>> open_all, open_front;
+};
+CaseContext make_case_context(std::span<const Triangle> tris,
+                              std::span<const oracle::PairResult> oracle);
+
+struct CaseOutcome {
+  Counts counts;                          // this case's contribution (cases = 1)
+  std::array<bool, kVerdictCount> failed{};  // which failure verdicts occurred
+};
+
+CaseOutcome judge_case(const CaseContext& ctx, bool culls_backfaces,
+                       std::span<const std::optional<KernelHit>> hits);
+
+}  // namespace wtcheck

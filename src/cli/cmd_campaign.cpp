@@ -1,0 +1,100 @@
+// `wtcheck campaign`: run kernels against generators, write the report, gate.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "campaign/campaign.h"
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "io/atomic_file.h"
+#include "io/input_error.h"
+#include "reports/report_json.h"
+#include "reports/report_markdown.h"
+
+namespace wtcheck::cli {
+namespace {
+
+// The default budget: all kernels on all generators in about a minute on 2 cores.
+constexpr const char* kDefaultCases = "200000";
+constexpr std::uint64_t kMaxCases = 1'000'000'000'000ull;
+
+struct CampaignOptions {
+  std::string kernels = "all", generators = "all", cases = kDefaultCases, seed = "1";
+  std::string threads, gate, max_failures = "5", out = "wtcheck-out";
+};
+
+int run(const CampaignOptions& o) {
+  // Validate everything before touching the output folder.
+  CampaignConfig cfg;
+  cfg.kernels = parse_kernels("--kernels", o.kernels);
+  cfg.generators = parse_generators("--generators", o.generators);
+  cfg.cases = parse_count("--cases", o.cases, kMaxCases);
+  cfg.seed = parse_count("--seed", o.seed, UINT64_MAX, true);
+  cfg.threads = o.threads.empty() ? std::max(1u, std::thread::hardware_concurrency())
+                                  : unsigned(parse_count("--threads", o.threads, 256));
+  cfg.max_failures = unsigned(parse_count("--max-failures", o.max_failures, 100000, true));
+  if (!o.gate.empty()) {
+    cfg.gate = o.gate == "all" ? cfg.kernels : parse_kernels("--gate", o.gate);
+    for (const KernelInfo* g : cfg.gate)
+      if (std::find(cfg.kernels.begin(), cfg.kernels.end(), g) == cfg.kernels.end())
+        throw InputError("--gate", "", "kernel '" + std::string(g->name) + "' is not in --kernels");
+  }
+  if (o.out.empty()) throw InputError("--out", "", "must not be empty");
+  const std::filesystem::path out(o.out);
+  if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
+    throw InputError("--out", "", "'" + o.out + "' exists and is not a directory");
+
+  if (::isatty(2)) {
+    auto last = std::make_shared<std::atomic<long long>>(0);
+    cfg.progress = [last](std::uint64_t done, std::uint64_t total) {
+      const long long now = std::chrono::duration_cast<std::chrono::milliseconds>(
+                                std::chrono::steady_clock::now().time_since_epoch())
+                                .count();
+      long long prev = last->load();
+      if (done < total && (now - prev < 250 || !last->compare_exchange_strong(prev, now))) return;
+      std::cerr << fmt::format("\rcampaign: {}/{} cases ({:.0f}%)", done, total,
+                               100.0 * double(done) / double(total))
+                << (done == total ? "\n" : "") << std::flush;
+    };
+  }
+  // Old failure examples would mix with this run's.
+  std::filesystem::remove_all(out / "failures");
+  const CampaignResult res = run_campaign(cfg, out);
+  std::cout << summary_table(res);
+  write_file_atomic(out / "report.md", report_markdown(res));
+  write_file_atomic(out / "report.json", report_to_json(res).dump(2) + "\n");
+  std::cout << "report: " << (out / "report.json").string() << "\n";
+  if (!res.gate_passed()) {
+    std::cerr << "wtcheck: gate failed: false negatives or cracks in " << fmt::format("{}", fmt::join(res.gate_failed, ", "))
+              << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_campaign_command(CLI::App& app, Action& action) {
+  auto opts = std::make_shared<CampaignOptions>();
+  auto* c = app.add_subcommand("campaign", "run kernels on generated cases against the exact oracle");
+  c->add_option("--kernels", opts->kernels, "comma-separated kernel names, or all")->capture_default_str();
+  c->add_option("--generators", opts->generators, "comma-separated generator names, or all")
+      ->capture_default_str();
+  c->add_option("--cases", opts->cases, "cases per generator")->capture_default_str();
+  c->add_option("--seed", opts->seed, "campaign seed")->capture_default_str();
+  c->add_option("--threads", opts->threads, "worker threads (default: all cores)");
+  c->add_option("--out", opts->out, "output folder")->capture_default_str();
+  c->add_option("--gate", opts->gate,
+                "kernels (or all) that must have zero false negatives and cracks; exit 1 otherwise");
+  c->add_option("--max-failures", opts->max_failures, "saved failure cases per kernel and verdict")
+      ->capture_default_str();
+  c->callback([opts, &action] { action = [opts] { return run(*opts); }; });
+}
+
+}  // namespace wtcheck::cli

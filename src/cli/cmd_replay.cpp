@@ -1,0 +1,102 @@
+// `wtcheck replay CASE.json`: re-evaluate a saved case with the oracle and kernels.
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "campaign/verdicts.h"
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "io/case_io.h"
+#include "oracle/oracle.h"
+
+namespace wtcheck::cli {
+namespace {
+
+struct ReplayOptions {
+  std::string file, kernels = "all";
+  bool json = false;
+};
+
+std::string vec(const Vec3f& v) {
+  return fmt::format("({}, {}, {})", hex_float(v[0]), hex_float(v[1]), hex_float(v[2]));
+}
+
+int run(const ReplayOptions& o) {
+  const auto kernels = parse_kernels("--kernels", o.kernels);
+  const Case c = load_case(o.file);
+  oracle::Stats stats;
+  std::vector<oracle::PairResult> verdicts;
+  std::vector<std::optional<std::string>> t_exact;
+  for (const Triangle& t : c.triangles) {
+    verdicts.push_back(oracle::classify(c.ray, t, stats));
+    t_exact.push_back(oracle::exact_plane_t(c.ray, t));
+  }
+  const CaseContext ctx = make_case_context(c.triangles, verdicts);
+
+  nlohmann::json j;
+  j["file"] = o.file;
+  j["topology"] = std::string(to_string(c.topology));
+  j["triangles"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < verdicts.size(); ++i) {
+    const auto& r = verdicts[i];
+    j["triangles"].push_back(
+        {{"oracle", std::string(oracle::to_string(r.category))},
+         {"in_band", r.in_band},
+         {"in_band_cull", r.in_band_cull},
+         {"facing", r.facing},
+         {"t_exact", t_exact[i] ? nlohmann::json(*t_exact[i]) : nlohmann::json(nullptr)},
+         {"t_exact_float", oracle::is_hit(r.category) ? nlohmann::json(hex_float(r.t)) : nlohmann::json(nullptr)}});
+  }
+  j["kernels"] = nlohmann::json::object();
+  j["verdicts"] = nlohmann::json::object();
+  for (const KernelInfo* k : kernels) {
+    std::vector<std::optional<KernelHit>> hits(c.triangles.size());
+    KernelStats ks;
+    k->impl->intersect(c.ray, c.triangles, hits, ks);
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& h : hits)
+      list.push_back({{"hit", h.has_value()}, {"t", h ? nlohmann::json(hex_float(h->t)) : nlohmann::json(nullptr)}});
+    j["kernels"][std::string(k->name)] = list;
+    const CaseOutcome out = judge_case(ctx, k->culls_backfaces, hits);
+    nlohmann::json v = nlohmann::json::array();
+    for (int i = 0; i < kVerdictCount; ++i)
+      if (out.failed[i]) v.push_back(std::string(to_string(Verdict(i))));
+    j["verdicts"][std::string(k->name)] = v;
+  }
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  fmt::print("case {}: {} triangle(s), topology {}\n", o.file, c.triangles.size(), to_string(c.topology));
+  fmt::print("ray org {} dir {} t in ({}, {})\n", vec(c.ray.org), vec(c.ray.dir), hex_float(c.ray.tnear),
+             hex_float(c.ray.tfar));
+  for (std::size_t i = 0; i < verdicts.size(); ++i) {
+    const auto& t = j["triangles"][i];
+    fmt::print("triangle {}: oracle {}, in band {}, t_exact {}{}\n", i, t["oracle"].get<std::string>(),
+               verdicts[i].in_band ? "yes" : "no", t_exact[i].value_or("none"),
+               oracle::is_hit(verdicts[i].category) ? " (" + hex_float(verdicts[i].t) + ")" : "");
+  }
+  for (const KernelInfo* k : kernels) {
+    std::string line = fmt::format("{:<24}", k->name);
+    for (const auto& h : j["kernels"][std::string(k->name)])
+      line += h["hit"].get<bool>() ? fmt::format(" hit t={}", h["t"].get<std::string>()) : " miss";
+    const auto& v = j["verdicts"][std::string(k->name)];
+    line += v.empty() ? "  ok" : fmt::format("  {}", fmt::join(v.get<std::vector<std::string>>(), ", "));
+    fmt::print("{}\n", line);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_replay_command(CLI::App& app, Action& action) {
+  auto opts = std::make_shared<ReplayOptions>();
+  auto* r = app.add_subcommand("replay", "re-evaluate a saved case file");
+  r->add_option("case", opts->file, "case file (wtcheck-case/1)")->required();
+  r->add_option("--kernels", opts->kernels, "comma-separated kernel names, or all")->capture_default_str();
+  r->add_flag("--json", opts->json, "print the result as JSON");
+  r->callback([opts, &action] { action = [opts] { return run(*opts); }; });
+}
+
+}  // namespace wtcheck::cli

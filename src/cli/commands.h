@@ -1,0 +1,16 @@
+// The subcommands; each registers itself on the app and returns the action to run.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace wtcheck::cli {
+
+using Action = std::function<int()>;
+
+void add_list_commands(CLI::App& app, Action& action);
+void add_campaign_command(CLI::App& app, Action& action);
+void add_replay_command(CLI::App& app, Action& action);
+
+}  // namespace wtcheck::cli

@@ -1,0 +1,67 @@
+#include "cli/options.h"
+
+#include <algorithm>
+#include <charconv>
+
+#include "io/input_error.h"
+
+namespace wtcheck::cli {
+namespace {
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char ch : text) {
+    if (ch == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += ch;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+template <class Info, class Find, class All>
+std::vector<const Info*> parse_names(const std::string& flag, const std::string& text, Find find,
+                                     All all, const std::string& valid) {
+  std::vector<const Info*> out;
+  if (text == "all") {
+    for (const Info& i : all()) out.push_back(&i);
+    return out;
+  }
+  for (const std::string& name : split(text)) {
+    const Info* i = find(name);
+    if (!i) throw InputError(flag, "", "unknown name '" + name + "'; valid: all, " + valid);
+    if (std::find(out.begin(), out.end(), i) == out.end()) out.push_back(i);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::uint64_t parse_count(const std::string& flag, const std::string& text, std::uint64_t max,
+                          bool allow_zero) {
+  std::uint64_t v = 0;
+  const char* b = text.data();
+  const char* e = b + text.size();
+  const auto [ptr, ec] = std::from_chars(b, e, v);
+  if (text.empty() || ec == std::errc::invalid_argument || ptr != e || text[0] == '-' ||
+      text[0] == '+')
+    throw InputError(flag, "", "'" + text + "' is not a non-negative integer");
+  if (ec == std::errc::result_out_of_range || v > max)
+    throw InputError(flag, "", "'" + text + "' is too large (at most " + std::to_string(max) + ")");
+  if (v == 0 && !allow_zero) throw InputError(flag, "", "must be at least 1");
+  return v;
+}
+
+std::vector<const KernelInfo*> parse_kernels(const std::string& flag, const std::string& text) {
+  return parse_names<KernelInfo>(flag, text, find_kernel, all_kernels, kernel_names());
+}
+
+std::vector<const GeneratorInfo*> parse_generators(const std::string& flag, const std::string& text) {
+  return parse_names<GeneratorInfo>(flag, text, find_generator, all_generators, generator_names());
+}
+
+}  // namespace wtcheck::cli

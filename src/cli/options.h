@@ -1,0 +1,20 @@
+// Strict parsing of command-line values; each failure throws InputError naming the flag.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "generators/generator.h"
+#include "kernels/registry.h"
+
+namespace wtcheck::cli {
+
+// A positive (or, with allow_zero, non-negative) decimal integer no larger than `max`.
+std::uint64_t parse_count(const std::string& flag, const std::string& text, std::uint64_t max,
+                          bool allow_zero = false);
+// "all" or a comma-separated list of registered names.
+std::vector<const KernelInfo*> parse_kernels(const std::string& flag, const std::string& text);
+std::vector<const GeneratorInfo*> parse_generators(const std::string& flag, const std::string& text);
+
+}  // namespace wtcheck::cli

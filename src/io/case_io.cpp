@@ -1,0 +1,157 @@
+#include "io/case_io.h"
+
+#include <bit>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "io/input_error.h"
+
+namespace wtcheck {
+
+using nlohmann::json;
+
+std::string hex_float(float f) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%a", double(f));
+  return buf;
+}
+
+namespace {
+
+json vec_to_json(const Vec3f& v) { return json::array({hex_float(v[0]), hex_float(v[1]), hex_float(v[2])}); }
+
+const json& require(const json& j, const char* key, const std::string& source, const std::string& field) {
+  if (!j.is_object()) throw InputError(source, field, "expected an object");
+  auto it = j.find(key);
+  if (it == j.end()) throw InputError(source, field.empty() ? key : field + "." + key, "missing");
+  return *it;
+}
+
+Vec3f parse_vec(const json& j, const std::string& source, const std::string& field) {
+  if (!j.is_array() || j.size() != 3) throw InputError(source, field, "expected an array of 3 numbers");
+  Vec3f v;
+  for (int k = 0; k < 3; ++k)
+    v[k] = parse_float_field(j[k], source, field + "[" + std::to_string(k) + "]");
+  return v;
+}
+
+}  // namespace
+
+float parse_float_field(const json& j, const std::string& source, const std::string& field,
+                        bool allow_inf) {
+  float f;
+  if (j.is_string()) {
+    const std::string s = j.get<std::string>();
+    char* end = nullptr;
+    errno = 0;
+    f = std::strtof(s.c_str(), &end);
+    if (s.empty() || end != s.c_str() + s.size())
+      throw InputError(source, field, "'" + s + "' is not a number");
+    if (errno == ERANGE && std::isinf(f) && !allow_inf)
+      throw InputError(source, field, "'" + s + "' overflows float");
+  } else if (j.is_number()) {
+    f = float(j.get<double>());
+  } else {
+    throw InputError(source, field, "expected a number or a hex-float string");
+  }
+  if (std::isnan(f)) throw InputError(source, field, "NaN is not allowed");
+  if (std::isinf(f) && !allow_inf) throw InputError(source, field, "infinity is not allowed");
+  return f;
+}
+
+json case_to_json(const Case& c) {
+  json tris = json::array();
+  for (const Triangle& t : c.triangles) tris.push_back({vec_to_json(t[0]), vec_to_json(t[1]), vec_to_json(t[2])});
+  return {{"format", kCaseFormat},
+          {"ray",
+           {{"org", vec_to_json(c.ray.org)},
+            {"dir", vec_to_json(c.ray.dir)},
+            {"tnear", hex_float(c.ray.tnear)},
+            {"tfar", hex_float(c.ray.tfar)}}},
+          {"triangles", tris},
+          {"topology", std::string(to_string(c.topology))},
+          {"generator", c.generator},
+          {"seed", c.seed},
+          {"index", c.index}};
+}
+
+Case case_from_json(const json& j, const std::string& source) {
+  if (!j.is_object()) throw InputError(source, "", "expected a JSON object");
+  const json& fmt = require(j, "format", source, "");
+  if (!fmt.is_string() || fmt.get<std::string>() != kCaseFormat)
+    throw InputError(source, "format", "expected \"" + std::string(kCaseFormat) + "\", got " + fmt.dump());
+  Case c;
+  const json& ray = require(j, "ray", source, "");
+  c.ray.org = parse_vec(require(ray, "org", source, "ray"), source, "ray.org");
+  c.ray.dir = parse_vec(require(ray, "dir", source, "ray"), source, "ray.dir");
+  if (c.ray.dir == Vec3f()) throw InputError(source, "ray.dir", "the direction is the zero vector");
+  c.ray.tnear = parse_float_field(require(ray, "tnear", source, "ray"), source, "ray.tnear");
+  c.ray.tfar = parse_float_field(require(ray, "tfar", source, "ray"), source, "ray.tfar", true);
+  if (c.ray.tnear < 0.0f) throw InputError(source, "ray.tnear", "must be >= 0");
+  if (!(c.ray.tfar > c.ray.tnear)) throw InputError(source, "ray.tfar", "must be greater than tnear");
+  const json& tris = require(j, "triangles", source, "");
+  if (!tris.is_array() || tris.empty()) throw InputError(source, "triangles", "expected a non-empty array");
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    const std::string f = "triangles[" + std::to_string(i) + "]";
+    if (!tris[i].is_array() || tris[i].size() != 3) throw InputError(source, f, "expected 3 vertices");
+    Triangle t;
+    for (int v = 0; v < 3; ++v) t[v] = parse_vec(tris[i][v], source, f + "[" + std::to_string(v) + "]");
+    c.triangles.push_back(t);
+  }
+  const json& topo = require(j, "topology", source, "");
+  const auto t = topo.is_string() ? topology_from_string(topo.get<std::string>()) : std::nullopt;
+  if (!t) throw InputError(source, "topology", "expected one of single, shared_edge, fan, closed");
+  c.topology = *t;
+  // Provenance is optional on input (hand-written cases need not have it).
+  if (auto it = j.find("generator"); it != j.end()) {
+    if (!it->is_string()) throw InputError(source, "generator", "expected a string");
+    c.generator = it->get<std::string>();
+  }
+  for (const char* key : {"seed", "index"}) {
+    if (auto it = j.find(key); it != j.end()) {
+      if (!it->is_number_unsigned()) throw InputError(source, key, "expected a non-negative integer");
+      (std::string(key) == "seed" ? c.seed : c.index) = it->get<std::uint64_t>();
+    }
+  }
+  return c;
+}
+
+Case load_case(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "", "cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  json j;
+  try {
+    j = json::parse(ss.str());
+  } catch (const json::parse_error& e) {
+    throw InputError(path.string(), "", std::string("not valid JSON: ") + e.what());
+  }
+  return case_from_json(j, path.string());
+}
+
+std::string case_content_hash(const Case& c) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  auto mix = [&](std::uint32_t w) {
+    for (int b = 0; b < 4; ++b) h = (h ^ ((w >> (8 * b)) & 0xffu)) * 0x100000001b3ull;
+  };
+  auto mixv = [&](const Vec3f& v) {
+    for (int k = 0; k < 3; ++k) mix(std::bit_cast<std::uint32_t>(v[k]));
+  };
+  mixv(c.ray.org);
+  mixv(c.ray.dir);
+  mix(std::bit_cast<std::uint32_t>(c.ray.tnear));
+  mix(std::bit_cast<std::uint32_t>(c.ray.tfar));
+  mix(std::uint32_t(c.topology));
+  for (const Triangle& t : c.triangles)
+    for (int v = 0; v < 3; ++v) mixv(t[v]);
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+}  // namespace wtcheck
