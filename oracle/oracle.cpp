@@ -22,6 +22,7 @@ namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using P3 = K::Point_3;
+using P2 = K::Point_2;
 using Q = CGAL::Exact_rational;
 using I = CGAL::Interval_nt_advanced;  // needs upward rounding, set by the caller
 
@@ -134,7 +135,33 @@ enum class RangeState { inside, outside, uncertain };
 struct Band {
   int robust[3];
   RangeState range;
+  double box[3][4];  // per vertex: outward-rounded x lo, x hi, y lo, y hi of its perturbation box
 };
+
+// The union of all perturbed triangles is the convex hull of the three vertex boxes
+// (a convex combination of points of convex boxes). The ray (the origin of the sheared
+// plane) robustly misses when it lies strictly outside that hull: some corner a has every
+// other corner counter-clockwise of it within less than a half turn. Exact predicates on
+// the double corners; runs outside the upward-rounding scope.
+bool origin_outside_boxes_hull(const Band& b) {
+  P2 pts[12];
+  int n = 0;
+  for (int v = 0; v < 3; ++v)
+    for (int cx = 0; cx < 2; ++cx)
+      for (int cy = 2; cy < 4; ++cy) pts[n++] = P2(b.box[v][cx], b.box[v][cy]);
+  const P2 O(0, 0);
+  for (int i = 0; i < n; ++i) {
+    if (pts[i] == O) return false;
+    bool extreme = true;
+    for (int j = 0; j < n && extreme; ++j) {
+      const CGAL::Orientation o = CGAL::orientation(O, pts[i], pts[j]);
+      if (o == CGAL::RIGHT_TURN) extreme = false;
+      if (o == CGAL::COLLINEAR && CGAL::angle(pts[i], O, pts[j]) == CGAL::OBTUSE) extreme = false;
+    }
+    if (extreme) return true;
+  }
+  return false;
+}
 
 Band band(const Ray& ray, const Triangle& tri) {
   const ShearAxes ax = shear_axes(ray.dir);
@@ -162,6 +189,12 @@ Band band(const Ray& ray, const Triangle& tri) {
                        mag(x[0]) * mag(y[2]) + mag(y[0]) * mag(x[2]),
                        mag(x[1]) * mag(y[0]) + mag(y[1]) * mag(x[0])};
   Band b;
+  for (int v = 0; v < 3; ++v) {
+    b.box[v][0] = x[v].inf();
+    b.box[v][1] = x[v].sup();
+    b.box[v][2] = y[v].inf();
+    b.box[v][3] = y[v].sup();
+  }
   for (int k = 0; k < 3; ++k) b.robust[k] = isign(e[k]);
   const int sdet = isign(e[0] + e[1] + e[2]);
   b.range = RangeState::uncertain;
@@ -282,14 +315,17 @@ PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
   const bool any_pos = b.robust[0] > 0 || b.robust[1] > 0 || b.robust[2] > 0;
   const bool any_neg = b.robust[0] < 0 || b.robust[1] < 0 || b.robust[2] < 0;
   const bool range_in = b.range == RangeState::inside, range_out = b.range == RangeState::outside;
+  // A robust miss of the line: two fixed opposite edge signs (cheap), or else the
+  // origin strictly outside the hull of the vertex boxes (exact).
+  const bool line_miss = (any_pos && any_neg) || (!all_pos && !all_neg && origin_outside_boxes_hull(b));
   // Two-sided: a robust hit has all three edge signs fixed and equal; a robust miss
-  // has two fixed opposite signs or a fixed out-of-range depth.
+  // misses the line for every perturbation or has a fixed out-of-range depth.
   const bool hit2 = (all_pos || all_neg) && range_in;
-  const bool miss2 = (any_pos && any_neg) || range_out;
+  const bool miss2 = line_miss || range_out;
   r.in_band = !hit2 && !miss2;
   // Front faces only: a single fixed negative edge sign is a robust miss.
   const bool hit1 = all_pos && range_in;
-  const bool miss1 = any_neg || range_out;
+  const bool miss1 = any_neg || line_miss || range_out;
   r.in_band_cull = !hit1 && !miss1;
   return r;
 }

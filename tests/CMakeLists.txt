@@ -1,1 +1,26 @@
+include(GoogleTest)
 
+# The independent exact classifier (Boost.Multiprecision rationals over GMP),
+# used only to cross-check the CGAL oracle.
+add_library(wtcheck_boost_oracle STATIC boost_oracle.cpp)
+target_include_directories(wtcheck_boost_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wtcheck_boost_oracle PUBLIC wtcheck::geometry Boost::headers gmp)
+
+function(wtcheck_test name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE wtcheck::campaign wtcheck::reports wtcheck_boost_oracle
+                        GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    WTCHECK_BIN="$<TARGET_FILE:wtcheck>"
+    WTCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} wtcheck)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+wtcheck_test(test_oracle test_oracle.cpp)
+wtcheck_test(test_crosscheck test_crosscheck.cpp)
+wtcheck_test(test_kernels test_kernels.cpp)
+wtcheck_test(test_campaign test_campaign.cpp)
+wtcheck_test(test_case_io test_case_io.cpp)
+wtcheck_test(test_cli test_cli.cpp)

@@ -1,0 +1,582 @@
+// Library-level tests of the case file format "wtcheck-case/1" (src/io/case_io.*):
+// bit-exact round trips, the content hash, and the rejection of bad input with
+// an InputError that names the source and the offending field.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <bit>
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "generators/generator.h"
+#include "geometry/case.h"
+#include "io/case_io.h"
+#include "io/input_error.h"
+
+namespace wtcheck {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+std::uint32_t bits(float f) { return std::bit_cast<std::uint32_t>(f); }
+
+// Every float of a case, in a fixed order, with a name for failure messages.
+std::vector<std::pair<std::string, float*>> float_fields(Case& c) {
+  std::vector<std::pair<std::string, float*>> out;
+  for (int k = 0; k < 3; ++k) out.emplace_back("ray.org[" + std::to_string(k) + "]", &c.ray.org[k]);
+  for (int k = 0; k < 3; ++k) out.emplace_back("ray.dir[" + std::to_string(k) + "]", &c.ray.dir[k]);
+  out.emplace_back("ray.tnear", &c.ray.tnear);
+  out.emplace_back("ray.tfar", &c.ray.tfar);
+  for (std::size_t i = 0; i < c.triangles.size(); ++i)
+    for (int v = 0; v < 3; ++v)
+      for (int k = 0; k < 3; ++k)
+        out.emplace_back("triangles[" + std::to_string(i) + "][" + std::to_string(v) + "][" +
+                             std::to_string(k) + "]",
+                         &c.triangles[i][v][k]);
+  return out;
+}
+
+// Bit-identical floats (so -0.0 != +0.0), same topology and provenance.
+void expect_identical(const Case& expected, const Case& actual, const std::string& what) {
+  SCOPED_TRACE(what);
+  Case e = expected, a = actual;
+  ASSERT_EQ(e.triangles.size(), a.triangles.size());
+  const auto fe = float_fields(e), fa = float_fields(a);
+  ASSERT_EQ(fe.size(), fa.size());
+  for (std::size_t i = 0; i < fe.size(); ++i)
+    EXPECT_EQ(bits(*fe[i].second), bits(*fa[i].second))
+        << fe[i].first << ": expected " << hex_float(*fe[i].second) << ", got " << hex_float(*fa[i].second);
+  EXPECT_EQ(e.topology, a.topology);
+  EXPECT_EQ(e.generator, a.generator);
+  EXPECT_EQ(e.seed, a.seed);
+  EXPECT_EQ(e.index, a.index);
+}
+
+// A temporary folder of this test, removed afterwards.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::random_device rd;
+    path_ = fs::temp_directory_path() /
+            ("wtcheck_test_case_io_" + std::string(info ? info->name() : "x") + "_" +
+             std::to_string(::getpid()) + "_" + std::to_string(rd()));
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+  ASSERT_TRUE(out.good()) << p;
+}
+
+// Hand-made cases full of awkward floats.
+std::vector<Case> special_cases() {
+  const float sub_min = 0x1p-149f;  // smallest subnormal
+  const float sub_max = std::nextafter(FLT_MIN, 0.0f);
+  const float one_up = std::nextafter(1.0f, 2.0f);
+  std::vector<Case> out;
+
+  Case a;
+  a.ray.org = {sub_min, -sub_min, -0.0f};
+  a.ray.dir = {FLT_MIN, -FLT_MAX, sub_max};
+  a.ray.tnear = 0.0f;
+  a.ray.tfar = kInf;
+  a.triangles.push_back({{{FLT_MAX, -FLT_MAX, 0.0f}, {-0.0f, FLT_MIN, -FLT_MIN}, {one_up, 0x1.fffffep-1f, 3.0f}}});
+  a.topology = Topology::single;
+  a.generator = "hand";
+  a.seed = std::numeric_limits<std::uint64_t>::max();
+  a.index = std::numeric_limits<std::uint64_t>::max() - 1;
+  out.push_back(a);
+
+  Case b;
+  b.ray.org = {0.1f, -0.2f, 1e-30f};
+  b.ray.dir = {-0.0f, -0.0f, 0x1p-149f};
+  b.ray.tnear = 0x1p-149f;
+  b.ray.tfar = FLT_MAX;
+  b.triangles.push_back({{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}});
+  b.triangles.push_back({{{1, 0, 0}, {0, 1, 0}, {1, 1, 0}}});
+  b.topology = Topology::shared_edge;
+  b.generator = "";
+  b.seed = 0;
+  b.index = 0;
+  out.push_back(b);
+
+  Case c = b;
+  c.ray.tnear = -0.0f;  // not negative: -0 >= 0
+  c.ray.tfar = std::nextafter(0.0f, 1.0f) * 2.0f;
+  c.triangles.push_back({{{sub_min, sub_max, FLT_MIN}, {-sub_min, -sub_max, -FLT_MIN}, {7.0f, -7.0f, 0.5f}}});
+  c.topology = Topology::fan;
+  out.push_back(c);
+
+  Case d = a;
+  d.topology = Topology::closed;
+  d.ray.tfar = 123456.789f;
+  d.ray.tnear = 1e-45f;
+  out.push_back(d);
+  return out;
+}
+
+// A valid hand-written case; tests break one field of it.
+json valid_case_json() {
+  return json::parse(R"({
+    "format": "wtcheck-case/1",
+    "ray": {"org": ["0.25", 0.25, "-0x1p+0"], "dir": [0, 0, "1"], "tnear": "0", "tfar": "inf"},
+    "triangles": [[[0, 0, 0], ["1", "0", "0"], ["0x0p+0", "0x1p+0", 0]],
+                  [[1, 0, 0], [0, 1, 0], [1, 1, 0]]],
+    "topology": "shared_edge",
+    "generator": "hand",
+    "seed": 7,
+    "index": 3
+  })");
+}
+
+// ---------------------------------------------------------------------------
+// hex_float and single-field parsing
+
+TEST(HexFloat, WritesC99HexFloats) {
+  EXPECT_EQ(hex_float(1.0f), "0x1p+0");
+  EXPECT_EQ(hex_float(3.0f), "0x1.8p+1");
+  EXPECT_EQ(hex_float(-0.5f), "-0x1p-1");
+  EXPECT_EQ(hex_float(0.0f), "0x0p+0");
+  EXPECT_EQ(hex_float(-0.0f), "-0x0p+0");
+  EXPECT_EQ(hex_float(0x1p-149f), "0x1p-149");
+  EXPECT_EQ(hex_float(FLT_MAX), "0x1.fffffep+127");
+  EXPECT_EQ(hex_float(kInf), "inf");
+}
+
+TEST(HexFloat, EveryFloatClassRoundTripsThroughTheFieldParser) {
+  // Subnormals, normals of every exponent and both signs: bit-exact.
+  std::mt19937 rng(12345);
+  std::vector<std::uint32_t> patterns = {0x00000000u, 0x80000000u, 0x00000001u, 0x80000001u,
+                                         0x007fffffu, 0x00800000u, 0x7f7fffffu, 0xff7fffffu,
+                                         0x3f800000u, 0x3f800001u, 0x3f7fffffu};
+  for (int i = 0; i < 200000; ++i) patterns.push_back(rng());
+  for (std::uint32_t e = 0; e < 255; ++e) patterns.push_back(e << 23 | (rng() & 0x7fffffu));
+  int checked = 0;
+  for (std::uint32_t p : patterns) {
+    const float f = std::bit_cast<float>(p);
+    if (!std::isfinite(f)) continue;
+    const std::string s = hex_float(f);
+    const float back = parse_float_field(json(s), "src", "x");
+    ASSERT_EQ(bits(f), bits(back)) << s;
+    ++checked;
+  }
+  EXPECT_GT(checked, 190000);
+}
+
+TEST(ParseFloatField, AcceptsDecimalStringsAndJsonNumbers) {
+  // Decimal strings go through strtof: correctly rounded to float.
+  EXPECT_EQ(bits(parse_float_field(json("0.1"), "s", "f")), bits(0.1f));
+  EXPECT_EQ(bits(parse_float_field(json("-2.5e-3"), "s", "f")), bits(-2.5e-3f));
+  EXPECT_EQ(bits(parse_float_field(json("1"), "s", "f")), bits(1.0f));
+  EXPECT_EQ(bits(parse_float_field(json("1e-45"), "s", "f")), bits(0x1p-149f));
+  EXPECT_EQ(bits(parse_float_field(json("0x1.8p+1"), "s", "f")), bits(3.0f));
+  EXPECT_EQ(bits(parse_float_field(json("-0"), "s", "f")), bits(-0.0f));
+  // JSON numbers, integer and floating.
+  EXPECT_EQ(bits(parse_float_field(json(0.25), "s", "f")), bits(0.25f));
+  EXPECT_EQ(bits(parse_float_field(json(-3), "s", "f")), bits(-3.0f));
+  EXPECT_EQ(bits(parse_float_field(json(7u), "s", "f")), bits(7.0f));
+  EXPECT_EQ(bits(parse_float_field(json::parse("0.1"), "s", "f")), bits(0.1f));
+}
+
+TEST(ParseFloatField, InfinityOnlyWhenAllowed) {
+  EXPECT_EQ(parse_float_field(json("inf"), "s", "f", true), kInf);
+  EXPECT_EQ(parse_float_field(json("-inf"), "s", "f", true), -kInf);
+  EXPECT_THROW(parse_float_field(json("inf"), "s", "f"), InputError);
+  EXPECT_THROW(parse_float_field(json("nan"), "s", "f", true), InputError);
+  EXPECT_THROW(parse_float_field(json("1e39"), "s", "f"), InputError);
+  EXPECT_THROW(parse_float_field(json(1e39), "s", "f"), InputError);
+}
+
+// ---------------------------------------------------------------------------
+// Round trips
+
+TEST(CaseRoundTrip, GeneratedCasesAreBitIdentical) {
+  ASSERT_FALSE(all_generators().empty());
+  int n = 0;
+  for (const GeneratorInfo& g : all_generators()) {
+    for (std::uint64_t seed : {std::uint64_t(1), std::uint64_t(0x9e3779b97f4a7c15ull)}) {
+      for (std::uint64_t index = 0; index < 300; ++index) {
+        const Case c = g.make(seed, index);
+        const std::string what = std::string(g.name) + " seed " + std::to_string(seed) + " index " +
+                                 std::to_string(index);
+        const json j = case_to_json(c);
+        ASSERT_EQ(j.at("format"), kCaseFormat);
+        expect_identical(c, case_from_json(j, "mem"), what + " (json)");
+        // Through the text form as well, which is what a file holds.
+        expect_identical(c, case_from_json(json::parse(j.dump()), "text"), what + " (text)");
+        if (::testing::Test::HasFailure()) return;
+        ++n;
+      }
+    }
+  }
+  EXPECT_EQ(n, int(all_generators().size()) * 2 * 300);
+}
+
+TEST(CaseRoundTrip, SpecialFloatsAreBitIdentical) {
+  int i = 0;
+  for (const Case& c : special_cases()) {
+    const std::string what = "special case " + std::to_string(i++);
+    const json j = case_to_json(c);
+    expect_identical(c, case_from_json(j, "mem"), what);
+    expect_identical(c, case_from_json(json::parse(j.dump(2)), "text"), what + " (text)");
+  }
+}
+
+TEST(CaseRoundTrip, WritesTheDocumentedLayout) {
+  const Case c = special_cases()[1];
+  const json j = case_to_json(c);
+  EXPECT_EQ(j.at("format"), "wtcheck-case/1");
+  EXPECT_EQ(j.at("topology"), "shared_edge");
+  EXPECT_EQ(j.at("generator"), "");
+  EXPECT_EQ(j.at("seed"), 0);
+  EXPECT_EQ(j.at("index"), 0);
+  const json& ray = j.at("ray");
+  ASSERT_EQ(ray.at("org").size(), 3u);
+  ASSERT_EQ(ray.at("dir").size(), 3u);
+  EXPECT_EQ(ray.at("org")[0], hex_float(0.1f));
+  EXPECT_EQ(ray.at("dir")[0], "-0x0p+0");
+  EXPECT_EQ(ray.at("dir")[2], "0x1p-149");
+  EXPECT_EQ(ray.at("tnear"), "0x1p-149");
+  EXPECT_EQ(ray.at("tfar"), "0x1.fffffep+127");
+  ASSERT_EQ(j.at("triangles").size(), 2u);
+  for (const json& t : j.at("triangles")) {
+    ASSERT_EQ(t.size(), 3u);
+    for (const json& v : t) {
+      ASSERT_EQ(v.size(), 3u);
+      for (const json& x : v) EXPECT_TRUE(x.is_string()) << x;
+    }
+  }
+  EXPECT_EQ(j.at("triangles")[1][2][0], "0x1p+0");
+  Case inf = c;
+  inf.ray.tfar = kInf;
+  EXPECT_EQ(case_to_json(inf).at("ray").at("tfar"), "inf");
+}
+
+TEST(CaseRoundTrip, EveryTopologyRoundTrips) {
+  for (Topology t : {Topology::single, Topology::shared_edge, Topology::fan, Topology::closed}) {
+    Case c = special_cases()[1];
+    c.topology = t;
+    EXPECT_EQ(case_from_json(case_to_json(c), "mem").topology, t) << to_string(t);
+  }
+}
+
+TEST(CaseRoundTrip, ThroughAFile) {
+  TempDir dir;
+  std::vector<Case> cases = special_cases();
+  for (const GeneratorInfo& g : all_generators())
+    for (std::uint64_t index = 0; index < 20; ++index) cases.push_back(g.make(3, index));
+  int i = 0;
+  for (const Case& c : cases) {
+    const fs::path p = dir.path() / ("case_" + std::to_string(i++) + ".json");
+    write_text(p, case_to_json(c).dump(2) + "\n");
+    expect_identical(c, load_case(p), p.string());
+    EXPECT_EQ(case_content_hash(load_case(p)), case_content_hash(c));
+  }
+}
+
+TEST(CaseRoundTrip, HandWrittenDecimalCase) {
+  const Case c = case_from_json(valid_case_json(), "hand.json");
+  EXPECT_EQ(bits(c.ray.org[0]), bits(0.25f));
+  EXPECT_EQ(bits(c.ray.org[1]), bits(0.25f));
+  EXPECT_EQ(bits(c.ray.org[2]), bits(-1.0f));
+  EXPECT_EQ(bits(c.ray.dir[2]), bits(1.0f));
+  EXPECT_EQ(bits(c.ray.tnear), bits(0.0f));
+  EXPECT_EQ(c.ray.tfar, kInf);
+  ASSERT_EQ(c.triangles.size(), 2u);
+  EXPECT_EQ(c.triangles[0][1], Vec3f(1, 0, 0));
+  EXPECT_EQ(c.triangles[0][2], Vec3f(0, 1, 0));
+  EXPECT_EQ(c.topology, Topology::shared_edge);
+  EXPECT_EQ(c.generator, "hand");
+  EXPECT_EQ(c.seed, 7u);
+  EXPECT_EQ(c.index, 3u);
+}
+
+TEST(CaseRoundTrip, ProvenanceIsOptional) {
+  json j = valid_case_json();
+  j.erase("generator");
+  j.erase("seed");
+  j.erase("index");
+  const Case c = case_from_json(j, "hand.json");
+  EXPECT_EQ(c.generator, "");
+  EXPECT_EQ(c.seed, 0u);
+  EXPECT_EQ(c.index, 0u);
+}
+
+TEST(CaseRoundTrip, InfIsAcceptedForTfar) {
+  for (const json& tfar : {json("inf"), json("+inf")}) {
+    json j = valid_case_json();
+    j["ray"]["tfar"] = tfar;
+    const Case c = case_from_json(j, "hand.json");
+    EXPECT_TRUE(std::isinf(c.ray.tfar) && c.ray.tfar > 0) << tfar;
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Content hash
+
+TEST(CaseContentHash, SixteenHexDigitsAndStable) {
+  const Case c = all_generators()[0].make(1, 0);
+  const std::string h = case_content_hash(c);
+  ASSERT_EQ(h.size(), 16u);
+  for (char ch : h) EXPECT_TRUE(std::isxdigit(static_cast<unsigned char>(ch)) && !std::isupper(ch)) << h;
+  EXPECT_EQ(case_content_hash(c), h);
+  Case copy = c;
+  EXPECT_EQ(case_content_hash(copy), h);
+  // Provenance is not geometry.
+  copy.generator = "other";
+  copy.seed = 99;
+  copy.index = 12345;
+  EXPECT_EQ(case_content_hash(copy), h);
+  EXPECT_EQ(case_content_hash(case_from_json(case_to_json(c), "mem")), h);
+}
+
+TEST(CaseContentHash, DistinguishesGeneratedCases) {
+  std::set<std::string> seen;
+  int n = 0;
+  for (const GeneratorInfo& g : all_generators())
+    for (std::uint64_t index = 0; index < 200; ++index, ++n) seen.insert(case_content_hash(g.make(1, index)));
+  EXPECT_EQ(int(seen.size()), n);
+}
+
+TEST(CaseContentHash, OneUlpInAnyCoordinateChangesIt) {
+  for (const Case& base : {special_cases()[1], all_generators()[0].make(1, 5), all_generators().back().make(1, 5)}) {
+    const std::string h = case_content_hash(base);
+    Case c = base;
+    for (auto& [name, f] : float_fields(c)) {
+      const float old = *f;
+      for (float toward : {kInf, -kInf}) {
+        const float next = std::nextafter(old, toward);
+        if (bits(next) == bits(old) || (!std::isfinite(next) && std::isfinite(old))) continue;
+        *f = next;
+        EXPECT_NE(case_content_hash(c), h) << name << " " << hex_float(old) << " -> " << hex_float(next);
+        *f = old;
+      }
+    }
+    EXPECT_EQ(case_content_hash(c), h);
+  }
+  // Also the sign of zero, which compares equal but is a different input.
+  Case z = special_cases()[1];
+  z.triangles[0][0][0] = -0.0f;
+  EXPECT_NE(case_content_hash(z), case_content_hash(special_cases()[1]));
+}
+
+// ---------------------------------------------------------------------------
+// Rejections
+
+struct BadCase {
+  std::string name;
+  std::function<void(json&)> mutate;
+  std::string field;  // expected in the message as "field 'FIELD'"; empty: no field
+  std::string also;   // a further expected substring, optional
+};
+
+std::ostream& operator<<(std::ostream& os, const BadCase& b) { return os << b.name; }
+
+class CaseRejection : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(CaseRejection, ThrowsInputErrorNamingSourceAndField) {
+  const BadCase& b = GetParam();
+  json j = valid_case_json();
+  b.mutate(j);
+  try {
+    case_from_json(j, "FILE.json");
+    FAIL() << "accepted: " << j.dump();
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind("FILE.json: ", 0), 0u) << msg;
+    if (!b.field.empty()) {
+      EXPECT_NE(msg.find("field '" + b.field + "'"), std::string::npos) << msg;
+    }
+    if (!b.also.empty()) {
+      EXPECT_NE(msg.find(b.also), std::string::npos) << msg;
+    }
+  }
+}
+
+// Sets the JSON value at a path of keys and indices.
+std::function<void(json&)> set_at(json::json_pointer p, json v) {
+  return [p, v](json& j) { j[p] = v; };
+}
+std::function<void(json&)> erase_key(std::string parent, std::string key) {
+  return [parent, key](json& j) { j[json::json_pointer(parent)].erase(key); };
+}
+using jp = json::json_pointer;
+
+INSTANTIATE_TEST_SUITE_P(
+    All, CaseRejection,
+    ::testing::Values(
+        BadCase{"TopLevelArray", [](json& j) { j = json::array({1, 2}); }, "", "object"},
+        BadCase{"FormatVersion2", set_at(jp("/format"), "wtcheck-case/2"), "format", "wtcheck-case/2"},
+        BadCase{"FormatNotString", set_at(jp("/format"), 1), "format", ""},
+        BadCase{"FormatMissing", erase_key("", "format"), "format", "missing"},
+        BadCase{"RayMissing", erase_key("", "ray"), "ray", "missing"},
+        BadCase{"RayNotObject", set_at(jp("/ray"), json::array()), "ray", ""},
+        BadCase{"OrgMissing", erase_key("/ray", "org"), "ray.org", "missing"},
+        BadCase{"DirMissing", erase_key("/ray", "dir"), "ray.dir", "missing"},
+        BadCase{"TnearMissing", erase_key("/ray", "tnear"), "ray.tnear", "missing"},
+        BadCase{"TfarMissing", erase_key("/ray", "tfar"), "ray.tfar", "missing"},
+        BadCase{"OrgLength2", set_at(jp("/ray/org"), json::array({0, 0})), "ray.org", ""},
+        BadCase{"OrgLength4", set_at(jp("/ray/org"), json::array({0, 0, 0, 0})), "ray.org", ""},
+        BadCase{"OrgNotArray", set_at(jp("/ray/org"), "0"), "ray.org", ""},
+        BadCase{"OrgNaN", set_at(jp("/ray/org/1"), "nan"), "ray.org[1]", "NaN"},
+        BadCase{"OrgInf", set_at(jp("/ray/org/2"), "inf"), "ray.org[2]", ""},
+        BadCase{"DirMinusInf", set_at(jp("/ray/dir/0"), "-inf"), "ray.dir[0]", ""},
+        BadCase{"OrgOverflowString", set_at(jp("/ray/org/0"), "1e39"), "ray.org[0]", ""},
+        BadCase{"OrgOverflowNumber", set_at(jp("/ray/org/0"), 1e39), "ray.org[0]", ""},
+        BadCase{"VertexNotNumeric", set_at(jp("/triangles/0/2/1"), "abc"), "triangles[0][2][1]", "abc"},
+        BadCase{"VertexEmptyString", set_at(jp("/triangles/1/0/0"), ""), "triangles[1][0][0]", ""},
+        BadCase{"VertexTrailingGarbage", set_at(jp("/triangles/1/2/2"), "1.0x"), "triangles[1][2][2]", ""},
+        BadCase{"VertexBool", set_at(jp("/triangles/0/1/0"), true), "triangles[0][1][0]", ""},
+        BadCase{"VertexNull", set_at(jp("/triangles/0/1/1"), nullptr), "triangles[0][1][1]", ""},
+        BadCase{"VertexNaN", set_at(jp("/triangles/1/1/2"), "NaN"), "triangles[1][1][2]", ""},
+        BadCase{"TrianglesEmpty", set_at(jp("/triangles"), json::array()), "triangles", ""},
+        BadCase{"TrianglesNotArray", set_at(jp("/triangles"), json::object()), "triangles", ""},
+        BadCase{"TrianglesMissing", erase_key("", "triangles"), "triangles", "missing"},
+        BadCase{"TriangleTwoVertices", [](json& j) { j["triangles"][0].erase(2); }, "triangles[0]", ""},
+        BadCase{"SecondTriangleFourVertices",
+                [](json& j) { j["triangles"][1].push_back(json::array({0, 0, 0})); }, "triangles[1]", ""},
+        BadCase{"VertexTwoCoordinates", set_at(jp("/triangles/1/0"), json::array({1, 2})), "triangles[1][0]", ""},
+        BadCase{"TopologyUnknown", set_at(jp("/topology"), "mesh"), "topology", ""},
+        BadCase{"TopologyNotString", set_at(jp("/topology"), 1), "topology", ""},
+        BadCase{"TopologyMissing", erase_key("", "topology"), "topology", "missing"},
+        BadCase{"ZeroDirection", set_at(jp("/ray/dir"), json::array({0, "0", "0x0p+0"})), "ray.dir", ""},
+        BadCase{"NegativeZeroDirection", set_at(jp("/ray/dir"), json::array({"-0", "-0x0p+0", -0.0})),
+                "ray.dir", ""},
+        BadCase{"TfarEqualsTnear",
+                [](json& j) {
+                  j["ray"]["tnear"] = "1";
+                  j["ray"]["tfar"] = 1;
+                },
+                "ray.tfar", ""},
+        BadCase{"TfarBelowTnear",
+                [](json& j) {
+                  j["ray"]["tnear"] = "2";
+                  j["ray"]["tfar"] = "0x1p+0";
+                },
+                "ray.tfar", ""},
+        BadCase{"TfarNegativeInf", set_at(jp("/ray/tfar"), "-inf"), "ray.tfar", ""},
+        BadCase{"TfarNaN", set_at(jp("/ray/tfar"), "nan"), "ray.tfar", ""},
+        BadCase{"TnearNegative", set_at(jp("/ray/tnear"), "-0x1p-149"), "ray.tnear", ""},
+        BadCase{"TnearNegativeNumber", set_at(jp("/ray/tnear"), -1), "ray.tnear", ""},
+        BadCase{"TnearInf", set_at(jp("/ray/tnear"), "inf"), "ray.tnear", ""},
+        BadCase{"GeneratorNotString", set_at(jp("/generator"), 5), "generator", ""},
+        BadCase{"SeedNegative", set_at(jp("/seed"), -1), "seed", ""},
+        BadCase{"SeedFraction", set_at(jp("/seed"), 1.5), "seed", ""},
+        BadCase{"IndexString", set_at(jp("/index"), "3"), "index", ""}),
+    [](const ::testing::TestParamInfo<BadCase>& info) { return info.param.name; });
+
+TEST(LoadCase, RejectsAFileThatIsNotJson) {
+  TempDir dir;
+  const fs::path p = dir.path() / "garbage.json";
+  write_text(p, "this is {not json\n");
+  try {
+    load_case(p);
+    FAIL() << "accepted garbage";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(p.string()), std::string::npos) << msg;
+    EXPECT_NE(msg.find("JSON"), std::string::npos) << msg;
+  }
+}
+
+TEST(LoadCase, RejectsAnEmptyFile) {
+  TempDir dir;
+  const fs::path p = dir.path() / "empty.json";
+  write_text(p, "");
+  EXPECT_THROW(load_case(p), InputError);
+}
+
+TEST(LoadCase, RejectsAMissingFile) {
+  TempDir dir;
+  const fs::path p = dir.path() / "nosuch.json";
+  try {
+    load_case(p);
+    FAIL() << "loaded a missing file";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
+  }
+}
+
+TEST(LoadCase, FieldErrorsNameTheFile) {
+  TempDir dir;
+  const fs::path p = dir.path() / "bad_field.json";
+  json j = valid_case_json();
+  j["triangles"][0][2][1] = "abc";
+  write_text(p, j.dump(2));
+  try {
+    load_case(p);
+    FAIL() << "accepted a non-numeric coordinate";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(p.string()), std::string::npos) << msg;
+    EXPECT_NE(msg.find("field 'triangles[0][2][1]'"), std::string::npos) << msg;
+  }
+}
+
+TEST(LoadCase, WrongFormatVersionInAFile) {
+  TempDir dir;
+  const fs::path p = dir.path() / "v2.json";
+  json j = valid_case_json();
+  j["format"] = "wtcheck-case/2";
+  write_text(p, j.dump());
+  try {
+    load_case(p);
+    FAIL() << "accepted wtcheck-case/2";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(p.string()), std::string::npos) << msg;
+    EXPECT_NE(msg.find("field 'format'"), std::string::npos) << msg;
+  }
+}
+
+// A JSON number too large for a double (1e400) is rejected by the JSON parser
+// with json::out_of_range rather than json::parse_error; load_case only converts
+// parse_error, so the caller gets an exception that is not an InputError and
+// whose message does not name the file. Disabled until load_case handles it.
+TEST(LoadCase, DISABLED_NumberOverflowingDoubleIsAnInputError) {
+  TempDir dir;
+  const fs::path p = dir.path() / "huge.json";
+  std::string text = valid_case_json().dump();
+  const std::string needle = "\"0.25\"";
+  text.replace(text.find(needle), needle.size(), "1e400");
+  write_text(p, text);
+  try {
+    load_case(p);
+    FAIL() << "accepted 1e400";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
+  } catch (const std::exception& e) {
+    FAIL() << "not an InputError: " << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace wtcheck

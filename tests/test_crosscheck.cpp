@@ -1,0 +1,72 @@
+// The CGAL oracle against the independent Boost.Multiprecision classifier on a
+// million adversarial cases: they must agree on every pair.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <bit>
+#include <cstdlib>
+
+#include "adversarial_cases.h"
+#include "boost_oracle.h"
+#include "io/case_io.h"
+#include "oracle/oracle.h"
+
+namespace wtcheck {
+namespace {
+
+std::uint64_t crosscheck_cases() {
+  if (const char* env = std::getenv("WTCHECK_CROSSCHECK_CASES")) return std::strtoull(env, nullptr, 10);
+  return 1'000'000;
+}
+
+TEST(CrossCheck, CgalOracleAgreesWithBoostRationalsOnAdversarialCases) {
+  const std::uint64_t n = crosscheck_cases();
+  oracle::Stats stats;
+  std::array<std::uint64_t, oracle::kCategoryCount> seen{};
+  std::uint64_t pairs = 0, disagreements = 0, exact_t_compared = 0;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const Case c = testing::adversarial_case(7, i);
+    for (const Triangle& tri : c.triangles) {
+      ++pairs;
+      const oracle::PairResult r = oracle::classify(c.ray, tri, stats);
+      const crosscheck::BoostVerdict b = crosscheck::classify(c.ray, tri);
+      ++seen[int(r.category)];
+      bool agree = oracle::to_string(r.category) == b.category;
+      if (b.category != "degenerate") {
+        agree = agree && r.facing == -b.det_sign;
+        if (b.has_t)
+          for (int k = 0; k < 3; ++k) agree = agree && r.edge_sign[k] == b.bary_sign[k] * r.facing;
+      }
+      if (oracle::is_hit(r.category))
+        agree = agree && std::bit_cast<std::uint32_t>(r.t) ==
+                             std::bit_cast<std::uint32_t>(crosscheck::to_float_nearest(b.t));
+      if (i % 16 == 0 && b.has_t) {
+        ++exact_t_compared;
+        const auto t = oracle::exact_plane_t(c.ray, tri);
+        agree = agree && t && *t == b.t.str();
+      }
+      if (!agree) {
+        ++disagreements;
+        if (disagreements <= 5)
+          ADD_FAILURE() << "case " << i << ": CGAL says " << oracle::to_string(r.category)
+                        << ", Boost says " << b.category << "\n"
+                        << case_to_json(c).dump();
+      }
+    }
+  }
+  EXPECT_EQ(disagreements, 0u) << "of " << pairs << " pairs";
+  // The mix must really exercise every category and the exact-rational path.
+  for (int k = 0; k < oracle::kCategoryCount; ++k)
+    EXPECT_GT(seen[k], 0u) << "no " << oracle::to_string(oracle::Category(k)) << " pair";
+  EXPECT_GT(stats.exact_path, 0u);
+  EXPECT_GT(exact_t_compared, 0u);
+  std::printf("pairs %llu, exact path %llu, exact t %llu, categories:", (unsigned long long)pairs,
+              (unsigned long long)stats.exact_path, (unsigned long long)stats.exact_t);
+  for (int k = 0; k < oracle::kCategoryCount; ++k)
+    std::printf(" %s=%llu", std::string(oracle::to_string(oracle::Category(k))).c_str(),
+                (unsigned long long)seen[k]);
+  std::printf("\n");
+}
+
+}  // namespace
+}  // namespace wtcheck
