@@ -1,1 +1,143 @@
+// The campaign engine: determinism across thread counts, the predictions
+// on edge_aimed, the gate, and saved failures that replay from the file alone.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "adversarial_cases.h"
+#include "campaign/campaign.h"
+#include "campaign/verdicts.h"
+#include "io/case_io.h"
+#include "oracle/oracle.h"
+
+namespace wtcheck {
+namespace {
+
+CampaignConfig config(std::uint64_t cases, unsigned threads) {
+  CampaignConfig cfg;
+  for (const KernelInfo& k : all_kernels()) cfg.kernels.push_back(&k);
+  for (const GeneratorInfo& g : all_generators()) cfg.generators.push_back(&g);
+  cfg.cases = cases;
+  cfg.seed = 42;
+  cfg.threads = threads;
+  cfg.max_failures = 3;
+  return cfg;
+}
+
+const ResultRow& row(const CampaignResult& r, std::string_view k, std::string_view g) {
+  for (const ResultRow& x : r.rows)
+    if (x.kernel == k && x.generator == g) return x;
+  throw std::runtime_error("no row");
+}
+
+TEST(Campaign, SameCountsWhateverTheThreadCount) {
+  const CampaignResult one = run_campaign(config(3000, 1), {});
+  const CampaignResult two = run_campaign(config(3000, 2), {});
+  const CampaignResult three = run_campaign(config(3000, 3), {});
+  ASSERT_EQ(one.rows.size(), two.rows.size());
+  for (std::size_t i = 0; i < one.rows.size(); ++i) {
+    EXPECT_EQ(one.rows[i].counts, two.rows[i].counts) << one.rows[i].kernel << "/" << one.rows[i].generator;
+    EXPECT_EQ(one.rows[i].counts, three.rows[i].counts);
+  }
+  EXPECT_EQ(one.generators, two.generators);
+  ASSERT_EQ(one.failures.size(), two.failures.size());
+  for (std::size_t i = 0; i < one.failures.size(); ++i) {
+    EXPECT_EQ(one.failures[i].index, two.failures[i].index);
+    EXPECT_EQ(one.failures[i].verdict, two.failures[i].verdict);
+  }
+}
+
+TEST(Campaign, DifferentSeedsGiveDifferentCases) {
+  CampaignConfig a = config(2000, 2), b = config(2000, 2);
+  b.seed = 43;
+  EXPECT_NE(run_campaign(a, {}).generators, run_campaign(b, {}).generators);
+}
+
+// The "How you know it works": on edge_aimed, moller_trumbore shows cracks and
+// watertight shows zero cracks and zero false negatives.
+TEST(Campaign, EdgeAimedCracksMollerTrumboreButNotWatertight) {
+  CampaignConfig cfg = config(40000, 2);
+  cfg.generators = {find_generator("edge_aimed")};
+  cfg.gate = {find_kernel("watertight"), find_kernel("moller_trumbore")};
+  const CampaignResult r = run_campaign(cfg, {});
+  EXPECT_GT(row(r, "moller_trumbore", "edge_aimed").counts.cracks, 0u);
+  for (const char* k : {"watertight", "watertight_cull", "watertight_nofallback"}) {
+    EXPECT_EQ(row(r, k, "edge_aimed").counts.cracks, 0u) << k;
+    EXPECT_EQ(row(r, k, "edge_aimed").counts.false_negatives, 0u) << k;
+  }
+  // The generator really aims at the edge: many pairs are exact edge hits.
+  const GeneratorSummary& g = r.generators[0];
+  EXPECT_GT(g.categories[int(oracle::Category::edge)], g.cases / 4);
+  EXPECT_EQ(r.gate_failed, std::vector<std::string>{"moller_trumbore"});
+  EXPECT_FALSE(r.gate_passed());
+}
+
+TEST(Campaign, SavedFailuresReplayFromTheFileAlone) {
+  const auto dir = std::filesystem::temp_directory_path() / "wtcheck_test_campaign_failures";
+  std::filesystem::remove_all(dir);
+  CampaignConfig cfg = config(4000, 2);
+  cfg.generators = {find_generator("edge_aimed")};
+  cfg.kernels = {find_kernel("moller_trumbore")};
+  const CampaignResult r = run_campaign(cfg, dir);
+  ASSERT_FALSE(r.failures.empty());
+  for (const FailureRecord& f : r.failures) {
+    const Case c = load_case(dir / f.file);
+    EXPECT_EQ(case_content_hash(c) + ".json", std::filesystem::path(f.file).filename().string());
+    oracle::Stats st;
+    std::vector<oracle::PairResult> o;
+    for (const Triangle& t : c.triangles) o.push_back(oracle::classify(c.ray, t, st));
+    std::vector<std::optional<KernelHit>> hits(c.triangles.size());
+    KernelStats ks;
+    find_kernel(f.kernel)->impl->intersect(c.ray, c.triangles, hits, ks);
+    const CaseOutcome out = judge_case(make_case_context(c.triangles, o), false, hits);
+    bool reproduced = false;
+    for (int v = 0; v < kVerdictCount; ++v) reproduced |= out.failed[v] && to_string(Verdict(v)) == f.verdict;
+    EXPECT_TRUE(reproduced) << f.file;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// Whether every vertex-origin difference and direction component is zero or within
+// [2^-30, 2^30]: there the kernel's products and depth stay normal floats. Outside,
+// float overflow and underflow break the paper's argument (see tests/corpus/overflow_*).
+bool within_float_range(const Case& c) {
+  auto ok = [](float x) { return x == 0.0f || (std::fabs(x) >= 0x1p-30f && std::fabs(x) <= 0x1p30f); };
+  for (int k = 0; k < 3; ++k) {
+    if (!ok(c.ray.dir[k])) return false;
+    for (const Triangle& t : c.triangles)
+      for (int v = 0; v < 3; ++v)
+        if (!ok(float(double(t[v][k]) - double(c.ray.org[k])))) return false;
+  }
+  return true;
+}
+
+// On the oracle's own adversarial mix (exponent gaps, exact vertices, parallel and
+// degenerate cases), the shipped watertight kernel never has a false negative outside
+// the band where float range suffices.
+TEST(Campaign, WatertightHasNoFalseNegativesOnAdversarialMix) {
+  const KernelInfo& wt = *find_kernel("watertight");
+  Counts total;
+  oracle::Stats st;
+  std::uint64_t in_domain = 0;
+  for (std::uint64_t i = 0; i < 100000; ++i) {
+    const Case c = testing::adversarial_case(5, i);
+    if (!within_float_range(c)) continue;
+    ++in_domain;
+    std::vector<oracle::PairResult> o;
+    for (const Triangle& t : c.triangles) o.push_back(oracle::classify(c.ray, t, st));
+    std::vector<std::optional<KernelHit>> hits(c.triangles.size());
+    KernelStats ks;
+    wt.impl->intersect(c.ray, c.triangles, hits, ks);
+    const CaseOutcome out = judge_case(make_case_context(c.triangles, o), false, hits);
+    if (out.counts.false_negatives + out.counts.cracks > 0 && total.false_negatives + total.cracks < 3)
+      ADD_FAILURE() << "watertight misses case " << i << ":\n" << case_to_json(c).dump();
+    total += out.counts;
+  }
+  EXPECT_GT(in_domain, 50000u);
+  EXPECT_EQ(total.false_negatives, 0u);
+  EXPECT_EQ(total.cracks, 0u);
+}
+
+}  // namespace
+}  // namespace wtcheck

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <bit>
+#include <cctype>
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
@@ -73,9 +74,11 @@ class TempDir {
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::random_device rd;
+    std::string name = info ? info->name() : "x";
+    for (char& c : name)  // parameterised names contain '/'
+      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     path_ = fs::temp_directory_path() /
-            ("wtcheck_test_case_io_" + std::string(info ? info->name() : "x") + "_" +
-             std::to_string(::getpid()) + "_" + std::to_string(rd()));
+            ("wtcheck_test_case_io_" + name + "_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
     fs::create_directories(path_);
   }
   ~TempDir() {
