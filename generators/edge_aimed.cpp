@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "generators/families.h"
+#include "generators/generator.h"
 #include "generators/rng.h"
 
 namespace wtcheck {
@@ -34,7 +35,7 @@ Triangle rotated(Vec3f p, Vec3f q, Vec3f r, int k) {
 
 }  // namespace
 
-Case make_edge_aimed(std::uint64_t seed, std::uint64_t index) {
+void make_edge_aimed(std::uint64_t seed, std::uint64_t index, Case& out) {
   Rng rng = case_rng(seed, "edge_aimed", index);
   const bool exact = rng.coin();
   Vec3f a, b;
@@ -60,10 +61,7 @@ Case make_edge_aimed(std::uint64_t seed, std::uint64_t index) {
   const double fold = rng.coin() ? 0.0 : rng.uniform(-1.0, 1.0);
   const Vec3d c = mid + rng.uniform(0.1, 1.0) * p + rng.uniform(-0.5, 0.5) * ab;
   const Vec3d d = mid + (-rng.uniform(0.1, 1.0)) * p + rng.uniform(-0.5, 0.5) * ab + fold * q;
-  Case out;
-  out.generator = "edge_aimed";
-  out.seed = seed;
-  out.index = index;
+  reset_case(out, "edge_aimed", seed, index);
   out.topology = Topology::shared_edge;
   out.triangles.push_back(rotated(a, b, Vec3f(c), int(rng.integer(0, 2))));
   out.triangles.push_back(rotated(b, a, Vec3f(d), int(rng.integer(0, 2))));
@@ -85,7 +83,6 @@ Case make_edge_aimed(std::uint64_t seed, std::uint64_t index) {
     out.ray.dir = aim - from;
     if (out.ray.dir == Vec3f()) out.ray.dir = Vec3f(0.0f, 0.0f, 1.0f);
   }
-  return out;
 }
 
 }  // namespace wtcheck

@@ -7,7 +7,7 @@
 
 namespace wtcheck {
 
-Case make_random(std::uint64_t seed, std::uint64_t index);
-Case make_edge_aimed(std::uint64_t seed, std::uint64_t index);
+void make_random(std::uint64_t seed, std::uint64_t index, Case& out);
+void make_edge_aimed(std::uint64_t seed, std::uint64_t index, Case& out);
 
 }  // namespace wtcheck

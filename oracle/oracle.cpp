@@ -15,7 +15,7 @@
 #include <limits>
 #include <sstream>
 
-#include "geometry/shear_axes.h"
+#include "oracle/band.h"
 
 namespace wtcheck::oracle {
 namespace {
@@ -25,9 +25,6 @@ using P3 = K::Point_3;
 using P2 = K::Point_2;
 using Q = CGAL::Exact_rational;
 using I = CGAL::Interval_nt_advanced;  // needs upward rounding, set by the caller
-
-constexpr double kEps = 0x1p-24;     // unit roundoff of float
-constexpr double kEta = 0x1p-149;    // smallest subnormal float (covers 2 x half-ulp floors)
 
 constexpr std::string_view kNames[kCategoryCount] = {
     "interior", "edge", "vertex", "outside", "parallel", "degenerate", "out_of_range"};
@@ -123,26 +120,12 @@ float round_to_float(const Q& q) {
 }
 
 int isign(const I& x) { return x.inf() > 0 ? 1 : x.sup() < 0 ? -1 : 0; }
-double mag(const I& x) { return std::max(std::fabs(x.inf()), std::fabs(x.sup())); }
-
-enum class RangeState { inside, outside, uncertain };
-
-// The tolerance band, evaluated with interval arithmetic (caller sets upward rounding).
-// Each sheared vertex coordinate of the paper's transform is enclosed exactly and then
-// widened by Section 3.3's bound 5 eps (|x - Px| + |z - Pz|) plus an absolute floor for
-// subnormal products; the edge functions are evaluated on those boxes. The depth test is
-// further widened by the float evaluation error of T and det (see docs/band.md).
-struct Band {
-  int robust[3];
-  RangeState range;
-  double box[3][4];  // per vertex: outward-rounded x lo, x hi, y lo, y hi of its perturbation box
-};
 
 // The union of all perturbed triangles is the convex hull of the three vertex boxes
 // (a convex combination of points of convex boxes). The ray (the origin of the sheared
 // plane) robustly misses when it lies strictly outside that hull: some corner a has every
 // other corner counter-clockwise of it within less than a half turn. Exact predicates on
-// the double corners; runs outside the upward-rounding scope.
+// the outward-rounded double corners.
 bool origin_outside_boxes_hull(const Band& b) {
   P2 pts[12];
   int n = 0;
@@ -161,64 +144,6 @@ bool origin_outside_boxes_hull(const Band& b) {
     if (extreme) return true;
   }
   return false;
-}
-
-Band band(const Ray& ray, const Triangle& tri) {
-  const ShearAxes ax = shear_axes(ray.dir);
-  const I dz(ray.dir[ax.kz]);
-  const I Sx = I(ray.dir[ax.kx]) / dz, Sy = I(ray.dir[ax.ky]) / dz;
-  I x[3], y[3], z[3];
-  for (int v = 0; v < 3; ++v) {
-    const I X = I(tri[v][ax.kx]) - I(ray.org[ax.kx]);
-    const I Y = I(tri[v][ax.ky]) - I(ray.org[ax.ky]);
-    const I Z = I(tri[v][ax.kz]) - I(ray.org[ax.kz]);
-    const double mz = mag(Z);
-    // Upward rounding makes these sums and products of non-negative terms upper bounds.
-    const double floor_xy = kEta * (1.0 + 2.0 * mz);
-    const double rx = 5.0 * kEps * (mag(X) + mz) + floor_xy;
-    const double ry = 5.0 * kEps * (mag(Y) + mz) + floor_xy;
-    x[v] = X - Sx * Z + I(-rx, rx);
-    y[v] = Y - Sy * Z + I(-ry, ry);
-    const I zs = Z / dz;
-    const double rz = 4.0 * kEps * mag(zs) + kEta * (1.0 + 2.0 * mz);
-    z[v] = zs + I(-rz, rz);
-  }
-  // U, V, W on the perturbed boxes (edges opposite vertices 0, 1, 2).
-  const I e[3] = {x[2] * y[1] - y[2] * x[1], x[0] * y[2] - y[0] * x[2], x[1] * y[0] - y[1] * x[0]};
-  const double m[3] = {mag(x[2]) * mag(y[1]) + mag(y[2]) * mag(x[1]),
-                       mag(x[0]) * mag(y[2]) + mag(y[0]) * mag(x[2]),
-                       mag(x[1]) * mag(y[0]) + mag(y[1]) * mag(x[0])};
-  Band b;
-  for (int v = 0; v < 3; ++v) {
-    b.box[v][0] = x[v].inf();
-    b.box[v][1] = x[v].sup();
-    b.box[v][2] = y[v].inf();
-    b.box[v][3] = y[v].sup();
-  }
-  for (int k = 0; k < 3; ++k) b.robust[k] = isign(e[k]);
-  const int sdet = isign(e[0] + e[1] + e[2]);
-  b.range = RangeState::uncertain;
-  if (sdet == 0) return b;
-  // Sign of (T - bound * det), widened by the kernel's own evaluation error of the depth test.
-  auto side = [&](double bound) {
-    I n = I(0);
-    double err_mag = 0.0, err_cnt = 1.0;
-    for (int k = 0; k < 3; ++k) {
-      const I zk = z[k] - I(bound);
-      n += e[k] * zk;
-      err_mag += m[k] * (mag(zk) + std::fabs(bound));
-      err_cnt += mag(zk) + std::fabs(bound);
-    }
-    const double err = 8.0 * kEps * err_mag + 8.0 * kEta * err_cnt;
-    return isign(n + I(-err, err)) * sdet;  // +1: t > bound robustly, -1: t < bound
-  };
-  const int near_side = side(ray.tnear);
-  const int far_side = std::isfinite(ray.tfar) ? side(ray.tfar) : -1;
-  if (near_side > 0 && far_side < 0)
-    b.range = RangeState::inside;
-  else if (near_side < 0 || far_side > 0)
-    b.range = RangeState::outside;
-  return b;
 }
 
 }  // namespace
@@ -273,12 +198,11 @@ PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
     }
   }
 
+  const Band b = compute_band(ray, tri);
   std::pair<double, double> t_iv{0.0, 0.0};
-  Band b;
-  {
+  if (need_t) {
     CGAL::Protect_FPU_rounding<true> upward;
-    b = band(ray, tri);
-    if (need_t) {
+    {
       const I A[3] = {I(tri[0][0]), I(tri[0][1]), I(tri[0][2])};
       I e1[3], e2[3], a[3];
       for (int k = 0; k < 3; ++k) {
@@ -316,8 +240,11 @@ PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
   const bool any_neg = b.robust[0] < 0 || b.robust[1] < 0 || b.robust[2] < 0;
   const bool range_in = b.range == RangeState::inside, range_out = b.range == RangeState::outside;
   // A robust miss of the line: two fixed opposite edge signs (cheap), or else the
-  // origin strictly outside the hull of the vertex boxes (exact).
-  const bool line_miss = (any_pos && any_neg) || (!all_pos && !all_neg && origin_outside_boxes_hull(b));
+  // origin strictly outside the hull of the vertex boxes (exact). The hull test only
+  // runs where it can help: with two or three undecided edges (a triangle small
+  // against its band, e.g. tiny and far). Skipping it only widens the band.
+  const bool line_miss =
+      (any_pos && any_neg) || (b.zero_count >= 2 && origin_outside_boxes_hull(b));
   // Two-sided: a robust hit has all three edge signs fixed and equal; a robust miss
   // misses the line for every perturbation or has a fixed out-of-range depth.
   const bool hit2 = (all_pos || all_neg) && range_in;

@@ -83,7 +83,7 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
       cases.resize(n);
       verdicts.resize(n);
       hits.resize(n);
-      for (std::uint64_t i = 0; i < n; ++i) cases[i] = cfg.generators[g]->make(cfg.seed, first + i);
+      for (std::uint64_t i = 0; i < n; ++i) cfg.generators[g]->fill(cfg.seed, first + i, cases[i]);
 
       // The oracle, once per pair, shared by all kernels.
       const auto t0 = Clock::now();
@@ -94,10 +94,10 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
       }
       a.oracle_time += seconds(Clock::now() - t0);
 
-      contexts.clear();
+      if (contexts.size() < n) contexts.resize(n);
       GeneratorSummary& gs = a.gen[g];
       for (std::uint64_t i = 0; i < n; ++i) {
-        contexts.push_back(make_case_context(cases[i].triangles, verdicts[i]));
+        make_case_context(cases[i].triangles, verdicts[i], contexts[i]);
         ++gs.cases;
         for (const oracle::PairResult& r : verdicts[i]) {
           ++gs.pairs;

@@ -2,47 +2,68 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstdint>
-#include <utility>
+#include <tuple>
 
 namespace wtcheck {
+namespace {
 
-PatchTopology analyze_patch(std::span<const Triangle> tris, std::span<const char> include) {
-  PatchTopology p;
-  p.vertex_id.assign(tris.size(), {-1, -1, -1});
-  p.edge_id.assign(tris.size(), {-1, -1, -1});
-  using Key = std::array<std::uint32_t, 3>;
-  std::vector<Key> vertices;
-  std::vector<std::pair<int, int>> edges;
-  auto vid = [&](const Vec3f& v) {
-    const Key k{std::bit_cast<std::uint32_t>(v[0]), std::bit_cast<std::uint32_t>(v[1]),
-                std::bit_cast<std::uint32_t>(v[2])};
-    auto it = std::find(vertices.begin(), vertices.end(), k);
-    if (it != vertices.end()) return int(it - vertices.begin());
-    vertices.push_back(k);
-    p.vertex_use.push_back(0);
-    return int(vertices.size() - 1);
-  };
-  for (std::size_t t = 0; t < tris.size(); ++t) {
-    if (!include.empty() && !include[t]) continue;
-    for (int c = 0; c < 3; ++c) {
-      p.vertex_id[t][c] = vid(tris[t][c]);
-      ++p.vertex_use[p.vertex_id[t][c]];
-    }
+// Scratch space reused across calls on the same thread.
+struct Scratch {
+  std::vector<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t, int>> corners;
+  std::vector<std::tuple<int, int, int>> edges;
+};
+thread_local Scratch scratch;
+
+}  // namespace
+
+void analyze_patch(std::span<const Triangle> tris, std::span<const char> include, PatchTopology& p) {
+  const std::size_t n = tris.size();
+  auto included = [&](std::size_t t) { return include.empty() || include[t]; };
+  p.vertex_id.assign(n, {-1, -1, -1});
+  p.edge_id.assign(n, {-1, -1, -1});
+  p.edge_use.clear();
+  p.vertex_use.clear();
+  p.edge_slots.clear();
+  // Vertex ids: sort the corners by their coordinate bits, equal bits share an id.
+  auto& corners = scratch.corners;
+  corners.clear();
+  for (std::size_t t = 0; t < n; ++t) {
+    if (!included(t)) continue;
+    for (int c = 0; c < 3; ++c)
+      corners.emplace_back(std::bit_cast<std::uint32_t>(tris[t][c][0]), std::bit_cast<std::uint32_t>(tris[t][c][1]),
+                           std::bit_cast<std::uint32_t>(tris[t][c][2]), int(3 * t + c));
+  }
+  std::sort(corners.begin(), corners.end());
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    const auto& [x, y, z, slot] = corners[i];
+    if (i == 0 || std::make_tuple(x, y, z) != std::make_tuple(std::get<0>(corners[i - 1]),
+                                                             std::get<1>(corners[i - 1]),
+                                                             std::get<2>(corners[i - 1])))
+      p.vertex_use.push_back(0);
+    p.vertex_id[slot / 3][slot % 3] = int(p.vertex_use.size() - 1);
+    ++p.vertex_use.back();
+  }
+  // Edge ids: sort the (lower id, higher id) pairs.
+  auto& edges = scratch.edges;
+  edges.clear();
+  for (std::size_t t = 0; t < n; ++t) {
+    if (!included(t)) continue;
     for (int k = 0; k < 3; ++k) {
-      int a = p.vertex_id[t][(k + 1) % 3], b = p.vertex_id[t][(k + 2) % 3];
-      if (a > b) std::swap(a, b);
-      auto it = std::find(edges.begin(), edges.end(), std::make_pair(a, b));
-      if (it == edges.end()) {
-        edges.emplace_back(a, b);
-        p.edge_use.push_back(0);
-        it = edges.end() - 1;
-      }
-      p.edge_id[t][k] = int(it - edges.begin());
-      ++p.edge_use[p.edge_id[t][k]];
+      const int a = p.vertex_id[t][(k + 1) % 3], b = p.vertex_id[t][(k + 2) % 3];
+      edges.emplace_back(std::min(a, b), std::max(a, b), int(3 * t + k));
     }
   }
-  return p;
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const auto& [a, b, slot] = edges[i];
+    if (i == 0 || a != std::get<0>(edges[i - 1]) || b != std::get<1>(edges[i - 1])) {
+      p.edge_use.push_back(0);
+      p.edge_slots.push_back({-1, -1});
+    }
+    p.edge_id[slot / 3][slot % 3] = int(p.edge_use.size() - 1);
+    if (p.edge_use.back() < 2) p.edge_slots.back()[p.edge_use.back()] = slot;
+    ++p.edge_use.back();
+  }
 }
 
 }  // namespace wtcheck

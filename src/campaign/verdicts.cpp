@@ -1,6 +1,5 @@
 #include "campaign/verdicts.h"
 
-#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -28,45 +27,27 @@ int projected_side(const PatchTopology& topo, std::span<const oracle::PairResult
   return p < q ? s : -s;
 }
 
-std::vector<std::array<bool, 3>> open_edges(const PatchTopology& topo,
-                                            std::span<const oracle::PairResult> oracle) {
+// An edge is open (bounds the patch as the ray sees it) unless exactly two triangles
+// share it and they project to opposite sides of it.
+void open_edges(const PatchTopology& topo, std::span<const oracle::PairResult> oracle,
+                std::vector<std::array<bool, 3>>& open) {
   const std::size_t n = topo.edge_id.size();
-  std::vector<std::array<bool, 3>> open(n, {true, true, true});
+  open.assign(n, {true, true, true});
   for (std::size_t i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k) {
       const int e = topo.edge_id[i][k];
       if (e < 0 || topo.edge_use[e] != 2) continue;
-      for (std::size_t j = 0; j < n; ++j) {
-        if (j == i) continue;
-        for (int l = 0; l < 3; ++l) {
-          if (topo.edge_id[j][l] != e) continue;
-          const int si = projected_side(topo, oracle, i, k), sj = projected_side(topo, oracle, j, l);
-          open[i][k] = !(si * sj < 0);
-        }
-      }
+      const auto [s0, s1] = topo.edge_slots[e];
+      const int other = s0 == int(3 * i + k) ? s1 : s0;
+      const int si = projected_side(topo, oracle, i, k);
+      const int sj = projected_side(topo, oracle, std::size_t(other / 3), other % 3);
+      open[i][k] = !(si * sj < 0);
     }
   }
-  return open;
 }
-
-}  // namespace
-
-CaseContext make_case_context(std::span<const Triangle> tris,
-                              std::span<const oracle::PairResult> oracle) {
-  CaseContext ctx{tris, oracle, analyze_patch(tris), {}, {}, {}};
-  std::vector<char> front(tris.size());
-  for (std::size_t i = 0; i < tris.size(); ++i) front[i] = oracle[i].facing > 0;
-  const bool all_front = std::all_of(front.begin(), front.end(), [](char f) { return f != 0; });
-  ctx.front = all_front ? ctx.all : analyze_patch(tris, front);
-  ctx.open_all = open_edges(ctx.all, oracle);
-  ctx.open_front = all_front ? ctx.open_all : open_edges(ctx.front, oracle);
-  return ctx;
-}
-
-namespace {
 
 // The ray passes through the patch's covered region at a point robustly away from
-// its outer boundary, at t robustly in range: every correct kernel must hit something.
+// its open edges, at t robustly in range: every correct kernel must hit something.
 bool must_hit(const CaseContext& ctx, const std::vector<std::array<bool, 3>>& open, bool cull) {
   for (std::size_t i = 0; i < ctx.triangles.size(); ++i) {
     const oracle::PairResult& r = ctx.oracle[i];
@@ -81,8 +62,8 @@ bool must_hit(const CaseContext& ctx, const std::vector<std::array<bool, 3>>& op
   return false;
 }
 
-// The ray exactly meets an edge or vertex shared inside the patch, and the kernel
-// reports more than one of the triangles around that feature.
+// The ray exactly meets an inner edge or a shared vertex of the patch, and the
+// kernel reports more than one of the triangles around that feature.
 bool double_hit(const CaseContext& ctx, const PatchTopology& topo,
                 const std::vector<std::array<bool, 3>>& open,
                 std::span<const std::optional<KernelHit>> hits) {
@@ -94,32 +75,53 @@ bool double_hit(const CaseContext& ctx, const PatchTopology& topo,
     int zero[2], nz = 0;
     for (int k = 0; k < 3; ++k)
       if (r.edge_sign[k] == 0 && nz < 2) zero[nz++] = k;
-    auto count_hits = [&](auto incident) {
-      int c = 0;
-      for (std::size_t j = 0; j < n; ++j)
-        if (topo.edge_id[j][0] >= 0 && incident(j) && hits[j]) ++c;
-      return c;
-    };
     if (nz == 1) {
-      const int e = topo.edge_id[i][zero[0]];
       if (open[i][zero[0]]) continue;
-      const auto on_edge = [&](std::size_t j) {
-        return topo.edge_id[j][0] == e || topo.edge_id[j][1] == e || topo.edge_id[j][2] == e;
-      };
-      if (count_hits(on_edge) > 1) return true;
+      const auto [s0, s1] = topo.edge_slots[topo.edge_id[i][zero[0]]];
+      if (hits[s0 / 3] && hits[s1 / 3]) return true;
     } else if (nz == 2) {
       const int v = topo.vertex_id[i][3 - zero[0] - zero[1]];
       if (topo.vertex_use[v] < 2) continue;
-      const auto at_vertex = [&](std::size_t j) {
-        return topo.vertex_id[j][0] == v || topo.vertex_id[j][1] == v || topo.vertex_id[j][2] == v;
-      };
-      if (count_hits(at_vertex) > 1) return true;
+      int c = 0;
+      for (std::size_t j = 0; j < n; ++j) {
+        const auto& ids = topo.vertex_id[j];
+        if (hits[j] && (ids[0] == v || ids[1] == v || ids[2] == v)) ++c;
+      }
+      if (c > 1) return true;
     }
   }
   return false;
 }
 
 }  // namespace
+
+void make_case_context(std::span<const Triangle> tris, std::span<const oracle::PairResult> oracle,
+                       CaseContext& ctx) {
+  ctx.triangles = tris;
+  ctx.oracle = oracle;
+  analyze_patch(tris, {}, ctx.all);
+  ctx.front_flags.resize(tris.size());
+  bool all_front = true;
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    ctx.front_flags[i] = oracle[i].facing > 0;
+    all_front = all_front && ctx.front_flags[i];
+  }
+  open_edges(ctx.all, oracle, ctx.open_all);
+  if (all_front) {
+    ctx.front = ctx.all;
+    ctx.open_front = ctx.open_all;
+  } else {
+    analyze_patch(tris, ctx.front_flags, ctx.front);
+    open_edges(ctx.front, oracle, ctx.open_front);
+  }
+}
+
+CaseContext make_case_context(std::span<const Triangle> tris,
+                              std::span<const oracle::PairResult> oracle) {
+  CaseContext ctx;
+  make_case_context(tris, oracle, ctx);
+  return ctx;
+}
 
 CaseOutcome judge_case(const CaseContext& ctx, bool cull,
                        std::span<const std::optional<KernelHit>> hits) {

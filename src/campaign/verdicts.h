@@ -30,7 +30,11 @@ struct CaseContext {
   // edges used once, and for shared edges whose two triangles project to the same
   // side of the edge along the ray (a fold seen edge-on: a silhouette).
   std::vector<std::array<bool, 3>> open_all, open_front;
+  std::vector<char> front_flags;  // scratch
 };
+// Fills `ctx`, reusing its storage (campaigns keep one per thread).
+void make_case_context(std::span<const Triangle> tris, std::span<const oracle::PairResult> oracle,
+                       CaseContext& ctx);
 CaseContext make_case_context(std::span<const Triangle> tris,
                               std::span<const oracle::PairResult> oracle);
 

@@ -1,0 +1,22 @@
+// The tolerance band (docs/band.md): which decisions of a ray/triangle pair can flip
+// when every vertex of the paper's sheared triangle moves within Section 3.3's bound.
+// Pure double arithmetic with rigorous enclosures (ball.h); no CGAL.
+#pragma once
+
+#include "geometry/ray.h"
+#include "geometry/triangle.h"
+
+namespace wtcheck::oracle {
+
+enum class RangeState { inside, outside, uncertain };
+
+struct Band {
+  int robust[3] = {0, 0, 0};  // sign of U, V, W over all perturbations (0: may be zero)
+  int zero_count = 0;         // how many of them may be zero
+  RangeState range = RangeState::uncertain;  // the depth test over all perturbations
+  double box[3][4] = {};  // per vertex: outward x lo, x hi, y lo, y hi of its perturbation box
+};
+
+Band compute_band(const Ray& ray, const Triangle& tri);
+
+}  // namespace wtcheck::oracle
