@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Sets everything up and runs the default campaign (all kernels, all generators,
+# about a minute on two cores). Extra arguments go to `wtcheck campaign`.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+bash scripts/build.sh
+exec build/bin/wtcheck campaign "$@"
