@@ -88,9 +88,10 @@ bool signs_filtered(const Ray& ray, const Triangle& tri, Signs& s) {
   const P3 Pa(a[0], a[1], a[2]), Pb(b[0], b[1], b[2]), Pc(c[0], c[1], c[2]);
   const P3 A(tri[0][0], tri[0][1], tri[0][2]), B(tri[1][0], tri[1][1], tri[1][2]),
       C(tri[2][0], tri[2][1], tri[2][2]);
-  s.degenerate = CGAL::collinear(A, B, C);
   // orientation(p, q, r, s) is the sign of det[q - p, r - p, s - p].
   s.dn = sgn(CGAL::orientation(O, D, P3(e1[0], e1[1], e1[2]), P3(e2[0], e2[1], e2[2])));
+  // d . n != 0 implies n != 0: only a parallel pair can be degenerate.
+  s.degenerate = s.dn == 0 && CGAL::collinear(A, B, C);
   s.e[0] = sgn(CGAL::orientation(O, D, Pc, Pb));
   s.e[1] = sgn(CGAL::orientation(O, D, Pa, Pc));
   s.e[2] = sgn(CGAL::orientation(O, D, Pb, Pa));

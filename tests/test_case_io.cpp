@@ -333,6 +333,15 @@ TEST(CaseRoundTrip, ProvenanceIsOptional) {
   EXPECT_EQ(c.index, 0u);
 }
 
+TEST(CaseRoundTrip, UnknownKeysAreIgnored) {
+  // The regression corpus stores `expected` and `note` beside the case (docs/formats.md).
+  json j = valid_case_json();
+  j["expected"] = {{"watertight", "hit"}};
+  j["note"] = "found by edge_aimed";
+  j["ray"]["comment"] = 1;
+  expect_identical(case_from_json(valid_case_json(), "a.json"), case_from_json(j, "b.json"), "extra keys");
+}
+
 TEST(CaseRoundTrip, InfIsAcceptedForTfar) {
   for (const json& tfar : {json("inf"), json("+inf")}) {
     json j = valid_case_json();
@@ -560,11 +569,10 @@ TEST(LoadCase, WrongFormatVersionInAFile) {
   }
 }
 
-// A JSON number too large for a double (1e400) is rejected by the JSON parser
-// with json::out_of_range rather than json::parse_error; load_case only converts
-// parse_error, so the caller gets an exception that is not an InputError and
-// whose message does not name the file. Disabled until load_case handles it.
-TEST(LoadCase, DISABLED_NumberOverflowingDoubleIsAnInputError) {
+// A JSON number too large for a double (1e400) makes the JSON parser throw
+// json::out_of_range rather than json::parse_error; it must still become an
+// InputError naming the file.
+TEST(LoadCase, NumberOverflowingDoubleIsAnInputError) {
   TempDir dir;
   const fs::path p = dir.path() / "huge.json";
   std::string text = valid_case_json().dump();

@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/case_io.h"
 #include "kernels/registry.h"
 
 namespace {
@@ -236,6 +237,12 @@ TEST_F(Cli, MollerTrumboreFailsItsGateAndItsCracksReplay) {
     EXPECT_TRUE(fs::is_regular_file(out / f.at("file").get<std::string>())) << f;
   }
   EXPECT_EQ(recorded, int(files.size()));
+  // Saved failures are named by their content hash (docs/formats.md).
+  for (const fs::path& f : files) {
+    const wtcheck::Case c = wtcheck::load_case(f);
+    EXPECT_EQ(f.stem().string(), wtcheck::case_content_hash(c)) << f;
+    EXPECT_EQ(c.generator, "edge_aimed") << f;
+  }
 
   // Replay from the saved file alone: copy it away and delete the campaign.
   const fs::path lone = dir() / "lone" / files.front().filename();
@@ -288,10 +295,8 @@ TEST_F(Cli, FailuresWithoutAGateExitZero) {
   EXPECT_GT(row->at("cracks").get<std::uint64_t>(), 0u);
 }
 
-// --max-failures 0 ("save no examples") crashes: keep_smallest() in
-// src/campaign/campaign.cpp calls v.back() on an empty vector when cap == 0.
-// Disabled until fixed.
-TEST_F(Cli, DISABLED_MaxFailuresZeroSavesNoExamples) {
+// --max-failures 0 saves no examples (it used to crash in keep_smallest()).
+TEST_F(Cli, MaxFailuresZeroSavesNoExamples) {
   const fs::path out = dir() / "campaign";
   const std::vector<std::string> args = {"campaign", "--kernels", "moller_trumbore", "--generators",
                                          "edge_aimed", "--cases", "1000", "--threads", "1",

@@ -31,7 +31,7 @@ struct Candidate {
 
 // Keeps the `cap` smallest candidates.
 void keep_smallest(std::vector<Candidate>& v, Candidate c, unsigned cap) {
-  if (v.size() == cap && !(c < v.back())) return;
+  if (cap == 0 || (v.size() == cap && !(c < v.back()))) return;
   v.insert(std::upper_bound(v.begin(), v.end(), c), c);
   if (v.size() > cap) v.pop_back();
 }

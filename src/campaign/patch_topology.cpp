@@ -14,10 +14,28 @@ struct Scratch {
 };
 thread_local Scratch scratch;
 
+// A lone triangle: its three corners are distinct vertices unless they coincide.
+void analyze_single(const Triangle& t, PatchTopology& p) {
+  p.vertex_id.assign(1, {0, 1, 2});
+  for (int c = 1; c < 3; ++c)
+    for (int b = 0; b < c; ++b)
+      if (t[c] == t[b]) {
+        p.vertex_id[0][c] = p.vertex_id[0][b];
+        break;
+      }
+  p.vertex_use.assign(3, 0);
+  for (int c = 0; c < 3; ++c) ++p.vertex_use[p.vertex_id[0][c]];
+  p.edge_id.assign(1, {0, 1, 2});
+  p.edge_use.assign(3, 1);
+  p.edge_slots.assign(3, {-1, -1});
+  for (int k = 0; k < 3; ++k) p.edge_slots[k][0] = k;
+}
+
 }  // namespace
 
 void analyze_patch(std::span<const Triangle> tris, std::span<const char> include, PatchTopology& p) {
   const std::size_t n = tris.size();
+  if (n == 1 && (include.empty() || include[0])) return analyze_single(tris[0], p);
   auto included = [&](std::size_t t) { return include.empty() || include[t]; };
   p.vertex_id.assign(n, {-1, -1, -1});
   p.edge_id.assign(n, {-1, -1, -1});

@@ -128,7 +128,8 @@ Case load_case(const std::filesystem::path& path) {
   json j;
   try {
     j = json::parse(ss.str());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for numbers that overflow a double (1e400).
     throw InputError(path.string(), "", std::string("not valid JSON: ") + e.what());
   }
   return case_from_json(j, path.string());
