@@ -48,6 +48,7 @@ Band compute_band(const Ray& ray, const Triangle& tri) {
     b.zero_count += b.robust[k] == 0;
   }
   const int sdet = sign(e[0] + e[1] + e[2]);
+  b.det_sign = sdet;
   if (sdet == 0) return b;
   // Magnitudes of the products in each edge function, for the kernel's evaluation error.
   const double m[3] = {mag(x[2]) * mag(y[1]) + mag(y[2]) * mag(x[1]),

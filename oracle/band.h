@@ -13,6 +13,7 @@ enum class RangeState { inside, outside, uncertain };
 struct Band {
   int robust[3] = {0, 0, 0};  // sign of U, V, W over all perturbations (0: may be zero)
   int zero_count = 0;         // how many of them may be zero
+  int det_sign = 0;           // sign of U + V + W over all perturbations (0: may flip)
   RangeState range = RangeState::uncertain;  // the depth test over all perturbations
   double box[3][4] = {};  // per vertex: outward x lo, x hi, y lo, y hi of its perturbation box
 };

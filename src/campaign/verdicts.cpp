@@ -28,7 +28,9 @@ int projected_side(const PatchTopology& topo, std::span<const oracle::PairResult
 }
 
 // An edge is open (bounds the patch as the ray sees it) unless exactly two triangles
-// share it and they project to opposite sides of it.
+// share it and they project to opposite sides of it for every perturbation inside the
+// band (both facings robust): a nearly edge-on neighbour may fold over in the
+// kernel's view, making the edge a silhouette.
 void open_edges(const PatchTopology& topo, std::span<const oracle::PairResult> oracle,
                 std::vector<std::array<bool, 3>>& open) {
   const std::size_t n = topo.edge_id.size();
@@ -39,6 +41,7 @@ void open_edges(const PatchTopology& topo, std::span<const oracle::PairResult> o
       if (e < 0 || topo.edge_use[e] != 2) continue;
       const auto [s0, s1] = topo.edge_slots[e];
       const int other = s0 == int(3 * i + k) ? s1 : s0;
+      if (!oracle[i].facing_robust || !oracle[std::size_t(other / 3)].facing_robust) continue;
       const int si = projected_side(topo, oracle, i, k);
       const int sj = projected_side(topo, oracle, std::size_t(other / 3), other % 3);
       open[i][k] = !(si * sj < 0);
@@ -48,8 +51,19 @@ void open_edges(const PatchTopology& topo, std::span<const oracle::PairResult> o
 
 // The ray passes through the patch's covered region at a point robustly away from
 // its open edges, at t robustly in range: every correct kernel must hit something.
+// The boundary is the union of every triangle's open edges: a ray that may cross an
+// open edge of any triangle near which it passes (an undecided open edge of a pair in
+// band) is not required to hit.
 bool must_hit(const CaseContext& ctx, const std::vector<std::array<bool, 3>>& open, bool cull) {
-  for (std::size_t i = 0; i < ctx.triangles.size(); ++i) {
+  const std::size_t n = ctx.triangles.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    const oracle::PairResult& r = ctx.oracle[j];
+    if (cull && r.facing <= 0) continue;
+    if (!(cull ? r.in_band_cull : r.in_band)) continue;
+    for (int k = 0; k < 3; ++k)
+      if (open[j][k] && r.edge_robust[k] == 0) return false;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
     const oracle::PairResult& r = ctx.oracle[i];
     if (!oracle::is_hit(r.category) || !r.range_robust) continue;
     if (cull && r.facing <= 0) continue;
