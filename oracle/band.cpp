@@ -3,35 +3,66 @@
 #include <cmath>
 
 #include "geometry/shear_axes.h"
-#include "oracle/ball.h"
 
 namespace wtcheck::oracle {
 namespace {
 
 constexpr double kEps = 0x1p-24;   // unit roundoff of float
 constexpr double kEta = 0x1p-149;  // smallest subnormal float: bounds two half-ulp floors
+constexpr double kU = 0x1p-53;     // unit roundoff of double
+// Absorbs the rounding of every radius computation below (each is a short sum of
+// products of non-negative doubles, relative error a few u << 2^-48).
+constexpr double kGrow = 1.0 + 0x1p-48;
+
+// Midpoint-radius enclosure: the exact value lies in [m - r, m + r].
+struct Enc {
+  double m = 0.0, r = 0.0;
+};
+
+// +1 / -1 when the whole enclosure is positive / negative; fl(m - r) > 0 implies m > r
+// because rounding is monotone and fl(0) = 0.
+int sign(const Enc& e) { return e.m - e.r > 0.0 ? 1 : e.m + e.r < 0.0 ? -1 : 0; }
+double lower(const Enc& e) { return e.m - (e.r + 2 * kU * (std::fabs(e.m) + e.r)) * kGrow; }
+double upper(const Enc& e) { return e.m + (e.r + 2 * kU * (std::fabs(e.m) + e.r)) * kGrow; }
+
+// The range of x1 * y1 - x2 * y2 over the boxes, the four variables independent
+// (each occurs once, so this is the exact range up to rounding). The computed
+// midpoint fl(fl(x1 y1) - fl(x2 y2)) is within 2u (1 + u) (|x1 y1| + |x2 y2|) of the
+// exact midpoint value.
+Enc cross2(const Enc& x1, const Enc& y1, const Enc& x2, const Enc& y2, double& magnitude) {
+  const double p1 = x1.m * y1.m, p2 = x2.m * y2.m;
+  const double ax1 = std::fabs(x1.m), ay1 = std::fabs(y1.m), ax2 = std::fabs(x2.m), ay2 = std::fabs(y2.m);
+  const double spread = ax1 * y1.r + ay1 * x1.r + x1.r * y1.r + ax2 * y2.r + ay2 * x2.r + x2.r * y2.r;
+  magnitude = ((ax1 + x1.r) * (ay1 + y1.r) + (ax2 + x2.r) * (ay2 + y2.r)) * kGrow;
+  return {p1 - p2, (spread + 2.01 * kU * (std::fabs(p1) + std::fabs(p2))) * kGrow};
+}
 
 }  // namespace
 
 Band compute_band(const Ray& ray, const Triangle& tri) {
   const ShearAxes ax = shear_axes(ray.dir);
   const double dz = ray.dir[ax.kz];
-  // Exact shear constants Dx/Dz and Dy/Dz, enclosed.
-  const Ball Sx = divide({ray.dir[ax.kx], 0.0}, dz), Sy = divide({ray.dir[ax.ky], 0.0}, dz);
-  Ball x[3], y[3], z[3];
+  // Rounded shear constants: |fl(Dx/Dz) - Dx/Dz| <= u |Dx/Dz| <= u (kz is dominant).
+  const double sx = double(ray.dir[ax.kx]) / dz, sy = double(ray.dir[ax.ky]) / dz;
+  Enc x[3], y[3], z[3];
   for (int v = 0; v < 3; ++v) {
-    const Ball X = Ball{tri[v][ax.kx], 0.0} - Ball{ray.org[ax.kx], 0.0};
-    const Ball Y = Ball{tri[v][ax.ky], 0.0} - Ball{ray.org[ax.ky], 0.0};
-    const Ball Z = Ball{tri[v][ax.kz], 0.0} - Ball{ray.org[ax.kz], 0.0};
-    const double mz = mag(Z);
-    // Section 3.3: the float x' is within 5 eps (|x - Px| + |z - Pz|) of the exact one;
-    // with subnormal results each of the two rounded products adds at most 2^-150.
-    const double floor_xy = kEta * (1.0 + 2.0 * mz);
-    x[v] = widen(X - Sx * Z, (5.0 * kEps * (mag(X) + mz) + floor_xy) * kBallGrow);
-    y[v] = widen(Y - Sy * Z, (5.0 * kEps * (mag(Y) + mz) + floor_xy) * kBallGrow);
-    // z' = Sz (z - Pz): three roundings, (1 + eps)^3 - 1 < 4 eps, plus the floors.
-    const Ball zs = divide(Z, dz);
-    z[v] = widen(zs, (4.0 * kEps * mag(zs) + kEta * (1.0 + 2.0 * mz)) * kBallGrow);
+    // Float differences in double: exact or within u of the result.
+    const double X = double(tri[v][ax.kx]) - double(ray.org[ax.kx]);
+    const double Y = double(tri[v][ax.ky]) - double(ray.org[ax.ky]);
+    const double Z = double(tri[v][ax.kz]) - double(ray.org[ax.kz]);
+    const double aX = std::fabs(X), aY = std::fabs(Y), aZ = std::fabs(Z);
+    // Section 3.3: the kernel's float x' is within 5 eps (|x - Px| + |z - Pz|) of the exact
+    // x'; subnormal results of its two rounded products add at most 2^-150 each (scaled by
+    // |z - Pz| for the first). The double midpoint below is within 5u (|X| + |Z|) of the
+    // exact x' (rounded differences, shear constant, product and difference), so
+    // 5 eps + 8u covers both.
+    const double floor_xy = kEta * (1.0 + 2.0 * aZ);
+    x[v] = {X - sx * Z, ((5 * kEps + 8 * kU) * (aX + aZ) + floor_xy) * kGrow};
+    y[v] = {Y - sy * Z, ((5 * kEps + 8 * kU) * (aY + aZ) + floor_xy) * kGrow};
+    // z' = Sz (z - Pz): the kernel rounds three times, (1 + eps)^3 - 1 < 4 eps; the double
+    // midpoint Z / Dz is within 3u of the exact z'.
+    const double zm = Z / dz;
+    z[v] = {zm, ((4 * kEps + 4 * kU) * std::fabs(zm) + kEta * (1.0 + 2.0 * aZ)) * kGrow};
   }
   Band b;
   for (int v = 0; v < 3; ++v) {
@@ -40,34 +71,38 @@ Band compute_band(const Ray& ray, const Triangle& tri) {
     b.box[v][2] = lower(y[v]);
     b.box[v][3] = upper(y[v]);
   }
-  // U, V, W on the perturbed boxes (edges opposite vertices 0, 1, 2). Each variable
-  // occurs once, so these enclosures are the exact ranges up to rounding.
-  const Ball e[3] = {x[2] * y[1] - y[2] * x[1], x[0] * y[2] - y[0] * x[2], x[1] * y[0] - y[1] * x[0]};
+  // U, V, W on the perturbed boxes (edges opposite vertices 0, 1, 2), and the magnitude
+  // M_k of each one's two products.
+  double m[3];
+  const Enc e[3] = {cross2(x[2], y[1], y[2], x[1], m[0]), cross2(x[0], y[2], y[0], x[2], m[1]),
+                    cross2(x[1], y[0], y[1], x[0], m[2])};
   for (int k = 0; k < 3; ++k) {
     b.robust[k] = sign(e[k]);
     b.zero_count += b.robust[k] == 0;
   }
-  const int sdet = sign(e[0] + e[1] + e[2]);
-  b.det_sign = sdet;
-  if (sdet == 0) return b;
-  // Magnitudes of the products in each edge function, for the kernel's evaluation error.
-  const double m[3] = {mag(x[2]) * mag(y[1]) + mag(y[2]) * mag(x[1]),
-                       mag(x[0]) * mag(y[2]) + mag(y[0]) * mag(x[2]),
-                       mag(x[1]) * mag(y[0]) + mag(y[1]) * mag(x[0])};
-  // Sign of (T - bound det) relative to det, widened by the float evaluation error of
-  // the kernel's depth test: U, V, W carry at most 2 eps M_k + 2 eta each, and T and
-  // bound * det add at most 3 eps of their terms (docs/band.md).
+  const double det_m = e[0].m + e[1].m + e[2].m;
+  const Enc det{det_m, (e[0].r + e[1].r + e[2].r + 2 * kU * (std::fabs(e[0].m) + std::fabs(e[1].m) +
+                                                            std::fabs(e[2].m))) * kGrow};
+  b.det_sign = sign(det);
+  if (b.det_sign == 0) return b;
+  // Sign of (T - bound det) = sum_k U_k (z'_k - bound) relative to det, widened by the
+  // kernel's float evaluation error of its depth test: each float U carries at most
+  // 2 eps M_k + 2 eta, and T and bound * det add at most 3 eps of their terms
+  // (docs/band.md). The midpoint sum has at most 4u of its terms' magnitudes as error.
   auto side = [&](double bound) {
-    Ball n{0.0, 0.0};
-    double err_mag = 0.0, err_cnt = 1.0;
+    double n = 0.0, spread = 0.0, terms = 0.0, err_mag = 0.0, err_cnt = 1.0;
     for (int k = 0; k < 3; ++k) {
-      const Ball zk = z[k] - Ball{bound, 0.0};
-      n = n + e[k] * zk;
-      err_mag += m[k] * (mag(zk) + std::fabs(bound));
-      err_cnt += mag(zk) + std::fabs(bound);
+      const double dzk = z[k].m - bound;
+      const double rzk = z[k].r + kU * std::fabs(dzk);
+      const double adz = std::fabs(dzk);
+      n += e[k].m * dzk;
+      spread += std::fabs(e[k].m) * rzk + adz * e[k].r + e[k].r * rzk;
+      terms += std::fabs(e[k].m) * adz;
+      err_mag += m[k] * (adz + rzk + std::fabs(bound));
+      err_cnt += adz + rzk + std::fabs(bound);
     }
-    const double err = (8.0 * kEps * err_mag + 8.0 * kEta * err_cnt) * kBallGrow;
-    return sign(widen(n, err)) * sdet;  // +1: t > bound robustly, -1: t < bound robustly
+    const double r = (spread + 4 * kU * terms + 8 * kEps * err_mag + 8 * kEta * err_cnt) * kGrow;
+    return sign(Enc{n, r}) * b.det_sign;  // +1: t > bound robustly, -1: t < bound robustly
   };
   const int near_side = side(ray.tnear);
   const int far_side = std::isfinite(ray.tfar) ? side(ray.tfar) : -1;

@@ -41,13 +41,12 @@ bool exact_diff(double a, double b, double& out) {
 int sgn(CGAL::Orientation o) { return int(o); }
 int sgn(const Q& q) { return int(CGAL::sign(q)); }
 
-// Signs every decision needs: degenerate triangle, sign(d.n), the edge
-// functions U, V, W and sign(a.n), with n = (B-A) x (C-A), a = A - o.
+// Signs every decision needs: degenerate triangle, sign(d.n) and the edge
+// functions U, V, W, with n = (B-A) x (C-A).
 struct Signs {
   bool degenerate = false;
   int dn = 0;
   int e[3] = {0, 0, 0};
-  int an = 0;
 };
 
 using V3Q = std::array<Q, 3>;
@@ -70,12 +69,15 @@ Signs signs_exact(const Ray& ray, const Triangle& tri) {
   s.e[0] = sgn(dt(d, crs(c, b)));
   s.e[1] = sgn(dt(d, crs(a, c)));
   s.e[2] = sgn(dt(d, crs(b, a)));
-  s.an = sgn(dt(a, n));
   return s;
 }
 
 // Filtered predicates on exact double points; false when some difference is inexact.
-bool signs_filtered(const Ray& ray, const Triangle& tri, Signs& s) {
+// A sign the band already fixes is taken from it: the band's enclosures contain the
+// unperturbed sheared values, whose signs are those of the world-space predicates
+// (U = |1/Dz| det[d, c, b], and U + V + W = -|1/Dz| d.n). Only undecided signs cost a
+// CGAL predicate.
+bool signs_filtered(const Ray& ray, const Triangle& tri, const Band& band, Signs& s) {
   double a[3], b[3], c[3], e1[3], e2[3];
   for (int k = 0; k < 3; ++k) {
     const double ok = ray.org[k];
@@ -85,18 +87,26 @@ bool signs_filtered(const Ray& ray, const Triangle& tri, Signs& s) {
       return false;
   }
   const P3 O(0, 0, 0), D(ray.dir[0], ray.dir[1], ray.dir[2]);
-  const P3 Pa(a[0], a[1], a[2]), Pb(b[0], b[1], b[2]), Pc(c[0], c[1], c[2]);
-  const P3 A(tri[0][0], tri[0][1], tri[0][2]), B(tri[1][0], tri[1][1], tri[1][2]),
-      C(tri[2][0], tri[2][1], tri[2][2]);
   // orientation(p, q, r, s) is the sign of det[q - p, r - p, s - p].
-  s.dn = sgn(CGAL::orientation(O, D, P3(e1[0], e1[1], e1[2]), P3(e2[0], e2[1], e2[2])));
+  s.dn = band.det_sign != 0
+             ? -band.det_sign
+             : sgn(CGAL::orientation(O, D, P3(e1[0], e1[1], e1[2]), P3(e2[0], e2[1], e2[2])));
   // d . n != 0 implies n != 0: only a parallel pair can be degenerate.
-  s.degenerate = s.dn == 0 && CGAL::collinear(A, B, C);
-  s.e[0] = sgn(CGAL::orientation(O, D, Pc, Pb));
-  s.e[1] = sgn(CGAL::orientation(O, D, Pa, Pc));
-  s.e[2] = sgn(CGAL::orientation(O, D, Pb, Pa));
-  s.an = sgn(CGAL::orientation(P3(ray.org[0], ray.org[1], ray.org[2]), A, B, C));
+  s.degenerate = s.dn == 0 && CGAL::collinear(P3(tri[0][0], tri[0][1], tri[0][2]),
+                                              P3(tri[1][0], tri[1][1], tri[1][2]),
+                                              P3(tri[2][0], tri[2][1], tri[2][2]));
+  const P3 Pa(a[0], a[1], a[2]), Pb(b[0], b[1], b[2]), Pc(c[0], c[1], c[2]);
+  const P3* edge_points[3][2] = {{&Pc, &Pb}, {&Pa, &Pc}, {&Pb, &Pa}};
+  for (int k = 0; k < 3; ++k)
+    s.e[k] = band.robust[k] != 0 ? band.robust[k]
+                                 : sgn(CGAL::orientation(O, D, *edge_points[k][0], *edge_points[k][1]));
   return true;
+}
+
+// sign(a . n) = sign det[A - o, B - o, C - o]: an exact predicate on the input points.
+int sign_an(const Ray& ray, const Triangle& tri) {
+  return sgn(CGAL::orientation(P3(ray.org[0], ray.org[1], ray.org[2]), P3(tri[0][0], tri[0][1], tri[0][2]),
+                               P3(tri[1][0], tri[1][1], tri[1][2]), P3(tri[2][0], tri[2][1], tri[2][2])));
 }
 
 // Exact t of the plane hit; requires a non-degenerate, non-parallel pair.
@@ -159,8 +169,9 @@ std::optional<Category> category_from_string(std::string_view s) {
 
 PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
   ++stats.pairs;
+  const Band b = compute_band(ray, tri);
   Signs s;
-  if (!signs_filtered(ray, tri, s)) {
+  if (!signs_filtered(ray, tri, b, s)) {
     ++stats.exact_path;
     s = signs_exact(ray, tri);
   }
@@ -183,9 +194,12 @@ PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
   bool need_t = false;
   if (line_hits) {
     bool in_range;
-    if (ray.tnear == 0.0f && std::isinf(ray.tfar) && ray.tfar > 0) {
+    if (b.range == RangeState::inside) {
+      // The band's depth enclosure contains the exact depth.
+      in_range = true;
+    } else if (ray.tnear == 0.0f && std::isinf(ray.tfar) && ray.tfar > 0) {
       // t = (a.n) / (d.n) > 0 exactly when the signs agree.
-      in_range = s.an * s.dn > 0;
+      in_range = sign_an(ray, tri) * s.dn > 0;
     } else {
       const Q t = exact_t(ray, tri);
       in_range = t > Q(double(ray.tnear)) && (std::isinf(ray.tfar) || t < Q(double(ray.tfar)));
@@ -199,7 +213,6 @@ PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
     }
   }
 
-  const Band b = compute_band(ray, tri);
   std::pair<double, double> t_iv{0.0, 0.0};
   if (need_t) {
     CGAL::Protect_FPU_rounding<true> upward;
