@@ -1,0 +1,43 @@
+// `tiny_far`: a pair of tiny triangles (edges 1e-6 to 1e-2) sharing an edge, 1e2 to 1e7
+// away from the ray origin. Section 3.2: for such triangles both products of an edge
+// function can round to the same float, which without the double fallback counts as
+// a hit far beside the triangle. Rays aim exactly at a vertex, at interior points, and
+// just beside the pair (one to ten triangle sizes off).
+#include "generators/families.h"
+#include "generators/generator.h"
+#include "generators/patch_builder.h"
+
+namespace wtcheck {
+
+void make_tiny_far(std::uint64_t seed, std::uint64_t index, Case& c) {
+  using namespace gen;
+  Rng r = case_rng(seed, "tiny_far", index);
+  reset_case(c, "tiny_far", seed, index);
+  c.topology = Topology::shared_edge;
+  const double size = log_uniform(r, -6, -2), dist = log_uniform(r, 2, 7);
+  IndexedPatch p;
+  p.vertices = {Vec3d(0, 0, 0), Vec3d(1, 0, 0), Vec3d(r.uniform(0, 1), r.uniform(0.3, 1), 0),
+                Vec3d(r.uniform(0, 1), -r.uniform(0.3, 1), r.coin() ? 0.0 : r.uniform(-0.5, 0.5))};
+  p.faces = {{0, 1, 2}, {1, 0, 3}};
+  const Frame f = random_frame(r);
+  const Vec3d centre = dist * unit_vector(r);
+  const std::vector<Vec3f> v = place(p, f, size, centre);
+  emit(p, v, c);
+  const Vec3d origin(r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-1, 1));
+  switch (r.integer(0, 2)) {
+    case 0: {  // exactly through a vertex, from 1/2 to 3/2 of its distance
+      c.ray = ray_exactly_through(v[r.integer(0, 3)], r, 0.5);
+      return;
+    }
+    case 1:
+      c.ray = ray_towards(to_float(origin), to_float(point_in(c.triangles[r.integer(0, 1)], r)));
+      return;
+    default: {  // beside the pair, in its plane
+      const Vec3d off = size * log_uniform(r, 0, 1) * normalize(r.uniform(-1, 1) * f.u + r.uniform(-1, 1) * f.v);
+      c.ray = ray_towards(to_float(origin), to_float(centre + size * f.to_world(Vec3d(0.5, 0, 0)) + off));
+      return;
+    }
+  }
+}
+
+}  // namespace wtcheck
