@@ -1,8 +1,12 @@
 // `tiny_far`: a pair of tiny triangles (edges 1e-6 to 1e-2) sharing an edge, 1e2 to 1e7
 // away from the ray origin. Section 3.2: for such triangles both products of an edge
 // function can round to the same float, which without the double fallback counts as
-// a hit far beside the triangle. Rays aim exactly at a vertex, at interior points, and
-// just beside the pair (one to ten triangle sizes off).
+// a hit far beside the triangle. Rays aim exactly at a vertex, at interior points, just
+// beside the pair (one to ten triangle sizes off), and far beside it (1e3 to 1e8 sizes
+// off in its plane): Section 3.2's false positives lie "in areas far away from the
+// triangle", where the triangle subtends less than about 2^-24 rad in the sheared plane
+// and both products of an edge round to the same float. Rays just beside it never
+// trigger them (measured: 0 in 100k cases before this mode existed).
 #include "generators/families.h"
 #include "generators/generator.h"
 #include "generators/patch_builder.h"
@@ -24,7 +28,7 @@ void make_tiny_far(std::uint64_t seed, std::uint64_t index, Case& c) {
   const std::vector<Vec3f> v = place(p, f, size, centre);
   emit(p, v, c);
   const Vec3d origin(r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-1, 1));
-  switch (r.integer(0, 2)) {
+  switch (r.integer(0, 3)) {
     case 0: {  // exactly through a vertex, from 1/2 to 3/2 of its distance
       c.ray = ray_exactly_through(v[r.integer(0, 3)], r, 0.5);
       return;
@@ -32,8 +36,9 @@ void make_tiny_far(std::uint64_t seed, std::uint64_t index, Case& c) {
     case 1:
       c.ray = ray_towards(to_float(origin), to_float(point_in(c.triangles[r.integer(0, 1)], r)));
       return;
-    default: {  // beside the pair, in its plane
-      const Vec3d off = size * log_uniform(r, 0, 1) * normalize(r.uniform(-1, 1) * f.u + r.uniform(-1, 1) * f.v);
+    default: {  // just beside (1..10 sizes) or far beside (1e3..1e8 sizes) the pair, in its plane
+      const double miss = r.coin() ? log_uniform(r, 0, 1) : log_uniform(r, 3, 8);
+      const Vec3d off = size * miss * normalize(r.uniform(-1, 1) * f.u + r.uniform(-1, 1) * f.v);
       c.ray = ray_towards(to_float(origin), to_float(centre + size * f.to_world(Vec3d(0.5, 0, 0)) + off));
       return;
     }

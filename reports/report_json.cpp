@@ -23,17 +23,27 @@ json report_to_json(const CampaignResult& r) {
                     {"fallbacks", c.fallbacks},
                     {"nonfinite_results", c.nonfinite_results},
                     {"t_error_ulps_max", c.t_error_ulps_max},
+                    {"metamorphic_violations", c.metamorphic_violations},
+                    {"metamorphic_outside_band", c.metamorphic_outside_band},
+                    {"metamorphic_by_relation", {{"cyclic", c.metamorphic_by_relation[0]},
+                                                 {"winding", c.metamorphic_by_relation[1]},
+                                                 {"scale", c.metamorphic_by_relation[2]},
+                                                 {"relabel", c.metamorphic_by_relation[3]}}},
                     {"ns_per_pair", row.ns_per_pair()}});
   }
   json gens = json::array();
-  for (const GeneratorSummary& g : r.generators) {
+  for (std::size_t k = 0; k < r.generators.size(); ++k) {
+    const GeneratorSummary& g = r.generators[k];
+    const GeneratorTiming tm = k < r.generator_timing.size() ? r.generator_timing[k] : GeneratorTiming{};
     json cats = json::object();
     for (std::size_t i = 0; i < g.categories.size(); ++i) cats[kCategoryNames[i]] = g.categories[i];
     gens.push_back({{"generator", g.generator},
                     {"cases", g.cases},
                     {"pairs", g.pairs},
                     {"oracle_categories", cats},
-                    {"in_band", g.in_band}});
+                    {"in_band", g.in_band},
+                    {"generation_fraction", tm.generation_fraction()},
+                    {"oracle_ns_per_pair", g.pairs ? 1e9 * tm.oracle_seconds / double(g.pairs) : 0.0}});
   }
   json kernels = json::array();
   for (const KernelMeta& k : r.kernels)

@@ -9,7 +9,7 @@ namespace {
 
 constexpr const char* kColumns[] = {"pairs",          "FN",          "FP",       "cracks",
                                     "double",         "bnd_miss",    "bnd_hit",  "fallback",
-                                    "nonfinite",      "t_ulps_max",  "ns/pair"};
+                                    "nonfinite",      "t_ulps_max",  "metamorph", "ns/pair"};
 
 std::vector<std::string> cells(const ResultRow& row) {
   const Counts& c = row.counts;
@@ -18,6 +18,7 @@ std::vector<std::string> cells(const ResultRow& row) {
           fmt::format("{}", c.double_hits),     fmt::format("{}", c.boundary_misses),
           fmt::format("{}", c.boundary_hits),   fmt::format("{}", c.fallbacks),
           fmt::format("{}", c.nonfinite_results), fmt::format("{}", c.t_error_ulps_max),
+          fmt::format("{}", c.metamorphic_violations),
           fmt::format("{:.1f}", row.ns_per_pair())};
 }
 
@@ -38,6 +39,10 @@ std::string summary_table(const CampaignResult& r) {
     for (const std::string& c : cells(row)) out += fmt::format(" {:>10}", c);
     out += "\n";
   }
+  out += "generation share of campaign time:";
+  for (std::size_t k = 0; k < r.generators.size() && k < r.generator_timing.size(); ++k)
+    out += fmt::format(" {} {:.1f}%", r.generators[k].generator, 100.0 * r.generator_timing[k].generation_fraction());
+  out += "\n";
   out += fmt::format("oracle: {:.1f} ns/pair, {} pairs, exact path {}, exact t {}; wall {:.1f} s\n",
                      r.oracle_ns_per_pair(), r.oracle_pairs, r.oracle_exact_path, r.oracle_exact_t,
                      r.wall_seconds);
@@ -63,13 +68,15 @@ std::string report_markdown(const CampaignResult& r) {
   md += "\nFN: false negatives, FP: false positives (outside the tolerance band); bnd_miss / bnd_hit: "
         "disagreements inside the band (tolerated). Backface-culling kernels are expected to hit "
         "front faces only.\n\n";
-  md += "## What the oracle saw\n\n| generator | pairs | in band |";
+  md += "## What the oracle saw\n\n| generator | generation share | pairs | in band |";
   for (const char* n : kCategoryNames) md += fmt::format(" {} |", n);
-  md += "\n|---|---:|---:|";
+  md += "\n|---|---:|---:|---:|";
   for (std::size_t i = 0; i < std::size(kCategoryNames); ++i) md += "---:|";
   md += "\n";
-  for (const GeneratorSummary& g : r.generators) {
-    md += fmt::format("| {} | {} | {} |", g.generator, g.pairs, g.in_band);
+  for (std::size_t k = 0; k < r.generators.size(); ++k) {
+    const GeneratorSummary& g = r.generators[k];
+    const double share = k < r.generator_timing.size() ? r.generator_timing[k].generation_fraction() : 0.0;
+    md += fmt::format("| {} | {:.1f}% | {} | {} |", g.generator, 100.0 * share, g.pairs, g.in_band);
     for (std::uint64_t c : g.categories) md += fmt::format(" {} |", c);
     md += "\n";
   }

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <thread>
 
+#include "campaign/metamorphic.h"
 #include "campaign/verdicts.h"
 #include "io/atomic_file.h"
 #include "io/case_io.h"
@@ -17,6 +18,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr std::uint64_t kChunk = 128;
+constexpr int kFailureKinds = kVerdictCount + kRelationCount;
+
+std::string failure_kind_name(int kind) {
+  if (kind < kVerdictCount) return std::string(to_string(Verdict(kind)));
+  return "metamorphic_" + std::string(to_string(Relation(kind - kVerdictCount)));
+}
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
@@ -40,7 +47,9 @@ struct Accum {
   std::vector<Counts> counts;        // [kernel * G + generator]
   std::vector<double> kernel_time;   // same index
   std::vector<GeneratorSummary> gen;
-  std::vector<std::vector<Candidate>> failures;  // [kernel * kVerdictCount + verdict]
+  std::vector<GeneratorTiming> timing;
+  // [kernel * kFailureKinds + kind]: the verdicts, then the metamorphic relations.
+  std::vector<std::vector<Candidate>> failures;
   double oracle_time = 0.0;
   oracle::Stats oracle_stats;
 };
@@ -64,7 +73,8 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
     a.counts.assign(NK * G, {});
     a.kernel_time.assign(NK * G, 0.0);
     a.gen.assign(G, {});
-    a.failures.assign(NK * kVerdictCount, {});
+    a.timing.assign(G, {});
+    a.failures.assign(NK * kFailureKinds, {});
   }
 
   const auto start = Clock::now();
@@ -74,6 +84,8 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
     std::vector<std::vector<oracle::PairResult>> verdicts;
     std::vector<std::vector<std::optional<KernelHit>>> hits;
     std::vector<CaseContext> contexts;
+    MetamorphicChecker metamorphic;
+    std::vector<char> band_flags;
     for (;;) {
       const std::uint64_t chunk = next_chunk.fetch_add(1);
       if (chunk >= total_chunks) break;
@@ -83,16 +95,20 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
       cases.resize(n);
       verdicts.resize(n);
       hits.resize(n);
+      const auto g0 = Clock::now();
       for (std::uint64_t i = 0; i < n; ++i) cfg.generators[g]->fill(cfg.seed, first + i, cases[i]);
 
       // The oracle, once per pair, shared by all kernels.
       const auto t0 = Clock::now();
+      a.timing[g].generation_seconds += seconds(t0 - g0);
       for (std::uint64_t i = 0; i < n; ++i) {
         verdicts[i].resize(cases[i].triangles.size());
         for (std::size_t t = 0; t < cases[i].triangles.size(); ++t)
           verdicts[i][t] = oracle::classify(cases[i].ray, cases[i].triangles[t], a.oracle_stats);
       }
-      a.oracle_time += seconds(Clock::now() - t0);
+      const double oracle_s = seconds(Clock::now() - t0);
+      a.oracle_time += oracle_s;
+      a.timing[g].oracle_seconds += oracle_s;
 
       if (contexts.size() < n) contexts.resize(n);
       GeneratorSummary& gs = a.gen[g];
@@ -120,11 +136,26 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
         for (std::uint64_t i = 0; i < n; ++i) {
           const CaseOutcome o = judge_case(contexts[i], kern.culls_backfaces, hits[i]);
           cnt += o.counts;
+          std::vector<Candidate>* kinds = &a.failures[k * kFailureKinds];
           for (int v = 0; v < kVerdictCount; ++v)
-            if (o.failed[v])
-              keep_smallest(a.failures[k * kVerdictCount + v], {g, first + i}, cfg.max_failures);
+            if (o.failed[v]) keep_smallest(kinds[v], {g, first + i}, cfg.max_failures);
+          band_flags.resize(cases[i].triangles.size());
+          for (std::size_t t = 0; t < band_flags.size(); ++t)
+            band_flags[t] = kern.culls_backfaces ? verdicts[i][t].in_band_cull : verdicts[i][t].in_band;
+          const MetamorphicResult mr = metamorphic.check(kern, cases[i], hits[i], band_flags);
+          const RelationMask bad = mr.violated;
+          cnt.metamorphic_outside_band += mr.outside_band != 0;
+          if (bad) {
+            ++cnt.metamorphic_violations;
+            for (int rel = 0; rel < kRelationCount; ++rel) {
+              if (!((bad >> rel) & 1u)) continue;
+              ++cnt.metamorphic_by_relation[rel];
+              keep_smallest(kinds[kVerdictCount + rel], {g, first + i}, cfg.max_failures);
+            }
+          }
         }
       }
+      a.timing[g].total_seconds += seconds(Clock::now() - g0);
       const std::uint64_t d = done_cases.fetch_add(n) + n;
       if (cfg.progress) cfg.progress(d, cfg.cases * G);
     }
@@ -151,6 +182,13 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
       for (int c = 0; c < oracle::kCategoryCount; ++c) s.categories[c] += a.gen[g].categories[c];
     }
     res.generators.push_back(s);
+    GeneratorTiming tm;
+    for (const Accum& a : acc) {
+      tm.generation_seconds += a.timing[g].generation_seconds;
+      tm.oracle_seconds += a.timing[g].oracle_seconds;
+      tm.total_seconds += a.timing[g].total_seconds;
+    }
+    res.generator_timing.push_back(tm);
   }
   oracle::Stats os;
   for (const Accum& a : acc) {
@@ -169,12 +207,12 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
       }
       res.rows.push_back(row);
     }
-    for (int v = 0; v < kVerdictCount; ++v) {
+    for (int v = 0; v < kFailureKinds; ++v) {
       std::vector<Candidate> all;
       for (const Accum& a : acc)
-        for (const Candidate& c : a.failures[k * kVerdictCount + v]) keep_smallest(all, c, cfg.max_failures);
+        for (const Candidate& c : a.failures[k * kFailureKinds + v]) keep_smallest(all, c, cfg.max_failures);
       for (const Candidate& c : all) {
-        FailureRecord f{std::string(cfg.kernels[k]->name), std::string(to_string(Verdict(v))),
+        FailureRecord f{std::string(cfg.kernels[k]->name), failure_kind_name(v),
                         std::string(cfg.generators[c.generator]->name), c.index, ""};
         if (!out_dir.empty()) {
           const Case cs = cfg.generators[c.generator]->make(cfg.seed, c.index);

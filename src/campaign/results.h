@@ -21,6 +21,12 @@ struct Counts {
   std::uint64_t fallbacks = 0;
   std::uint64_t nonfinite_results = 0;
   std::uint64_t t_error_ulps_max = 0;
+  // Cases on which a metamorphic relation failed, in total and per relation
+  // (cyclic, winding, scale, relabel).
+  std::uint64_t metamorphic_violations = 0;
+  std::array<std::uint64_t, 4> metamorphic_by_relation{};
+  // Of those, cases where a differing triangle's pair is outside the tolerance band.
+  std::uint64_t metamorphic_outside_band = 0;
 
   Counts& operator+=(const Counts& o) {
     cases += o.cases;
@@ -34,6 +40,9 @@ struct Counts {
     fallbacks += o.fallbacks;
     nonfinite_results += o.nonfinite_results;
     if (o.t_error_ulps_max > t_error_ulps_max) t_error_ulps_max = o.t_error_ulps_max;
+    metamorphic_violations += o.metamorphic_violations;
+    metamorphic_outside_band += o.metamorphic_outside_band;
+    for (std::size_t i = 0; i < metamorphic_by_relation.size(); ++i) metamorphic_by_relation[i] += o.metamorphic_by_relation[i];
     return *this;
   }
   bool operator==(const Counts&) const = default;
@@ -55,6 +64,14 @@ struct GeneratorSummary {
   std::array<std::uint64_t, 7> categories{};  // indexed by oracle::Category
   std::uint64_t in_band = 0;
   bool operator==(const GeneratorSummary&) const = default;
+};
+
+// Where one generator's campaign time went (sums over threads; not deterministic).
+struct GeneratorTiming {
+  double generation_seconds = 0.0;
+  double oracle_seconds = 0.0;
+  double total_seconds = 0.0;  // generation, oracle, kernels and judging
+  double generation_fraction() const { return total_seconds > 0 ? generation_seconds / total_seconds : 0.0; }
 };
 
 struct FailureRecord {
@@ -86,6 +103,7 @@ struct CampaignResult {
   std::vector<KernelMeta> kernels;
   std::vector<ResultRow> rows;
   std::vector<GeneratorSummary> generators;
+  std::vector<GeneratorTiming> generator_timing;  // aligned with `generators`
   std::vector<FailureRecord> failures;
   std::vector<std::string> gate_kernels;
   std::vector<std::string> gate_failed;  // gated kernels with false_negatives + cracks > 0

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "campaign/metamorphic.h"
 #include "campaign/verdicts.h"
 #include "cli/commands.h"
 #include "cli/options.h"
@@ -66,6 +67,12 @@ int run(const ReplayOptions& o) {
     nlohmann::json v = nlohmann::json::array();
     for (int i = 0; i < kVerdictCount; ++i)
       if (out.failed[i]) v.push_back(std::string(to_string(Verdict(i))));
+    MetamorphicChecker mc;
+    std::vector<char> band(c.triangles.size());
+    for (std::size_t t = 0; t < band.size(); ++t) band[t] = k->culls_backfaces ? verdicts[t].in_band_cull : verdicts[t].in_band;
+    const RelationMask bad = mc.check(*k, c, hits, band).violated;
+    for (int i = 0; i < kRelationCount; ++i)
+      if ((bad >> i) & 1u) v.push_back("metamorphic_" + std::string(to_string(Relation(i))));
     j["verdicts"][std::string(k->name)] = v;
   }
   if (o.json) {

@@ -1,0 +1,106 @@
+#include "campaign/metamorphic.h"
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+namespace wtcheck {
+namespace {
+
+bool same_bits(float a, float b) { return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b); }
+
+Vec3f relabel(const Vec3f& v) { return Vec3f(v[2], v[0], v[1]); }
+
+// Per triangle: 0 same, 1 differs (in band), 2 differs outside the band.
+struct Diff {
+  bool any = false, outside = false;
+  void add(bool differs, bool in_band) {
+    any = any || differs;
+    outside = outside || (differs && !in_band);
+  }
+};
+
+Diff decisions(std::span<const std::optional<KernelHit>> a, std::span<const std::optional<KernelHit>> b,
+               std::span<const char> in_band) {
+  Diff d;
+  for (std::size_t i = 0; i < a.size(); ++i) d.add(a[i].has_value() != b[i].has_value(), in_band[i] != 0);
+  return d;
+}
+
+}  // namespace
+
+std::string_view to_string(Relation r) {
+  constexpr std::string_view names[kRelationCount] = {"cyclic", "winding", "scale", "relabel"};
+  return names[int(r)];
+}
+
+MetamorphicResult MetamorphicChecker::check(const KernelInfo& kernel, const Case& c,
+                                            std::span<const std::optional<KernelHit>> hits,
+                                            std::span<const char> in_band) {
+  const std::size_t n = c.triangles.size();
+  MetamorphicResult res;
+  auto record = [&](Relation rel, const Diff& d) {
+    if (d.any) res.violated |= 1u << int(rel);
+    if (d.outside) res.outside_band |= 1u << int(rel);
+  };
+  out_.resize(n);
+  tris_.resize(n);
+  KernelStats stats;
+  auto run = [&](const Ray& ray) { kernel.impl->intersect(ray, tris_, out_, stats); };
+
+  // Cyclic permutation of every triangle's vertices.
+  for (std::size_t i = 0; i < n; ++i) tris_[i] = Triangle{{c.triangles[i][1], c.triangles[i][2], c.triangles[i][0]}};
+  run(c.ray);
+  record(Relation::cyclic, decisions(hits, out_, in_band));
+
+  // Reversed winding (two-sided kernels only).
+  if (!kernel.culls_backfaces) {
+    for (std::size_t i = 0; i < n; ++i) tris_[i] = Triangle{{c.triangles[i][0], c.triangles[i][2], c.triangles[i][1]}};
+    run(c.ray);
+    record(Relation::winding, decisions(hits, out_, in_band));
+  }
+
+  // Direction scaled by a power of two, when the scaled direction is exact.
+  for (std::size_t i = 0; i < n; ++i) tris_[i] = c.triangles[i];
+  for (const float s : {2.0f, 0.5f}) {
+    Ray r = c.ray;
+    r.dir = s * c.ray.dir;
+    bool exact = true;
+    for (int k = 0; k < 3; ++k) exact = exact && std::isfinite(r.dir[k]) && r.dir[k] / s == c.ray.dir[k];
+    // The range scales too: t' = t / s covers the same segment.
+    r.tnear = c.ray.tnear / s;
+    r.tfar = c.ray.tfar / s;
+    exact = exact && r.tnear * s == c.ray.tnear && (std::isinf(c.ray.tfar) || r.tfar * s == c.ray.tfar);
+    if (!exact) continue;
+    run(r);
+    Diff d;
+    for (std::size_t i = 0; i < n; ++i) {
+      bool differs = hits[i].has_value() != out_[i].has_value();
+      if (!differs && hits[i] && std::isfinite(hits[i]->t) && std::isfinite(out_[i]->t))
+        differs = !same_bits(out_[i]->t * s, hits[i]->t) || out_[i]->t * s / s != out_[i]->t;
+      d.add(differs, in_band[i] != 0);
+    }
+    record(Relation::scale, d);
+    break;
+  }
+
+  // Axes relabelled x -> y -> z (an even permutation: windings are kept).
+  Ray r = c.ray;
+  r.org = relabel(c.ray.org);
+  r.dir = relabel(c.ray.dir);
+  for (std::size_t i = 0; i < n; ++i)
+    tris_[i] = Triangle{{relabel(c.triangles[i][0]), relabel(c.triangles[i][1]), relabel(c.triangles[i][2])}};
+  run(r);
+  Diff d;
+  for (std::size_t i = 0; i < n; ++i) {
+    bool differs = hits[i].has_value() != out_[i].has_value();
+    if (!differs && hits[i])
+      differs = !same_bits(hits[i]->t, out_[i]->t) || !same_bits(hits[i]->u, out_[i]->u) ||
+                !same_bits(hits[i]->v, out_[i]->v);
+    d.add(differs, in_band[i] != 0);
+  }
+  record(Relation::relabel, d);
+  return res;
+}
+
+}  // namespace wtcheck
