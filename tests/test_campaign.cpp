@@ -7,6 +7,7 @@
 
 #include "adversarial_cases.h"
 #include "campaign/campaign.h"
+#include "campaign/metamorphic.h"
 #include "campaign/verdicts.h"
 #include "io/case_io.h"
 #include "oracle/oracle.h"
@@ -93,7 +94,12 @@ TEST(Campaign, SavedFailuresReplayFromTheFileAlone) {
     const CaseOutcome out = judge_case(make_case_context(c.triangles, o), false, hits);
     bool reproduced = false;
     for (int v = 0; v < kVerdictCount; ++v) reproduced |= out.failed[v] && to_string(Verdict(v)) == f.verdict;
-    EXPECT_TRUE(reproduced) << f.file;
+    std::vector<char> band;
+    for (const auto& r : o) band.push_back(r.in_band);
+    const RelationMask bad = MetamorphicChecker().check(*find_kernel(f.kernel), c, hits, band).violated;
+    for (int rel = 0; rel < kRelationCount; ++rel)
+      reproduced |= ((bad >> rel) & 1u) && "metamorphic_" + std::string(to_string(Relation(rel))) == f.verdict;
+    EXPECT_TRUE(reproduced) << f.verdict << " " << f.file;
   }
   std::filesystem::remove_all(dir);
 }
