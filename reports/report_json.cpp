@@ -54,7 +54,8 @@ json report_to_json(const CampaignResult& r) {
                         {"verdict", f.verdict},
                         {"generator", f.generator},
                         {"index", f.index},
-                        {"file", f.file}});
+                        {"file", f.file},
+                        {"shrunk_file", f.shrunk_file}});
   return {{"format", kReportFormat},
           {"version", r.build.version},
           {"seed", r.seed},

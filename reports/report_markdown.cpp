@@ -85,7 +85,8 @@ std::string report_markdown(const CampaignResult& r) {
   if (!r.failures.empty()) {
     md += "\n## Saved failures (replay with `wtcheck replay FILE`)\n\n";
     for (const FailureRecord& f : r.failures)
-      md += fmt::format("- {} {} ({} #{}): `{}`\n", f.kernel, f.verdict, f.generator, f.index, f.file);
+      md += fmt::format("- {} {} ({} #{}): `{}`{}\n", f.kernel, f.verdict, f.generator, f.index, f.file,
+                        f.shrunk_file.empty() ? "" : fmt::format(", shrunk: `{}`", f.shrunk_file));
   }
   return md;
 }

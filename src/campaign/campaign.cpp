@@ -6,8 +6,8 @@
 #include <mutex>
 #include <thread>
 
-#include "campaign/metamorphic.h"
-#include "campaign/verdicts.h"
+#include "campaign/failure_kinds.h"
+#include "campaign/shrink.h"
 #include "io/atomic_file.h"
 #include "io/case_io.h"
 #include "oracle/oracle.h"
@@ -18,12 +18,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr std::uint64_t kChunk = 128;
-constexpr int kFailureKinds = kVerdictCount + kRelationCount;
 
-std::string failure_kind_name(int kind) {
-  if (kind < kVerdictCount) return std::string(to_string(Verdict(kind)));
-  return "metamorphic_" + std::string(to_string(Relation(kind - kVerdictCount)));
-}
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
@@ -85,7 +80,6 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
     std::vector<std::vector<std::optional<KernelHit>>> hits;
     std::vector<CaseContext> contexts;
     MetamorphicChecker metamorphic;
-    std::vector<char> band_flags;
     for (;;) {
       const std::uint64_t chunk = next_chunk.fetch_add(1);
       if (chunk >= total_chunks) break;
@@ -134,25 +128,14 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
         Counts& cnt = a.counts[k * G + g];
         cnt.fallbacks += stats.fallbacks;
         for (std::uint64_t i = 0; i < n; ++i) {
-          const CaseOutcome o = judge_case(contexts[i], kern.culls_backfaces, hits[i]);
-          cnt += o.counts;
-          std::vector<Candidate>* kinds = &a.failures[k * kFailureKinds];
-          for (int v = 0; v < kVerdictCount; ++v)
-            if (o.failed[v]) keep_smallest(kinds[v], {g, first + i}, cfg.max_failures);
-          band_flags.resize(cases[i].triangles.size());
-          for (std::size_t t = 0; t < band_flags.size(); ++t)
-            band_flags[t] = kern.culls_backfaces ? verdicts[i][t].in_band_cull : verdicts[i][t].in_band;
-          const MetamorphicResult mr = metamorphic.check(kern, cases[i], hits[i], band_flags);
-          const RelationMask bad = mr.violated;
-          cnt.metamorphic_outside_band += mr.outside_band != 0;
-          if (bad) {
-            ++cnt.metamorphic_violations;
-            for (int rel = 0; rel < kRelationCount; ++rel) {
-              if (!((bad >> rel) & 1u)) continue;
-              ++cnt.metamorphic_by_relation[rel];
-              keep_smallest(kinds[kVerdictCount + rel], {g, first + i}, cfg.max_failures);
-            }
-          }
+          const KernelOutcome o = find_failures(kern, cases[i], contexts[i], hits[i], metamorphic);
+          cnt += o.verdicts.counts;
+          cnt.metamorphic_outside_band += o.metamorphic.outside_band != 0;
+          cnt.metamorphic_violations += o.metamorphic.violated != 0;
+          for (int rel = 0; rel < kRelationCount; ++rel) cnt.metamorphic_by_relation[rel] += (o.metamorphic.violated >> rel) & 1u;
+          for (int kind = 0; kind < kFailureKinds; ++kind)
+            if ((o.failures >> kind) & 1u)
+              keep_smallest(a.failures[k * kFailureKinds + kind], {g, first + i}, cfg.max_failures);
         }
       }
       a.timing[g].total_seconds += seconds(Clock::now() - g0);
@@ -216,10 +199,18 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
                         std::string(cfg.generators[c.generator]->name), c.index, ""};
         if (!out_dir.empty()) {
           const Case cs = cfg.generators[c.generator]->make(cfg.seed, c.index);
-          const std::filesystem::path rel = std::filesystem::path("failures") / f.kernel / f.verdict /
-                                            (case_content_hash(cs) + ".json");
+          const std::filesystem::path dir = std::filesystem::path("failures") / f.kernel / f.verdict;
+          const std::filesystem::path rel = dir / (case_content_hash(cs) + ".json");
           write_file_atomic(out_dir / rel, case_to_json(cs).dump(2) + "\n");
           f.file = rel.generic_string();
+          // The first failure of each kernel and kind is also saved shrunk.
+          if (&c == &all.front() && cfg.shrink) {
+            ShrinkStats st;
+            Case small = shrink_case(cs, *cfg.kernels[k], v, st, cfg.shrink_evaluations);
+            const std::filesystem::path srel = dir / (case_content_hash(small) + ".min.json");
+            write_file_atomic(out_dir / srel, case_to_json(small).dump(2) + "\n");
+            f.shrunk_file = srel.generic_string();
+          }
         }
         res.failures.push_back(f);
       }

@@ -21,6 +21,8 @@ struct CampaignConfig {
   unsigned threads = 1;
   unsigned max_failures = 5;  // saved examples per kernel and verdict
   std::vector<const KernelInfo*> gate;
+  bool shrink = true;                       // shrink the first failure of each kernel and kind
+  std::uint64_t shrink_evaluations = 4000;  // budget per shrink
   // Called from worker threads with (cases done, cases total); may be empty.
   std::function<void(std::uint64_t, std::uint64_t)> progress;
 };

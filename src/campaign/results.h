@@ -79,7 +79,8 @@ struct FailureRecord {
   std::string verdict;  // false_negative, false_positive, crack, double_hit, nonfinite_result
   std::string generator;
   std::uint64_t index = 0;
-  std::string file;  // path relative to the output folder
+  std::string file;         // path relative to the output folder
+  std::string shrunk_file;  // the first failure of each kernel and kind, shrunk (relative path)
 };
 
 struct KernelMeta {

@@ -4,8 +4,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "campaign/metamorphic.h"
-#include "campaign/verdicts.h"
+#include "campaign/failure_kinds.h"
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "io/case_io.h"
@@ -63,16 +62,11 @@ int run(const ReplayOptions& o) {
     for (const auto& h : hits)
       list.push_back({{"hit", h.has_value()}, {"t", h ? nlohmann::json(hex_float(h->t)) : nlohmann::json(nullptr)}});
     j["kernels"][std::string(k->name)] = list;
-    const CaseOutcome out = judge_case(ctx, k->culls_backfaces, hits);
+    MetamorphicChecker checker;
+    const FailureMask failed = find_failures(*k, c, ctx, hits, checker).failures;
     nlohmann::json v = nlohmann::json::array();
-    for (int i = 0; i < kVerdictCount; ++i)
-      if (out.failed[i]) v.push_back(std::string(to_string(Verdict(i))));
-    MetamorphicChecker mc;
-    std::vector<char> band(c.triangles.size());
-    for (std::size_t t = 0; t < band.size(); ++t) band[t] = k->culls_backfaces ? verdicts[t].in_band_cull : verdicts[t].in_band;
-    const RelationMask bad = mc.check(*k, c, hits, band).violated;
-    for (int i = 0; i < kRelationCount; ++i)
-      if ((bad >> i) & 1u) v.push_back("metamorphic_" + std::string(to_string(Relation(i))));
+    for (int i = 0; i < kFailureKinds; ++i)
+      if ((failed >> i) & 1u) v.push_back(failure_kind_name(i));
     j["verdicts"][std::string(k->name)] = v;
   }
   if (o.json) {

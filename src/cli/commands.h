@@ -12,5 +12,6 @@ using Action = std::function<int()>;
 void add_list_commands(CLI::App& app, Action& action);
 void add_campaign_command(CLI::App& app, Action& action);
 void add_replay_command(CLI::App& app, Action& action);
+void add_shrink_command(CLI::App& app, Action& action);
 
 }  // namespace wtcheck::cli

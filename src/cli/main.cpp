@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   wtcheck::cli::add_list_commands(app, action);
   wtcheck::cli::add_campaign_command(app, action);
   wtcheck::cli::add_replay_command(app, action);
+  wtcheck::cli::add_shrink_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
