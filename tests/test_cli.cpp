@@ -224,19 +224,39 @@ TEST_F(Cli, MollerTrumboreFailsItsGateAndItsCracksReplay) {
 
   // The saved crack examples, and the report's record of them.
   const fs::path crack_dir = out / "failures" / "moller_trumbore" / "crack";
-  std::vector<fs::path> files;
+  std::vector<fs::path> files, shrunk;
   if (fs::is_directory(crack_dir))
-    for (const auto& e : fs::directory_iterator(crack_dir))
-      if (e.path().extension() == ".json") files.push_back(e.path());
+    for (const auto& e : fs::directory_iterator(crack_dir)) {
+      const std::string name = e.path().filename().string();
+      if (name.size() > 9 && name.substr(name.size() - 9) == ".min.json")
+        shrunk.push_back(e.path());
+      else if (e.path().extension() == ".json")
+        files.push_back(e.path());
+    }
   ASSERT_FALSE(files.empty()) << "no crack cases under " << crack_dir;
   std::sort(files.begin(), files.end());
-  int recorded = 0;
+  int recorded = 0, recorded_shrunk = 0;
   for (const json& f : report.at("failures")) {
     if (f.at("kernel") != "moller_trumbore" || f.at("verdict") != "crack") continue;
     ++recorded;
     EXPECT_TRUE(fs::is_regular_file(out / f.at("file").get<std::string>())) << f;
+    if (!f.at("shrunk_file").get<std::string>().empty()) {
+      ++recorded_shrunk;
+      EXPECT_TRUE(fs::is_regular_file(out / f.at("shrunk_file").get<std::string>())) << f;
+    }
   }
   EXPECT_EQ(recorded, int(files.size()));
+  // The first crack is also saved shrunk, named by its own content hash; it still cracks.
+  ASSERT_EQ(recorded_shrunk, 1);
+  ASSERT_EQ(shrunk.size(), 1u);
+  {
+    const wtcheck::Case small = wtcheck::load_case(shrunk.front());
+    EXPECT_EQ(shrunk.front().filename().string(), wtcheck::case_content_hash(small) + ".min.json");
+    const std::vector<std::string> rs = {"replay", shrunk.front().string(), "--json", "--kernels", "moller_trumbore"};
+    const RunResult r2 = run(rs);
+    ASSERT_EQ(r2.code, 0) << describe(rs, r2);
+    EXPECT_TRUE(array_contains(json::parse(r2.out).at("verdicts").at("moller_trumbore"), "crack")) << r2.out;
+  }
   // Saved failures are named by their content hash (docs/formats.md).
   for (const fs::path& f : files) {
     const wtcheck::Case c = wtcheck::load_case(f);
