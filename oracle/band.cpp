@@ -1,5 +1,6 @@
 #include "oracle/band.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/shear_axes.h"
@@ -89,7 +90,8 @@ Band compute_band(const Ray& ray, const Triangle& tri) {
   // kernel's float evaluation error of its depth test: each float U carries at most
   // 2 eps M_k + 2 eta, and T and bound * det add at most 3 eps of their terms
   // (docs/band.md). The midpoint sum has at most 4u of its terms' magnitudes as error.
-  auto side = [&](double bound) {
+  // Enclosure of (T - bound det) including the kernel's evaluation error.
+  auto depth = [&](double bound) {
     double n = 0.0, spread = 0.0, terms = 0.0, err_mag = 0.0, err_cnt = 1.0;
     for (int k = 0; k < 3; ++k) {
       const double dzk = z[k].m - bound;
@@ -101,9 +103,30 @@ Band compute_band(const Ray& ray, const Triangle& tri) {
       err_mag += m[k] * (adz + rzk + std::fabs(bound));
       err_cnt += adz + rzk + std::fabs(bound);
     }
-    const double r = (spread + 4 * kU * terms + 8 * kEps * err_mag + 8 * kEta * err_cnt) * kGrow;
-    return sign(Enc{n, r}) * b.det_sign;  // +1: t > bound robustly, -1: t < bound robustly
+    return Enc{n, (spread + 4 * kU * terms + 8 * kEps * err_mag + 8 * kEta * err_cnt) * kGrow};
   };
+  // +1: t > bound robustly, -1: t < bound robustly, 0: undecided.
+  auto side = [&](double bound) { return sign(depth(bound)) * b.det_sign; };
+  // The kernel's t = fl(fl(T) * fl(1 / fl(det))): T within depth(0); det within the
+  // perturbed range plus 2 eps M_k + 2 eta per float edge value and 2 eps for its two
+  // additions; the reciprocal and the product add (1 + eps)^2 < 1 + 3 eps.
+  {
+    double err_det = 8 * kEta;
+    for (int k = 0; k < 3; ++k) err_det += 2 * kEps * m[k] + 2 * kEps * std::fabs(e[k].m) + 2 * kEps * e[k].r;
+    const Enc dk{det.m, (det.r + err_det) * kGrow};
+    if (sign(dk) != 0) {
+      const Enc T = depth(0.0);
+      const double tl = T.m - T.r, th = T.m + T.r, dl = dk.m - dk.r, dh = dk.m + dk.r;
+      const double q[4] = {tl / dl, tl / dh, th / dl, th / dh};
+      double lo = q[0], hi = q[0];
+      for (double x : q) lo = std::min(lo, x), hi = std::max(hi, x);
+      // Outward: the quotients above round by at most u, the kernel's final steps by 3 eps.
+      const double widen = 3 * kEps + 4 * kU;
+      b.t_lo = lo - widen * std::fabs(lo) - 0x1p-149;
+      b.t_hi = hi + widen * std::fabs(hi) + 0x1p-149;
+      b.t_bounded = std::isfinite(b.t_lo) && std::isfinite(b.t_hi);
+    }
+  }
   const int near_side = side(ray.tnear);
   const int far_side = std::isfinite(ray.tfar) ? side(ray.tfar) : -1;
   if (near_side > 0 && far_side < 0)

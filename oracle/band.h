@@ -16,6 +16,11 @@ struct Band {
   int det_sign = 0;           // sign of U + V + W over all perturbations (0: may flip)
   RangeState range = RangeState::uncertain;  // the depth test over all perturbations
   double box[3][4] = {};  // per vertex: outward x lo, x hi, y lo, y hi of its perturbation box
+  // An enclosure of the t a watertight-family kernel computes (Section 3.3's vertex
+  // perturbation plus its float evaluation of T, det and T / det); set when det is
+  // bounded away from 0.
+  bool t_bounded = false;
+  double t_lo = 0.0, t_hi = 0.0;
 };
 
 Band compute_band(const Ray& ray, const Triangle& tri);

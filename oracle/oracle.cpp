@@ -249,6 +249,9 @@ PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
   for (int k = 0; k < 3; ++k) r.edge_robust[k] = std::int8_t(b.robust[k]);
   r.range_robust = b.range != RangeState::uncertain;
   r.facing_robust = r.facing != 0 && b.det_sign == r.facing;
+  r.t_bounded = b.t_bounded;
+  r.t_lo = b.t_lo;
+  r.t_hi = b.t_hi;
   const bool all_pos = b.robust[0] > 0 && b.robust[1] > 0 && b.robust[2] > 0;
   const bool all_neg = b.robust[0] < 0 && b.robust[1] < 0 && b.robust[2] < 0;
   const bool any_pos = b.robust[0] > 0 || b.robust[1] > 0 || b.robust[2] > 0;

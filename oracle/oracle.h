@@ -46,6 +46,10 @@ struct PairResult {
   bool in_band = false;       // the two-sided decision can flip inside the band
   bool in_band_cull = false;  // the front-face-only decision can flip inside the band
   float t = 0.0f;             // exact t rounded to nearest float; set for hits only
+  // An enclosure of the t a watertight-family kernel reports for this pair (its
+  // Section 3.3 perturbation plus float evaluation; docs/band.md); valid when t_bounded.
+  bool t_bounded = false;
+  double t_lo = 0.0, t_hi = 0.0;
 };
 
 struct Stats {

@@ -154,7 +154,7 @@ CaseOutcome judge_case(const CaseContext& ctx, bool cull,
     if (!got && expected) ++(in_band ? c.boundary_misses : c.false_negatives);
     if (got) {
       const KernelHit& h = *hits[i];
-      if (!std::isfinite(h.t) || !std::isfinite(h.u) || !std::isfinite(h.v)) {
+      if (!std::isfinite(h.t) || !std::isfinite(h.u) || !std::isfinite(h.v) || !std::isfinite(h.w)) {
         ++c.nonfinite_results;
       } else if (oracle::is_hit(r.category)) {
         const std::uint64_t e = ulps_between(h.t, r.t);

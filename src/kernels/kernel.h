@@ -11,11 +11,13 @@
 
 namespace wtcheck {
 
-// A reported hit; the hit point is (1-u-v) a + u b + v c.
+// A reported hit; the hit point is w a + u b + v c, where the kernel's own w is
+// reported too (it need not equal 1 - u - v in float).
 struct KernelHit {
   float t = 0.0f;
   float u = 0.0f;
   float v = 0.0f;
+  float w = 0.0f;
 };
 
 // Counters a kernel updates while it runs.

@@ -42,7 +42,7 @@ std::optional<KernelHit> moller_trumbore_intersect(const MollerTrumboreRay<Real>
   // Distance; the 1997 code returns it unchecked, the harness applies the ray's open range.
   const Real t = dot(edge2, qvec) * inv_det;
   if (!(t > r.tnear && t < r.tfar)) return std::nullopt;
-  return KernelHit{float(t), float(u), float(v)};
+  return KernelHit{float(t), float(u), float(v), float(Real(1) - u - v)};
 }
 
 template <class Real>

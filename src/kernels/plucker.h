@@ -46,8 +46,8 @@ std::optional<KernelHit> plucker_intersect(const PluckerRay<Real>& r, const Tria
   if (nd == Real(0)) return std::nullopt;
   const Real t = dot(n, a - r.org) / nd;
   if (!(t > r.tnear && t < r.tfar)) return std::nullopt;
-  // The weight of b is the side against the opposite edge c -> a, likewise for c.
-  return KernelHit{float(t), float(sca / sum), float(sab / sum)};
+  // The weight of b is the side against the opposite edge c -> a, likewise for c and a.
+  return KernelHit{float(t), float(sca / sum), float(sab / sum), float(sbc / sum)};
 }
 
 template <class Real>

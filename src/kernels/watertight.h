@@ -101,9 +101,9 @@ std::optional<KernelHit> watertight_intersect(const WatertightRay<Real>& r, cons
   const Real sT = det < Real(0) ? -T : T;
   const Real sdet = det < Real(0) ? -det : det;
   if (sT <= r.tnear * sdet || sT >= r.tfar * sdet) return std::nullopt;
-  // Normalise; u and v weight b and c.
+  // Normalise; u, v and w weight b, c and a.
   const Real rcpDet = Real(1) / det;
-  return KernelHit{float(T * rcpDet), float(V * rcpDet), float(W * rcpDet)};
+  return KernelHit{float(T * rcpDet), float(V * rcpDet), float(W * rcpDet), float(U * rcpDet)};
 }
 
 template <class Real, bool Cull, bool Fallback>
