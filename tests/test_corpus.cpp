@@ -1,5 +1,6 @@
-// Replays every case of tests/corpus/ and checks each kernel's verdicts against the
-// `expected` map stored in the file (kernel name -> list of failure verdicts).
+// Replays every case of tests/corpus/ and checks each kernel's failures (verdicts and
+// metamorphic relations, through find_failures) against the `expected` map stored in
+// the file (kernel name -> list of failure kinds).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "campaign/verdicts.h"
+#include "campaign/failure_kinds.h"
 #include "io/case_io.h"
 #include "kernels/registry.h"
 #include "oracle/oracle.h"
@@ -32,20 +33,13 @@ TEST_P(Corpus, KernelsGiveTheRecordedVerdicts) {
   std::ifstream in(path);
   const nlohmann::json j = nlohmann::json::parse(in);
   ASSERT_TRUE(j.contains("expected")) << path;
-  oracle::Stats st;
-  std::vector<oracle::PairResult> o;
-  for (const Triangle& t : c.triangles) o.push_back(oracle::classify(c.ray, t, st));
-  const CaseContext ctx = make_case_context(c.triangles, o);
   for (const auto& [name, verdicts] : j["expected"].items()) {
     const KernelInfo* k = find_kernel(name);
     ASSERT_NE(k, nullptr) << name;
-    std::vector<std::optional<KernelHit>> hits(c.triangles.size());
-    KernelStats ks;
-    k->impl->intersect(c.ray, c.triangles, hits, ks);
-    const CaseOutcome out = judge_case(ctx, k->culls_backfaces, hits);
+    const FailureMask failed = find_failures(*k, c);
     std::set<std::string> got, want;
-    for (int v = 0; v < kVerdictCount; ++v)
-      if (out.failed[v]) got.insert(std::string(to_string(Verdict(v))));
+    for (int v = 0; v < kFailureKinds; ++v)
+      if ((failed >> v) & 1u) got.insert(failure_kind_name(v));
     for (const auto& v : verdicts) want.insert(v.get<std::string>());
     EXPECT_EQ(got, want) << name << " on " << GetParam();
   }
