@@ -21,7 +21,7 @@ namespace wtcheck::cli {
 namespace {
 
 // The default budget: all kernels on all generators in about a minute on 2 cores.
-constexpr const char* kDefaultCases = "300000";
+constexpr const char* kDefaultCases = "250000";
 constexpr std::uint64_t kMaxCases = 1'000'000'000'000ull;
 
 struct CampaignOptions {
