@@ -17,15 +17,8 @@ void make_large_offset(std::uint64_t seed, std::uint64_t index, Case& c) {
   reset_case(c, "large_offset", seed, index);
   const bool fan = r.coin();
   c.topology = fan ? Topology::fan : Topology::shared_edge;
-  IndexedPatch p;
-  p.vertices.push_back(Vec3d(0, 0, 0));
   const int k = fan ? int(r.integer(3, 16)) : 2;
-  const double fold = r.coin() ? 0.0 : r.uniform(-0.5, 0.5);
-  for (int i = 0; i <= k; ++i) {
-    const double th = (fan ? 2 * M_PI : 0.75 * M_PI) * (i + r.uniform(-0.2, 0.2)) / k;
-    p.vertices.push_back(Vec3d(std::cos(th), std::sin(th), fold * r.uniform(-1, 1)));
-  }
-  for (int i = 0; i < k; ++i) p.faces.push_back({0, 1 + i, fan ? 1 + (i + 1) % k : 2 + i});
+  const IndexedPatch p = hub_patch(r, fan, k, 0.2, r.coin() ? 0.0 : r.uniform(-0.5, 0.5));
   const double shift = log_uniform(r, 3, 7);
   const std::vector<Vec3f> v = place(p, random_frame(r), 1.0, shift * unit_vector(r));
   emit(p, v, c);

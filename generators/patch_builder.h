@@ -56,6 +56,22 @@ inline void emit(const IndexedPatch& p, const std::vector<Vec3f>& placed, Case& 
   for (const auto& f : p.faces) c.triangles.push_back(Triangle{{placed[f[0]], placed[f[1]], placed[f[2]]}});
 }
 
+// A hub patch: vertex 0 is the hub, k + 1 rim vertices around it on the unit circle
+// (angles jittered by up to `jitter` of a step), lifted by fold * U(-1, 1). A fan closes
+// the k triangles around the hub (a full turn); otherwise k triangles span three
+// quarters of a turn (k = 2: an edge pair sharing the edge from the hub to rim vertex 2).
+inline IndexedPatch hub_patch(Rng& r, bool fan, int k, double jitter, double fold) {
+  IndexedPatch p;
+  p.vertices.push_back(Vec3d(0, 0, 0));
+  const double turn = fan ? 2 * M_PI : 0.75 * M_PI;
+  for (int i = 0; i <= k; ++i) {
+    const double th = turn * (i + r.uniform(-jitter, jitter)) / k;
+    p.vertices.push_back(Vec3d(std::cos(th), std::sin(th), fold * r.uniform(-1, 1)));
+  }
+  for (int i = 0; i < k; ++i) p.faces.push_back({0, 1 + i, fan ? 1 + (i + 1) % k : 2 + i});
+  return p;
+}
+
 // A ray from `origin` towards `target` (both already floats).
 inline Ray ray_towards(const Vec3f& origin, const Vec3f& target) {
   Ray r;

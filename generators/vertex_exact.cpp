@@ -16,15 +16,8 @@ void make_vertex_exact(std::uint64_t seed, std::uint64_t index, Case& c) {
   reset_case(c, "vertex_exact", seed, index);
   const bool fan = r.coin();
   c.topology = fan ? Topology::fan : Topology::shared_edge;
-  IndexedPatch p;
-  p.vertices.push_back(Vec3d(0, 0, 0));
   const int k = fan ? int(r.integer(3, 12)) : 2;
-  const double fold = r.coin() ? 0.0 : r.uniform(-1, 1);
-  for (int i = 0; i <= k; ++i) {
-    const double th = (fan ? 2 * M_PI : 0.75 * M_PI) * (i + r.uniform(-0.3, 0.3)) / k;
-    p.vertices.push_back(Vec3d(std::cos(th), std::sin(th), fold * r.uniform(-1, 1)));
-  }
-  for (int i = 0; i < k; ++i) p.faces.push_back({0, 1 + i, fan ? 1 + (i + 1) % k : 2 + i});
+  const IndexedPatch p = hub_patch(r, fan, k, 0.3, r.coin() ? 0.0 : r.uniform(-1, 1));
   const double scale = log_uniform(r, -2, 2);
   const Vec3d offset = scale * Vec3d(r.uniform(-8, 8), r.uniform(-8, 8), r.uniform(-8, 8));
   const std::vector<Vec3f> v = place(p, random_frame(r), scale, offset);
