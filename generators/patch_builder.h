@@ -56,15 +56,16 @@ inline void emit(const IndexedPatch& p, const std::vector<Vec3f>& placed, Case& 
   for (const auto& f : p.faces) c.triangles.push_back(Triangle{{placed[f[0]], placed[f[1]], placed[f[2]]}});
 }
 
-// A hub patch: vertex 0 is the hub, k + 1 rim vertices around it on the unit circle
-// (angles jittered by up to `jitter` of a step), lifted by fold * U(-1, 1). A fan closes
-// the k triangles around the hub (a full turn); otherwise k triangles span three
-// quarters of a turn (k = 2: an edge pair sharing the edge from the hub to rim vertex 2).
+// A hub patch: vertex 0 is the hub, rim vertices around it on the unit circle (angles
+// jittered by up to `jitter` of a step), lifted by fold * U(-1, 1). A fan has k rim
+// vertices and closes its k triangles around the hub (a full turn); otherwise k + 1 rim
+// vertices carry k triangles over three quarters of a turn (k = 2: an edge pair sharing
+// the edge from the hub to rim vertex 2). Every vertex is used by some triangle.
 inline IndexedPatch hub_patch(Rng& r, bool fan, int k, double jitter, double fold) {
   IndexedPatch p;
   p.vertices.push_back(Vec3d(0, 0, 0));
   const double turn = fan ? 2 * M_PI : 0.75 * M_PI;
-  for (int i = 0; i <= k; ++i) {
+  for (int i = 0; i < (fan ? k : k + 1); ++i) {
     const double th = turn * (i + r.uniform(-jitter, jitter)) / k;
     p.vertices.push_back(Vec3d(std::cos(th), std::sin(th), fold * r.uniform(-1, 1)));
   }

@@ -18,7 +18,8 @@ const GeneratorInfo kGenerators[] = {
              "spokes, inside", &make_fans},
     {"shared_edges", "two triangles sharing an edge, opening 0..180 degrees, both windings; rays at "
                      "edge points (exact or rounded)", &make_shared_edges},
-    {"grazing", "rays at 1e-8..1e-2 rad to the plane hitting well inside", &make_grazing},
+    {"grazing", "rays at 1e-8..1e-2 rad to the plane hitting well inside (coordinate planes below "
+                "1e-5 rad)", &make_grazing},
     {"huge_near", "a triangle 1e6 times larger than its distance to the ray origin", &make_huge_near},
     {"large_offset", "fans and edge pairs with the ray origin, shifted 1e3..1e7 (shifted spheres)",
      &make_large_offset},

@@ -7,6 +7,9 @@
 // triangle", where the triangle subtends less than about 2^-24 rad in the sheared plane
 // and both products of an edge round to the same float. Rays just beside it never
 // trigger them (measured: 0 in 100k cases before this mode existed).
+#include <algorithm>
+#include <cmath>
+
 #include "generators/families.h"
 #include "generators/generator.h"
 #include "generators/patch_builder.h"
@@ -18,7 +21,13 @@ void make_tiny_far(std::uint64_t seed, std::uint64_t index, Case& c) {
   Rng r = case_rng(seed, "tiny_far", index);
   reset_case(c, "tiny_far", seed, index);
   c.topology = Topology::shared_edge;
-  const double size = log_uniform(r, -6, -2), dist = log_uniform(r, 2, 7);
+  // A triangle smaller than a few float spacings at its distance collapses when its
+  // vertices are rounded (the spacing is 2^-23 |x|: a 1e-6 triangle cannot exist 1e2
+  // away, a 1e-2 one not 1e7 away), so the size is drawn log-uniformly from
+  // [max(1e-6, s_min), max(1e-2, 4 s_min)] with s_min = 16 * 2^-24 * dist.
+  const double dist = log_uniform(r, 2, 7);
+  const double s_min = std::max(1e-6, 16 * 0x1p-24 * dist), s_max = std::max(1e-2, 4 * s_min);
+  const double size = log_uniform(r, std::log10(s_min), std::log10(s_max));
   IndexedPatch p;
   p.vertices = {Vec3d(0, 0, 0), Vec3d(1, 0, 0), Vec3d(r.uniform(0, 1), r.uniform(0.3, 1), 0),
                 Vec3d(r.uniform(0, 1), -r.uniform(0.3, 1), r.coin() ? 0.0 : r.uniform(-0.5, 0.5))};

@@ -38,7 +38,12 @@ int run(const ShrinkOptions& o) {
   small.generator = c.generator;
   small.seed = c.seed;
   small.index = c.index;
-  const std::string out = o.out.empty() ? o.file.substr(0, o.file.rfind(".json")) + ".min.json" : o.out;
+  // Default: beside the input, its ".json" suffix (if any) replaced by ".min.json".
+  std::string out = o.out;
+  if (out.empty()) {
+    const bool json_suffix = o.file.size() >= 5 && o.file.compare(o.file.size() - 5, 5, ".json") == 0;
+    out = (json_suffix ? o.file.substr(0, o.file.size() - 5) : o.file) + ".min.json";
+  }
   write_file_atomic(out, case_to_json(small).dump(2) + "\n");
   fmt::print("{} on {}: {} triangle(s) -> {}, significant bits {} -> {}, {} evaluations\nwrote {}\n",
              failure_kind_name(kind), o.kernel, st.triangles_before, st.triangles_after, st.bits_before,
