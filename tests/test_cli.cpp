@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_fixture.h"
 #include "io/case_io.h"
 #include "kernels/registry.h"
 
@@ -28,28 +29,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-struct RunResult {
-  int code = -1;  // exit status; -1 when the process did not exit normally
-  std::string out, err;
-};
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using wtcheck::testing::read_file;
+using wtcheck::testing::RunResult;
 
 void write_file(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary);
   out << text;
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
 }
 
 std::string join(const std::vector<std::string>& args) {
@@ -60,50 +45,7 @@ std::string join(const std::vector<std::string>& args) {
 
 // Each test gets a fresh folder under the system temp folder; the binary runs
 // with that folder as its working directory.
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    static std::atomic<int> counter{0};
-    std::random_device rd;
-    // Parameterised test names contain '/': keep the folder name flat.
-    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    for (char& c : name)
-      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    dir_ = fs::temp_directory_path() / ("wtcheck_test_cli_" + name + "_" + std::to_string(::getpid()) + "_" +
-                                        std::to_string(rd()) + "_" + std::to_string(counter++));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-
-  RunResult run(const std::vector<std::string>& args) {
-    const int n = runs_++;
-    const fs::path out = dir_ / ("stdout_" + std::to_string(n) + ".txt");
-    const fs::path err = dir_ / ("stderr_" + std::to_string(n) + ".txt");
-    std::string cmd = "cd ";
-    cmd.append(shell_quote(dir_.string())).append(" && ").append(shell_quote(WTCHECK_BIN));
-    for (const std::string& a : args) cmd.append(" ").append(shell_quote(a));
-    cmd.append(" </dev/null >").append(shell_quote(out.string()));
-    cmd.append(" 2>").append(shell_quote(err.string()));
-    const int status = std::system(cmd.c_str());
-    RunResult r;
-    r.code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = read_file(out);
-    r.err = read_file(err);
-    fs::remove(out);
-    fs::remove(err);
-    return r;
-  }
-
-  const fs::path& dir() const { return dir_; }
-
- private:
-  fs::path dir_;
-  int runs_ = 0;
-};
+class Cli : public wtcheck::testing::CliFixture {};
 
 // Describes a run for failure messages.
 std::string describe(const std::vector<std::string>& args, const RunResult& r) {

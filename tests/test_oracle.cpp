@@ -165,13 +165,21 @@ TEST(Oracle, BandIsConsistentWithExactDecision) {
     const Case c = testing::adversarial_case(11, i);
     for (const Triangle& t : c.triangles) {
       const auto r = oracle::classify(c.ray, t, st);
-      for (int k = 0; k < 3; ++k)
-        if (r.edge_robust[k] != 0) ASSERT_EQ(r.edge_robust[k], r.edge_sign[k]) << "case " << i;
+      for (int k = 0; k < 3; ++k) {
+        if (r.edge_robust[k] != 0) {
+          ASSERT_EQ(r.edge_robust[k], r.edge_sign[k]) << "case " << i;
+        }
+      }
       const bool robust_hit = !r.in_band && oracle::is_hit(r.category);
-      if (r.category == Category::edge || r.category == Category::vertex) ASSERT_TRUE(r.in_band);
-      if (robust_hit) ASSERT_EQ(r.category, Category::interior) << "case " << i;
-      if (!r.in_band_cull && oracle::is_hit(r.category) && r.facing > 0)
+      if (r.category == Category::edge || r.category == Category::vertex) {
+        ASSERT_TRUE(r.in_band);
+      }
+      if (robust_hit) {
+        ASSERT_EQ(r.category, Category::interior) << "case " << i;
+      }
+      if (!r.in_band_cull && oracle::is_hit(r.category) && r.facing > 0) {
         ASSERT_EQ(r.category, Category::interior);
+      }
     }
   }
 }

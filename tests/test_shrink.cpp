@@ -25,6 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include "campaign/failure_kinds.h"
+#include "cli_fixture.h"
 #include "campaign/shrink.h"
 #include "generators/generator.h"
 #include "io/case_io.h"
@@ -52,16 +53,8 @@ const KernelInfo& kernel_named(const char* name) {
 
 bool fails_with(const KernelInfo& k, const Case& c, int kind) { return ((find_failures(k, c) >> kind) & 1u) != 0; }
 
-// Significant bits summed over every coordinate, vertex copies included (the
-// shrinker's measure, recomputed here from significant_bits).
-int total_bits(const Case& c) {
-  int b = 0;
-  for (int k = 0; k < 3; ++k) b += significant_bits(c.ray.org[k]) + significant_bits(c.ray.dir[k]);
-  for (const Triangle& t : c.triangles)
-    for (int v = 0; v < 3; ++v)
-      for (int k = 0; k < 3; ++k) b += significant_bits(t[v][k]);
-  return b;
-}
+// Significant bits summed over every coordinate, vertex copies included.
+int total_bits(const Case& c) { return total_significant_bits(c); }
 
 bool same_bits(const Vec3f& a, const Vec3f& b) {
   for (int k = 0; k < 3; ++k)
@@ -333,57 +326,11 @@ TEST(ShrinkCase, RespectsTheEvaluationBudget) {
 
 // ---- the `wtcheck shrink` command ------------------------------------------------
 
-struct RunResult {
-  int code = -1;
-  std::string out, err;
-};
+using wtcheck::testing::read_file;
+using wtcheck::testing::RunResult;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-class ShrinkCli : public ::testing::Test {
+class ShrinkCli : public wtcheck::testing::CliFixture {
  protected:
-  void SetUp() override {
-    static std::atomic<int> counter{0};
-    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    for (char& ch : name)
-      if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-    dir_ = fs::temp_directory_path() / ("wtcheck_test_shrink_" + name + "_" + std::to_string(::getpid()) + "_" +
-                                        std::to_string(std::random_device{}()) + "_" + std::to_string(counter++));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-
-  // Runs wtcheck in the test's folder; stdout and stderr go to files there.
-  RunResult run(const std::vector<std::string>& args) {
-    const fs::path out = dir_ / ".stdout", err = dir_ / ".stderr";
-    std::string cmd = "cd " + quote(dir_.string()) + " && " + quote(WTCHECK_BIN);
-    for (const std::string& a : args) cmd += " " + quote(a);
-    cmd += " </dev/null >" + quote(out.string()) + " 2>" + quote(err.string());
-    const int status = std::system(cmd.c_str());
-    RunResult r;
-    r.code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    fs::remove(out);
-    fs::remove(err);
-    return r;
-  }
-
   fs::path save(const Case& c, const std::string& name) {
     const fs::path p = dir_ / name;
     std::ofstream(p, std::ios::binary) << case_to_json(c).dump(2) << "\n";
@@ -413,10 +360,6 @@ class ShrinkCli : public ::testing::Test {
     return out;
   }
 
-  const fs::path& dir() const { return dir_; }
-
- private:
-  fs::path dir_;
 };
 
 std::string describe(const std::vector<std::string>& args, const RunResult& r) {
@@ -463,7 +406,7 @@ TEST_F(ShrinkCli, WritesAMinimalCaseThatFailsTheSameWay) {
   const Case c = find_mt_case([](FailureMask m) { return m != 0; }, &mask);
   const int kind = lowest_kind(mask);  // the default: the first kind the case shows
   const fs::path in = save(c, "case.json");
-  const std::string before = slurp(in);
+  const std::string before = read_file(in);
   const std::vector<std::string> args = {"shrink", in.string(), "--kernel", "moller_trumbore", "--out", "small.json"};
   const RunResult r = run(args);
   ASSERT_EQ(r.code, 0) << describe(args, r);
@@ -471,9 +414,9 @@ TEST_F(ShrinkCli, WritesAMinimalCaseThatFailsTheSameWay) {
   ASSERT_TRUE(fs::exists(out)) << describe(args, r);
   EXPECT_EQ(r.out.rfind(failure_kind_name(kind) + " on moller_trumbore:", 0), 0u) << describe(args, r);
   EXPECT_NE(r.out.find("small.json"), std::string::npos) << describe(args, r);
-  EXPECT_EQ(slurp(in), before) << "the input file was modified";
+  EXPECT_EQ(read_file(in), before) << "the input file was modified";
 
-  const json j = json::parse(slurp(out));
+  const json j = json::parse(read_file(out));
   EXPECT_EQ(j.at("format"), "wtcheck-case/1");
   const Case small = load_case(out);
   EXPECT_EQ(small.generator, c.generator);

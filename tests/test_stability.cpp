@@ -85,7 +85,9 @@ TEST_P(Stability, WatertightResultsStayWithinTheirDerivedBounds) {
     EXPECT_EQ(t.t_outside, 0u) << kname << " of " << t.t_checked;
     EXPECT_EQ(t.metamorphic_outside_band, 0u) << kname;
     EXPECT_EQ(t.relabel_without_tie, 0u) << kname;
-    if (GetParam() != "subnormal" && !k.culls_backfaces) EXPECT_GT(t.t_checked, 0u) << kname;
+    if (GetParam() != "subnormal" && !k.culls_backfaces) {
+      EXPECT_GT(t.t_checked, 0u) << kname;
+    }
   }
 }
 

@@ -196,7 +196,7 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
         for (const Candidate& c : a.failures[k * kFailureKinds + v]) keep_smallest(all, c, cfg.max_failures);
       for (const Candidate& c : all) {
         FailureRecord f{std::string(cfg.kernels[k]->name), failure_kind_name(v),
-                        std::string(cfg.generators[c.generator]->name), c.index, ""};
+                        std::string(cfg.generators[c.generator]->name), c.index, "", ""};
         if (!out_dir.empty()) {
           const Case cs = cfg.generators[c.generator]->make(cfg.seed, c.index);
           const std::filesystem::path dir = std::filesystem::path("failures") / f.kernel / f.verdict;

@@ -36,12 +36,14 @@ std::vector<float> candidates(float x) {
   // Smaller exponents: the same significand, halved towards 1 in magnitude.
   int e;
   std::frexp(x, &e);
-  if (e > 1) c.push_back(std::ldexp(x, -(e - 1) / 2 - 1 + 1));
+  if (e > 1) c.push_back(std::ldexp(x, -(e - 1) / 2));
   if (e < 0) c.push_back(std::ldexp(x, (-e) / 2));
   return c;
 }
 
-int total_bits(const Case& c) {
+}  // namespace
+
+int total_significant_bits(const Case& c) {
   int b = 0;
   for (int k = 0; k < 3; ++k) b += significant_bits(c.ray.org[k]) + significant_bits(c.ray.dir[k]);
   for (const Triangle& t : c.triangles)
@@ -49,8 +51,6 @@ int total_bits(const Case& c) {
       for (int k = 0; k < 3; ++k) b += significant_bits(t[v][k]);
   return b;
 }
-
-}  // namespace
 
 int significant_bits(float f) {
   if (f == 0.0f || !std::isfinite(f)) return 0;
@@ -64,7 +64,7 @@ Case shrink_case(const Case& input, const KernelInfo& kernel, int kind, ShrinkSt
                  std::uint64_t max_evaluations) {
   Case c = input;
   stats.triangles_before = c.triangles.size();
-  stats.bits_before = total_bits(c);
+  stats.bits_before = total_significant_bits(c);
   auto fails = [&](const Case& x) {
     ++stats.evaluations;
     return ((find_failures(kernel, x) >> kind) & 1u) != 0;
@@ -122,7 +122,7 @@ Case shrink_case(const Case& input, const KernelInfo& kernel, int kind, ShrinkSt
     }
   }
   stats.triangles_after = c.triangles.size();
-  stats.bits_after = total_bits(c);
+  stats.bits_after = total_significant_bits(c);
   return c;
 }
 

@@ -24,5 +24,7 @@ Case shrink_case(const Case& c, const KernelInfo& kernel, int kind, ShrinkStats&
 
 // Significant bits of a float's significand (0 for zero).
 int significant_bits(float f);
+// Significant bits summed over every coordinate of the case (vertex copies included).
+int total_significant_bits(const Case& c);
 
 }  // namespace wtcheck
