@@ -42,9 +42,11 @@ Enc cross2(const Enc& x1, const Enc& y1, const Enc& x2, const Enc& y2, double& m
 
 Band compute_band(const Ray& ray, const Triangle& tri) {
   const ShearAxes ax = shear_axes(ray.dir);
-  const double dz = ray.dir[ax.kz];
-  // Rounded shear constants: |fl(Dx/Dz) - Dx/Dz| <= u |Dx/Dz| <= u (kz is dominant).
-  const double sx = double(ray.dir[ax.kx]) / dz, sy = double(ray.dir[ax.ky]) / dz;
+  // One reciprocal: rz = fl(1/Dz) errs by u relative, so the shear constants
+  // sx = fl(Dx rz) err by at most 2u (1 + u) |Dx/Dz| <= 2.01u (kz is dominant) and
+  // z midpoints fl(Z rz) by 2.01u of the exact z'.
+  const double rz = 1.0 / double(ray.dir[ax.kz]);
+  const double sx = double(ray.dir[ax.kx]) * rz, sy = double(ray.dir[ax.ky]) * rz;
   Enc x[3], y[3], z[3];
   for (int v = 0; v < 3; ++v) {
     // Float differences in double: exact or within u of the result.
@@ -54,15 +56,15 @@ Band compute_band(const Ray& ray, const Triangle& tri) {
     const double aX = std::fabs(X), aY = std::fabs(Y), aZ = std::fabs(Z);
     // Section 3.3: the kernel's float x' is within 5 eps (|x - Px| + |z - Pz|) of the exact
     // x'; subnormal results of its two rounded products add at most 2^-150 each (scaled by
-    // |z - Pz| for the first). The double midpoint below is within 5u (|X| + |Z|) of the
-    // exact x' (rounded differences, shear constant, product and difference), so
-    // 5 eps + 8u covers both.
+    // |z - Pz| for the first). The double midpoint below is within 6.1u (|X| + |Z|) of the
+    // exact x' (rounded differences u each, shear constant 2.01u, product and difference u
+    // each), so 5 eps + 8u covers both.
     const double floor_xy = kEta * (1.0 + 2.0 * aZ);
     x[v] = {X - sx * Z, ((5 * kEps + 8 * kU) * (aX + aZ) + floor_xy) * kGrow};
     y[v] = {Y - sy * Z, ((5 * kEps + 8 * kU) * (aY + aZ) + floor_xy) * kGrow};
     // z' = Sz (z - Pz): the kernel rounds three times, (1 + eps)^3 - 1 < 4 eps; the double
-    // midpoint Z / Dz is within 3u of the exact z'.
-    const double zm = Z / dz;
+    // midpoint Z rz is within 3.1u of the exact z' (Z itself may be rounded by u).
+    const double zm = Z * rz;
     z[v] = {zm, ((4 * kEps + 4 * kU) * std::fabs(zm) + kEta * (1.0 + 2.0 * aZ)) * kGrow};
   }
   Band b;
@@ -85,7 +87,10 @@ Band compute_band(const Ray& ray, const Triangle& tri) {
   const Enc det{det_m, (e[0].r + e[1].r + e[2].r + 2 * kU * (std::fabs(e[0].m) + std::fabs(e[1].m) +
                                                             std::fabs(e[2].m))) * kGrow};
   b.det_sign = sign(det);
-  if (b.det_sign == 0) return b;
+  // With two robustly opposite edge signs no perturbation is hit: the depth is moot.
+  const bool opposite = (b.robust[0] > 0 || b.robust[1] > 0 || b.robust[2] > 0) &&
+                        (b.robust[0] < 0 || b.robust[1] < 0 || b.robust[2] < 0);
+  if (b.det_sign == 0 || opposite) return b;
   // Sign of (T - bound det) = sum_k U_k (z'_k - bound) relative to det, widened by the
   // kernel's float evaluation error of its depth test: each float U carries at most
   // 2 eps M_k + 2 eta, and T and bound * det add at most 3 eps of their terms

@@ -14,7 +14,9 @@ struct Band {
   int robust[3] = {0, 0, 0};  // sign of U, V, W over all perturbations (0: may be zero)
   int zero_count = 0;         // how many of them may be zero
   int det_sign = 0;           // sign of U + V + W over all perturbations (0: may flip)
-  RangeState range = RangeState::uncertain;  // the depth test over all perturbations
+  // The depth test over all perturbations; left uncertain (and t unbounded) when two edge
+  // signs are robustly opposite, since no perturbation is then hit.
+  RangeState range = RangeState::uncertain;
   double box[3][4] = {};  // per vertex: outward x lo, x hi, y lo, y hi of its perturbation box
   // An enclosure of the t a watertight-family kernel computes (Section 3.3's vertex
   // perturbation plus its float evaluation of T, det and T / det); set when det is

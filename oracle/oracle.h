@@ -42,7 +42,9 @@ struct PairResult {
   // +1: the ray meets the front face (U + V + W > 0); -1: the back face; 0: parallel/degenerate.
   std::int8_t facing = 0;
   bool facing_robust = false;  // no perturbation inside the band flips `facing`
-  bool range_robust = false;  // the (tnear, tfar) decision cannot flip inside the band
+  // The (tnear, tfar) decision cannot flip inside the band (decided only for pairs that
+  // are not robust misses by two opposite edge signs).
+  bool range_robust = false;
   bool in_band = false;       // the two-sided decision can flip inside the band
   bool in_band_cull = false;  // the front-face-only decision can flip inside the band
   float t = 0.0f;             // exact t rounded to nearest float; set for hits only
