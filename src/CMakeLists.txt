@@ -9,6 +9,16 @@ add_library(wtcheck_kernels STATIC kernels/registry.cpp)
 add_library(wtcheck::kernels ALIAS wtcheck_kernels)
 target_link_libraries(wtcheck_kernels PUBLIC wtcheck::geometry)
 
+# The BVH and its traversals (kernels are called through their prepared-ray interface).
+add_library(wtcheck_bvh STATIC bvh/bvh_build.cpp bvh/traversal.cpp)
+add_library(wtcheck::bvh ALIAS wtcheck_bvh)
+target_link_libraries(wtcheck_bvh PUBLIC wtcheck::geometry wtcheck::kernels)
+
+# Scenes: procedural meshes and the effects they declare.
+add_library(wtcheck_scene STATIC scene/meshes.cpp scene/interior_visibility.cpp)
+add_library(wtcheck::scene ALIAS wtcheck_scene)
+target_link_libraries(wtcheck_scene PUBLIC wtcheck::bvh wtcheck::results wtcheck::generators Threads::Threads)
+
 # Case files and atomic writes.
 add_library(wtcheck_io STATIC io/case_io.cpp io/atomic_file.cpp)
 add_library(wtcheck::io ALIAS wtcheck_io)

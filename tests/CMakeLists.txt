@@ -9,7 +9,7 @@ target_link_libraries(wtcheck_boost_oracle PUBLIC wtcheck::geometry Boost::heade
 function(wtcheck_test name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE wtcheck::campaign wtcheck::reports wtcheck_boost_oracle
+  target_link_libraries(${name} PRIVATE wtcheck::campaign wtcheck::scene wtcheck::reports wtcheck_boost_oracle
                         GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     WTCHECK_BIN="$<TARGET_FILE:wtcheck>"
@@ -28,3 +28,4 @@ wtcheck_test(test_corpus test_corpus.cpp)
 wtcheck_test(test_generators test_generators.cpp)
 wtcheck_test(test_shrink test_shrink.cpp)
 wtcheck_test(test_stability test_stability.cpp)
+wtcheck_test(test_bvh test_bvh.cpp)

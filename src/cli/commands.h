@@ -13,5 +13,6 @@ void add_list_commands(CLI::App& app, Action& action);
 void add_campaign_command(CLI::App& app, Action& action);
 void add_replay_command(CLI::App& app, Action& action);
 void add_shrink_command(CLI::App& app, Action& action);
+void add_scene_command(CLI::App& app, Action& action);
 
 }  // namespace wtcheck::cli

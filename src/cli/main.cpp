@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   wtcheck::cli::add_campaign_command(app, action);
   wtcheck::cli::add_replay_command(app, action);
   wtcheck::cli::add_shrink_command(app, action);
+  wtcheck::cli::add_scene_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

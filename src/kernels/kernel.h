@@ -3,8 +3,11 @@
 #pragma once
 
 #include <cstdint>
+#include <new>
 #include <optional>
 #include <span>
+#include <type_traits>
+#include <utility>
 
 #include "geometry/ray.h"
 #include "geometry/triangle.h"
@@ -25,23 +28,45 @@ struct KernelStats {
   std::uint64_t fallbacks = 0;  // times the higher-precision edge fallback ran
 };
 
+// Type-erased storage for a kernel's per-ray set-up, so that a traversal can prepare
+// once and test triangles one at a time.
+struct PreparedRay {
+  alignas(16) unsigned char bytes[192];
+};
+
 class Kernel {
  public:
   virtual ~Kernel() = default;
   // Tests `ray` against every triangle of `tris`, writing one result per triangle.
   virtual void intersect(const Ray& ray, std::span<const Triangle> tris,
                          std::span<std::optional<KernelHit>> out, KernelStats& stats) const = 0;
+  // Per-ray set-up into `p`; then per-triangle tests; `set_tfar` narrows the range
+  // (a traversal looking for the closest hit).
+  virtual void prepare(const Ray& ray, PreparedRay& p) const = 0;
+  virtual std::optional<KernelHit> test(const PreparedRay& p, const Triangle& tri, KernelStats& stats) const = 0;
+  virtual void set_tfar(PreparedRay& p, float tfar) const = 0;
 };
 
 // Adapts an algorithm `Algo` with `Algo::prepare(ray)` (per-ray set-up) and
 // `Algo::intersect(prepared, tri, stats)` (per-triangle test) to `Kernel`.
 template <class Algo>
 class KernelAdapter final : public Kernel {
+  using Pre = decltype(Algo::prepare(std::declval<const Ray&>()));
+  static_assert(sizeof(Pre) <= sizeof(PreparedRay::bytes) && alignof(Pre) <= 16);
+  static_assert(std::is_trivially_copyable_v<Pre>);
+
  public:
   void intersect(const Ray& ray, std::span<const Triangle> tris,
                  std::span<std::optional<KernelHit>> out, KernelStats& stats) const override {
     const auto prepared = Algo::prepare(ray);
     for (std::size_t i = 0; i < tris.size(); ++i) out[i] = Algo::intersect(prepared, tris[i], stats);
+  }
+  void prepare(const Ray& ray, PreparedRay& p) const override { new (p.bytes) Pre(Algo::prepare(ray)); }
+  std::optional<KernelHit> test(const PreparedRay& p, const Triangle& tri, KernelStats& stats) const override {
+    return Algo::intersect(*std::launder(reinterpret_cast<const Pre*>(p.bytes)), tri, stats);
+  }
+  void set_tfar(PreparedRay& p, float tfar) const override {
+    std::launder(reinterpret_cast<Pre*>(p.bytes))->tfar = decltype(Pre::tfar)(tfar);
   }
 };
 

@@ -1,0 +1,139 @@
+// `wtcheck scene --mesh sphere:N [--shift X,Y,Z] ...`: one interior_visibility effect
+// on a procedural sphere (scene files come later; see the README).
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "bvh/bvh.h"
+#include "campaign/campaign.h"
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "io/atomic_file.h"
+#include "io/input_error.h"
+#include "reports/scene_report.h"
+#include "scene/interior_visibility.h"
+#include "scene/meshes.h"
+
+namespace wtcheck::cli {
+namespace {
+
+struct SceneOptions {
+  std::string mesh, shift = "0,0,0", radius = "1", interior, rays = "1000000", kernels = "all",
+                    traversals = "all", threads, out = "wtcheck-scene-out", gate, seed = "1";
+};
+
+Vec3d parse_vec3(const std::string& flag, const std::string& text) {
+  Vec3d v;
+  std::size_t pos = 0;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t end = k < 2 ? text.find(',', pos) : text.size();
+    if (end == std::string::npos) throw InputError(flag, "", "expected X,Y,Z, got '" + text + "'");
+    const std::string part = text.substr(pos, end - pos);
+    char* stop = nullptr;
+    v[k] = std::strtod(part.c_str(), &stop);
+    if (part.empty() || *stop != '\0' || !std::isfinite(v[k]))
+      throw InputError(flag, "", "'" + part + "' is not a finite number");
+    pos = end + 1;
+  }
+  if (text.find(',', pos - 1 < text.size() ? pos : text.size()) != std::string::npos && pos <= text.size())
+    throw InputError(flag, "", "expected exactly three numbers X,Y,Z");
+  return v;
+}
+
+int run(const SceneOptions& o) {
+  if (o.mesh.rfind("sphere:", 0) != 0)
+    throw InputError("--mesh", "", "expected sphere:N (a UV sphere of about N triangles)");
+  const std::uint64_t tris = parse_count("--mesh", o.mesh.substr(7), 64'000'000);
+  const Vec3d shift = parse_vec3("--shift", o.shift);
+  const Vec3d radius3 = parse_vec3("--radius", o.radius + ",0,0");
+  if (!(radius3[0] > 0)) throw InputError("--radius", "", "must be positive");
+  const Vec3d interior = o.interior.empty() ? shift : parse_vec3("--interior", o.interior);
+  VisibilityConfig cfg;
+  cfg.rays = parse_count("--rays", o.rays, 10'000'000'000ull);
+  cfg.seed = parse_count("--seed", o.seed, UINT64_MAX, true);
+  cfg.threads = o.threads.empty() ? std::max(1u, std::thread::hardware_concurrency())
+                                  : unsigned(parse_count("--threads", o.threads, 256));
+  const auto kernels = parse_kernels("--kernels", o.kernels);
+  std::vector<TraversalKind> travs;
+  if (o.traversals == "all") {
+    travs.assign(std::begin(kTraversals), std::end(kTraversals));
+  } else {
+    std::size_t pos = 0;
+    while (pos <= o.traversals.size()) {
+      const std::size_t end = std::min(o.traversals.find(',', pos), o.traversals.size());
+      const auto t = traversal_from_string(o.traversals.substr(pos, end - pos));
+      if (!t) throw InputError("--traversals", "", "unknown traversal '" + o.traversals.substr(pos, end - pos) +
+                                                      "'; valid: all, standard, conservative, ize");
+      travs.push_back(*t);
+      pos = end + 1;
+    }
+  }
+  for (const KernelInfo* k : kernels)
+    for (TraversalKind t : travs) cfg.configs.emplace_back(k, t);
+  std::vector<std::string> gate;
+  if (!o.gate.empty()) {
+    std::size_t pos = 0;
+    while (pos <= o.gate.size()) {
+      const std::size_t end = std::min(o.gate.find(',', pos), o.gate.size());
+      const std::string name = o.gate.substr(pos, end - pos);
+      bool known = false;
+      for (const auto& [k, t] : cfg.configs) known = known || name == std::string(k->name) + "+" + std::string(to_string(t));
+      if (!known) throw InputError("--gate", "", "'" + name + "' is not a kernel+traversal of this run");
+      gate.push_back(name);
+      pos = end + 1;
+    }
+  }
+  cfg.origin = Vec3f(float(interior[0]), float(interior[1]), float(interior[2]));
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const Mesh mesh = uv_sphere(tris, radius3[0], shift);
+  const auto soup = mesh.triangles();
+  const Bvh bvh = build_bvh(soup);
+  SceneResult res;
+  res.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.scene = fmt::format("sphere:{} radius {} shift {},{},{}", soup.size(), radius3[0], shift[0], shift[1], shift[2]);
+  res.triangles = soup.size();
+  res.seed = cfg.seed;
+  res.threads = cfg.threads;
+  res.build = this_build();
+  res.rows = run_interior_visibility(bvh, cfg);
+  for (SceneRow& r : res.rows) r.scene = res.scene;
+  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.gate = gate;
+  for (const SceneRow& r : res.rows)
+    for (const std::string& g : gate)
+      if (g == r.kernel + "+" + r.traversal && r.leaks > 0) res.gate_failed.push_back(g);
+  std::cout << scene_summary(res);
+  const std::filesystem::path out(o.out);
+  write_file_atomic(out / "report.json", scene_report_to_json(res).dump(2) + "\n");
+  write_file_atomic(out / "report.md", "```\n" + scene_summary(res) + "```\n");
+  if (!res.gate_failed.empty()) {
+    std::cerr << "wtcheck: gate failed: leaks in " << fmt::format("{}", fmt::join(res.gate_failed, ", ")) << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_scene_command(CLI::App& app, Action& action) {
+  auto opts = std::make_shared<SceneOptions>();
+  auto* s = app.add_subcommand("scene", "leak test: rays from inside a closed mesh through a BVH");
+  s->add_option("--mesh", opts->mesh, "sphere:N, a UV sphere of about N triangles")->required();
+  s->add_option("--radius", opts->radius, "sphere radius")->capture_default_str();
+  s->add_option("--shift", opts->shift, "sphere center X,Y,Z")->capture_default_str();
+  s->add_option("--interior", opts->interior, "ray origin X,Y,Z (default: the center)");
+  s->add_option("--rays", opts->rays, "rays per kernel and traversal")->capture_default_str();
+  s->add_option("--kernels", opts->kernels, "comma-separated kernel names, or all")->capture_default_str();
+  s->add_option("--traversals", opts->traversals, "standard, conservative, ize, or all")->capture_default_str();
+  s->add_option("--threads", opts->threads, "worker threads (default: all cores)");
+  s->add_option("--seed", opts->seed, "ray seed")->capture_default_str();
+  s->add_option("--out", opts->out, "output folder")->capture_default_str();
+  s->add_option("--gate", opts->gate, "kernel+traversal pairs that must not leak; exit 1 otherwise");
+  s->callback([opts, &action] { action = [opts] { return run(*opts); }; });
+}
+
+}  // namespace wtcheck::cli
