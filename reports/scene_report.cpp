@@ -19,8 +19,8 @@ json scene_report_to_json(const SceneResult& r) {
                     {"wrong_closest", nullptr},  // not measured by interior_visibility
                     {"fallbacks", row.fallbacks},
                     {"rays_per_second", row.rays_per_second()},
-                    {"box_tests_per_ray", double(row.box_tests) / n},
-                    {"triangle_tests_per_ray", double(row.triangle_tests) / n}});
+                    {"box_tests_per_ray", row.counted ? json(double(row.box_tests) / n) : json(nullptr)},
+                    {"triangle_tests_per_ray", row.counted ? json(double(row.triangle_tests) / n) : json(nullptr)}});
   }
   return {{"format", kSceneReportFormat},
           {"version", r.build.version},
@@ -42,9 +42,10 @@ std::string scene_summary(const SceneResult& r) {
                      "rays/s", "boxes/ray", "tris/ray");
   for (const SceneRow& row : r.rows) {
     const double n = row.rays ? double(row.rays) : 1.0;
-    out += fmt::format("{:<24} {:<13} {:>12} {:>10} {:>12.0f} {:>10.1f} {:>10.1f}\n", row.kernel, row.traversal,
-                       row.rays, row.leaks, row.rays_per_second(), double(row.box_tests) / n,
-                       double(row.triangle_tests) / n);
+    const std::string boxes = row.counted ? fmt::format("{:.1f}", double(row.box_tests) / n) : "-";
+    const std::string trist = row.counted ? fmt::format("{:.1f}", double(row.triangle_tests) / n) : "-";
+    out += fmt::format("{:<24} {:<13} {:>12} {:>10} {:>12.0f} {:>10} {:>10}\n", row.kernel, row.traversal, row.rays,
+                       row.leaks, row.rays_per_second(), boxes, trist);
   }
   if (!r.gate.empty())
     out += r.gate_failed.empty() ? fmt::format("gate: PASSED ({})\n", fmt::join(r.gate, ", "))

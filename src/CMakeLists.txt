@@ -15,9 +15,11 @@ add_library(wtcheck::bvh ALIAS wtcheck_bvh)
 target_link_libraries(wtcheck_bvh PUBLIC wtcheck::geometry wtcheck::kernels)
 
 # Scenes: procedural meshes and the effects they declare.
-add_library(wtcheck_scene STATIC scene/meshes.cpp scene/interior_visibility.cpp)
+add_library(wtcheck_scene STATIC scene/meshes.cpp scene/interior_visibility.cpp scene/bvh_tracer.cpp
+  scene/embree_tracer.cpp)
 add_library(wtcheck::scene ALIAS wtcheck_scene)
-target_link_libraries(wtcheck_scene PUBLIC wtcheck::bvh wtcheck::results wtcheck::generators Threads::Threads)
+target_link_libraries(wtcheck_scene PUBLIC wtcheck::bvh wtcheck::results wtcheck::generators Threads::Threads
+  PRIVATE embree)
 
 # Case files and atomic writes.
 add_library(wtcheck_io STATIC io/case_io.cpp io/atomic_file.cpp)

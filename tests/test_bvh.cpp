@@ -113,8 +113,9 @@ SceneRow visibility(const Bvh& bvh, const Vec3f& origin, const char* kernel, Tra
   cfg.rays = rays;
   cfg.seed = 1;
   cfg.threads = 2;
-  cfg.configs = {{find_kernel(kernel), kind}};
-  return run_interior_visibility(bvh, cfg)[0];
+  const auto tracer = make_bvh_tracer(bvh, *find_kernel(kernel), kind);
+  cfg.tracers = {tracer.get()};
+  return run_interior_visibility(cfg)[0];
 }
 
 // The paper's Table 2 on a small scale: watertight with conservative traversal never
@@ -138,11 +139,13 @@ TEST(InteriorVisibility, SameCountsWhateverTheThreadCount) {
   VisibilityConfig cfg;
   cfg.origin = Vec3f(1000, 0, 0);
   cfg.rays = 100000;
-  cfg.configs = {{find_kernel("plucker"), TraversalKind::standard}, {find_kernel("watertight"), TraversalKind::ize}};
+  const auto a = make_bvh_tracer(bvh, *find_kernel("plucker"), TraversalKind::standard);
+  const auto b = make_bvh_tracer(bvh, *find_kernel("watertight"), TraversalKind::ize);
+  cfg.tracers = {a.get(), b.get()};
   cfg.threads = 1;
-  const auto one = run_interior_visibility(bvh, cfg);
+  const auto one = run_interior_visibility(cfg);
   cfg.threads = 3;
-  const auto three = run_interior_visibility(bvh, cfg);
+  const auto three = run_interior_visibility(cfg);
   for (std::size_t i = 0; i < one.size(); ++i) {
     EXPECT_EQ(one[i].leaks, three[i].leaks);
     EXPECT_EQ(one[i].triangle_tests, three[i].triangle_tests);

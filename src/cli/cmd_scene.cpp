@@ -56,7 +56,24 @@ int run(const SceneOptions& o) {
   cfg.seed = parse_count("--seed", o.seed, UINT64_MAX, true);
   cfg.threads = o.threads.empty() ? std::max(1u, std::thread::hardware_concurrency())
                                   : unsigned(parse_count("--threads", o.threads, 256));
-  const auto kernels = parse_kernels("--kernels", o.kernels);
+  // Registered kernels go through our traversals; scene-level kernels bring their own.
+  std::vector<const KernelInfo*> kernels;
+  std::vector<std::string> scene_kernels;
+  if (o.kernels == "all") {
+    kernels = parse_kernels("--kernels", "all");
+    scene_kernels.assign(std::begin(kSceneKernels), std::end(kSceneKernels));
+  } else {
+    std::size_t pos = 0;
+    while (pos <= o.kernels.size()) {
+      const std::size_t end = std::min(o.kernels.find(',', pos), o.kernels.size());
+      const std::string name = o.kernels.substr(pos, end - pos);
+      if (is_scene_kernel(name))
+        scene_kernels.push_back(name);
+      else
+        kernels.push_back(parse_kernels("--kernels", name).front());
+      pos = end + 1;
+    }
+  }
   std::vector<TraversalKind> travs;
   if (o.traversals == "all") {
     travs.assign(std::begin(kTraversals), std::end(kTraversals));
@@ -71,17 +88,18 @@ int run(const SceneOptions& o) {
       pos = end + 1;
     }
   }
+  std::vector<std::string> names;  // kernel+traversal of every tracer, in order
   for (const KernelInfo* k : kernels)
-    for (TraversalKind t : travs) cfg.configs.emplace_back(k, t);
+    for (TraversalKind t : travs) names.push_back(std::string(k->name) + "+" + std::string(to_string(t)));
+  for (const std::string& k : scene_kernels) names.push_back(k + "+" + k);
   std::vector<std::string> gate;
   if (!o.gate.empty()) {
     std::size_t pos = 0;
     while (pos <= o.gate.size()) {
       const std::size_t end = std::min(o.gate.find(',', pos), o.gate.size());
       const std::string name = o.gate.substr(pos, end - pos);
-      bool known = false;
-      for (const auto& [k, t] : cfg.configs) known = known || name == std::string(k->name) + "+" + std::string(to_string(t));
-      if (!known) throw InputError("--gate", "", "'" + name + "' is not a kernel+traversal of this run");
+      if (std::find(names.begin(), names.end(), name) == names.end())
+        throw InputError("--gate", "", "'" + name + "' is not a kernel+traversal of this run");
       gate.push_back(name);
       pos = end + 1;
     }
@@ -99,7 +117,12 @@ int run(const SceneOptions& o) {
   res.seed = cfg.seed;
   res.threads = cfg.threads;
   res.build = this_build();
-  res.rows = run_interior_visibility(bvh, cfg);
+  std::vector<std::unique_ptr<SceneTracer>> tracers;
+  for (const KernelInfo* k : kernels)
+    for (TraversalKind t : travs) tracers.push_back(make_bvh_tracer(bvh, *k, t));
+  for (const std::string& k : scene_kernels) tracers.push_back(make_scene_kernel(k, soup));
+  for (const auto& t : tracers) cfg.tracers.push_back(t.get());
+  res.rows = run_interior_visibility(cfg);
   for (SceneRow& r : res.rows) r.scene = res.scene;
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.gate = gate;
@@ -127,7 +150,8 @@ void add_scene_command(CLI::App& app, Action& action) {
   s->add_option("--shift", opts->shift, "sphere center X,Y,Z")->capture_default_str();
   s->add_option("--interior", opts->interior, "ray origin X,Y,Z (default: the center)");
   s->add_option("--rays", opts->rays, "rays per kernel and traversal")->capture_default_str();
-  s->add_option("--kernels", opts->kernels, "comma-separated kernel names, or all")->capture_default_str();
+  s->add_option("--kernels", opts->kernels, "comma-separated kernel names (also embree, embree_robust), or all")
+      ->capture_default_str();
   s->add_option("--traversals", opts->traversals, "standard, conservative, ize, or all")->capture_default_str();
   s->add_option("--threads", opts->threads, "worker threads (default: all cores)");
   s->add_option("--seed", opts->seed, "ray seed")->capture_default_str();

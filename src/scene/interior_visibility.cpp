@@ -26,9 +26,9 @@ Vec3f direction(std::uint64_t seed, std::uint64_t i) {
 
 }  // namespace
 
-std::vector<SceneRow> run_interior_visibility(const Bvh& bvh, const VisibilityConfig& cfg) {
+std::vector<SceneRow> run_interior_visibility(const VisibilityConfig& cfg) {
   using Clock = std::chrono::steady_clock;
-  const std::size_t nc = cfg.configs.size();
+  const std::size_t nc = cfg.tracers.size();
   const unsigned threads = std::max(1u, cfg.threads);
   std::vector<std::vector<SceneRow>> per_thread(threads, std::vector<SceneRow>(nc));
   std::atomic<std::uint64_t> next{0};
@@ -47,7 +47,7 @@ std::vector<SceneRow> run_interior_visibility(const Bvh& bvh, const VisibilityCo
         TraversalStats ts;
         const auto t0 = Clock::now();
         for (const Ray& ray : rays)
-          if (!trace(bvh, ray, *cfg.configs[c].first->impl, cfg.configs[c].second, ks, ts)) ++row.leaks;
+          if (!cfg.tracers[c]->trace(ray, ts, ks)) ++row.leaks;
         row.seconds += std::chrono::duration<double>(Clock::now() - t0).count();
         row.rays += n;
         row.box_tests += ts.box_tests;
@@ -62,8 +62,9 @@ std::vector<SceneRow> run_interior_visibility(const Bvh& bvh, const VisibilityCo
   for (auto& t : pool) t.join();
   std::vector<SceneRow> rows(nc);
   for (std::size_t c = 0; c < nc; ++c) {
-    rows[c].kernel = std::string(cfg.configs[c].first->name);
-    rows[c].traversal = std::string(to_string(cfg.configs[c].second));
+    rows[c].kernel = cfg.tracers[c]->kernel();
+    rows[c].traversal = cfg.tracers[c]->traversal();
+    rows[c].counted = cfg.tracers[c]->counts_tests();
     rows[c].effect = "interior_visibility";
     for (const auto& pt : per_thread) {
       rows[c].rays += pt[c].rays;

@@ -7,10 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "bvh/bvh.h"
-#include "bvh/traversal.h"
-#include "kernels/registry.h"
 #include "scene/scene_results.h"
+#include "scene/tracer.h"
 
 namespace wtcheck {
 
@@ -19,10 +17,10 @@ struct VisibilityConfig {
   std::uint64_t rays = 0;
   std::uint64_t seed = 1;
   unsigned threads = 1;
-  std::vector<std::pair<const KernelInfo*, TraversalKind>> configs;
+  std::vector<const SceneTracer*> tracers;
 };
 
-// Rows in the order of `configs` (scene and effect names left for the caller).
-std::vector<SceneRow> run_interior_visibility(const Bvh& bvh, const VisibilityConfig& cfg);
+// Rows in the order of `tracers` (the scene name is left for the caller).
+std::vector<SceneRow> run_interior_visibility(const VisibilityConfig& cfg);
 
 }  // namespace wtcheck

@@ -15,6 +15,7 @@ struct SceneRow {
   std::uint64_t leaks = 0;  // interior_visibility: rays that hit nothing
   std::uint64_t box_tests = 0, triangle_tests = 0, fallbacks = 0;
   double seconds = 0.0;  // time in traversal and kernel, summed over threads
+  bool counted = true;   // box_tests and triangle_tests are measured
   double rays_per_second() const { return seconds > 0 ? double(rays) / seconds : 0.0; }
 };
 

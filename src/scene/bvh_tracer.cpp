@@ -1,0 +1,35 @@
+#include "scene/tracer.h"
+
+namespace wtcheck {
+namespace {
+
+class BvhTracer final : public SceneTracer {
+ public:
+  BvhTracer(const Bvh& bvh, const KernelInfo& k, TraversalKind t) : bvh_(bvh), kernel_(k), kind_(t) {}
+  std::string kernel() const override { return std::string(kernel_.name); }
+  std::string traversal() const override { return std::string(to_string(kind_)); }
+  std::optional<TraceResult> trace(const Ray& ray, TraversalStats& ts, KernelStats& ks) const override {
+    const auto h = wtcheck::trace(bvh_, ray, *kernel_.impl, kind_, ks, ts);
+    if (!h) return std::nullopt;
+    return TraceResult{h->hit.t};
+  }
+
+ private:
+  const Bvh& bvh_;
+  const KernelInfo& kernel_;
+  TraversalKind kind_;
+};
+
+}  // namespace
+
+std::unique_ptr<SceneTracer> make_bvh_tracer(const Bvh& bvh, const KernelInfo& kernel, TraversalKind kind) {
+  return std::make_unique<BvhTracer>(bvh, kernel, kind);
+}
+
+bool is_scene_kernel(const std::string& name) {
+  for (const char* k : kSceneKernels)
+    if (name == k) return true;
+  return false;
+}
+
+}  // namespace wtcheck

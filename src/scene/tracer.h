@@ -1,0 +1,40 @@
+// A scene tracer answers "what does this ray hit first" for a whole scene: either one
+// of our kernels through one of our traversals, or a scene-level kernel that brings its
+// own acceleration structure and traversal (Embree).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bvh/bvh.h"
+#include "bvh/traversal.h"
+#include "kernels/registry.h"
+
+namespace wtcheck {
+
+struct TraceResult {
+  float t = 0.0f;
+};
+
+class SceneTracer {
+ public:
+  virtual ~SceneTracer() = default;
+  virtual std::string kernel() const = 0;
+  virtual std::string traversal() const = 0;
+  virtual std::optional<TraceResult> trace(const Ray& ray, TraversalStats& ts, KernelStats& ks) const = 0;
+  // Whether `trace` counts box and triangle tests (Embree does not expose them).
+  virtual bool counts_tests() const { return true; }
+};
+
+// One of our kernels through one of our traversals of `bvh` (which must outlive it).
+std::unique_ptr<SceneTracer> make_bvh_tracer(const Bvh& bvh, const KernelInfo& kernel, TraversalKind kind);
+
+// Scene-level kernels: `embree` (default scene flags) and `embree_robust`
+// (RTC_SCENE_FLAG_ROBUST), built over the same triangles.
+inline constexpr const char* kSceneKernels[] = {"embree", "embree_robust"};
+bool is_scene_kernel(const std::string& name);
+std::unique_ptr<SceneTracer> make_scene_kernel(const std::string& name, const std::vector<Triangle>& tris);
+
+}  // namespace wtcheck
