@@ -154,3 +154,34 @@ TEST(InteriorVisibility, SameCountsWhateverTheThreadCount) {
 
 }  // namespace
 }  // namespace wtcheck
+
+namespace wtcheck {
+namespace {
+
+// Embree as a peer, over the same triangles: the robust flag does not leak on the
+// shifted sphere (the default flags may, depending on the ISA Embree picks).
+TEST(EmbreePeer, RobustDoesNotLeakOnTheShiftedSphere) {
+  const auto tris = uv_sphere(40000, 1.0, Vec3d(1000, 0, 0)).triangles();
+  const auto robust = make_scene_kernel("embree_robust", tris);
+  const auto plain = make_scene_kernel("embree", tris);
+  VisibilityConfig cfg;
+  cfg.origin = Vec3f(1000, 0, 0);
+  cfg.rays = 300000;
+  cfg.threads = 2;
+  cfg.tracers = {robust.get(), plain.get()};
+  const auto rows = run_interior_visibility(cfg);
+  EXPECT_EQ(rows[0].rays, 300000u);
+  EXPECT_EQ(rows[0].leaks, 0u);
+  EXPECT_EQ(rows[0].traversal, "embree_robust");
+  EXPECT_FALSE(rows[0].counted);
+  EXPECT_EQ(rows[1].rays, 300000u);
+  // A ray that certainly hits: straight out along +x from the centre.
+  TraversalStats ts;
+  KernelStats ks;
+  const auto h = robust->trace(Ray{Vec3f(1000, 0, 0), Vec3f(1, 0, 0), 0.0f, INFINITY}, ts, ks);
+  ASSERT_TRUE(h.has_value());
+  EXPECT_NEAR(h->t, 1.0f, 1e-3f);
+}
+
+}  // namespace
+}  // namespace wtcheck

@@ -472,3 +472,60 @@ TEST_F(Cli, ReplayRunsOnlyTheRequestedKernels) {
 }
 
 }  // namespace
+
+// `wtcheck scene` and `wtcheck paper-table`: reports, gate exit codes, bad input.
+TEST_F(Cli, SceneReportsLeaksAndGates) {
+  const fs::path out = dir() / "scene";
+  const std::vector<std::string> ok = {"scene", "--mesh", "sphere:20000", "--shift", "1000,0,0", "--rays", "50000",
+                                       "--kernels", "watertight,plucker", "--traversals", "conservative",
+                                       "--out", out.string(), "--gate", "watertight+conservative"};
+  const RunResult r = run(ok);
+  ASSERT_EQ(r.code, 0) << describe(ok, r);
+  const json report = json::parse(read_file(out / "report.json"));
+  EXPECT_EQ(report.at("format"), "wtcheck-scene-report/1");
+  ASSERT_EQ(report.at("results").size(), 2u);
+  for (const json& row : report.at("results")) {
+    for (const char* key : {"kernel", "traversal", "scene", "effect", "rays", "leaks", "wrong_closest",
+                            "rays_per_second", "box_tests_per_ray", "triangle_tests_per_ray"})
+      EXPECT_TRUE(row.contains(key)) << key;
+    EXPECT_EQ(row.at("rays"), 50000);
+    if (row.at("kernel") == "watertight") EXPECT_EQ(row.at("leaks"), 0);
+    if (row.at("kernel") == "plucker") EXPECT_GT(row.at("leaks").get<int>(), 0);
+  }
+  // Plucker leaks on the shifted sphere: gating it fails.
+  std::vector<std::string> gated = ok;
+  gated.back() = "plucker+conservative";
+  const RunResult g = run(gated);
+  EXPECT_EQ(g.code, 1) << describe(gated, g);
+  EXPECT_NE(g.err.find("plucker+conservative"), std::string::npos) << g.err;
+  // Bad input: exit 2, nothing written.
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"scene", "--mesh", "cube:10", "--out", (dir() / "b1").string()},
+        std::vector<std::string>{"scene", "--mesh", "sphere:0", "--out", (dir() / "b2").string()},
+        std::vector<std::string>{"scene", "--mesh", "sphere:100", "--shift", "1,2", "--out", (dir() / "b3").string()},
+        std::vector<std::string>{"scene", "--mesh", "sphere:100", "--traversals", "fast", "--out", (dir() / "b4").string()},
+        std::vector<std::string>{"scene", "--mesh", "sphere:100", "--gate", "watertight+nosuch", "--out",
+                                 (dir() / "b5").string()}}) {
+    const RunResult b = run(bad);
+    EXPECT_EQ(b.code, 2) << describe(bad, b);
+    EXPECT_FALSE(fs::exists(bad.back())) << describe(bad, b);
+  }
+}
+
+TEST_F(Cli, PaperTableWritesAllCellsAndRows) {
+  const fs::path out = dir() / "pt";
+  const std::vector<std::string> args = {"paper-table", "--rays", "2000", "--out", out.string()};
+  const RunResult r = run(args);
+  ASSERT_EQ(r.code, 0) << describe(args, r);
+  const std::string md = read_file(out / "paper-table.md");
+  for (const char* cell : {"Sphere40k", "Shifted40k", "Sphere4M", "Shifted4M"}) EXPECT_NE(md.find(cell), std::string::npos);
+  const json j = json::parse(read_file(out / "paper-table.json"));
+  ASSERT_EQ(j.at("cells").size(), 4u);
+  for (const json& cell : j.at("cells")) {
+    EXPECT_EQ(cell.at("rows").size(), 7u);
+    for (const json& row : cell.at("rows")) {
+      EXPECT_EQ(row.at("rays"), 2000);
+      if (row.at("kernel") == "watertight" && row.at("traversal") == "conservative") EXPECT_EQ(row.at("leaks"), 0);
+    }
+  }
+}
