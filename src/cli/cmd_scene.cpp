@@ -25,22 +25,17 @@ struct SceneOptions {
                     traversals = "all", threads, out = "wtcheck-scene-out", gate, seed = "1";
 };
 
+double parse_number(const std::string& flag, const std::string& part) {
+  char* stop = nullptr;
+  const double x = std::strtod(part.c_str(), &stop);
+  if (part.empty() || *stop != '\0' || !std::isfinite(x)) throw InputError(flag, "", "'" + part + "' is not a finite number");
+  return x;
+}
+
 Vec3d parse_vec3(const std::string& flag, const std::string& text) {
-  Vec3d v;
-  std::size_t pos = 0;
-  for (int k = 0; k < 3; ++k) {
-    const std::size_t end = k < 2 ? text.find(',', pos) : text.size();
-    if (end == std::string::npos) throw InputError(flag, "", "expected X,Y,Z, got '" + text + "'");
-    const std::string part = text.substr(pos, end - pos);
-    char* stop = nullptr;
-    v[k] = std::strtod(part.c_str(), &stop);
-    if (part.empty() || *stop != '\0' || !std::isfinite(v[k]))
-      throw InputError(flag, "", "'" + part + "' is not a finite number");
-    pos = end + 1;
-  }
-  if (text.find(',', pos - 1 < text.size() ? pos : text.size()) != std::string::npos && pos <= text.size())
-    throw InputError(flag, "", "expected exactly three numbers X,Y,Z");
-  return v;
+  const auto parts = split_list(text);
+  if (parts.size() != 3) throw InputError(flag, "", "expected three numbers X,Y,Z, got '" + text + "'");
+  return Vec3d(parse_number(flag, parts[0]), parse_number(flag, parts[1]), parse_number(flag, parts[2]));
 }
 
 int run(const SceneOptions& o) {
@@ -48,8 +43,8 @@ int run(const SceneOptions& o) {
     throw InputError("--mesh", "", "expected sphere:N (a UV sphere of about N triangles)");
   const std::uint64_t tris = parse_count("--mesh", o.mesh.substr(7), 64'000'000);
   const Vec3d shift = parse_vec3("--shift", o.shift);
-  const Vec3d radius3 = parse_vec3("--radius", o.radius + ",0,0");
-  if (!(radius3[0] > 0)) throw InputError("--radius", "", "must be positive");
+  const double radius = parse_number("--radius", o.radius);
+  if (!(radius > 0)) throw InputError("--radius", "", "must be positive");
   const Vec3d interior = o.interior.empty() ? shift : parse_vec3("--interior", o.interior);
   VisibilityConfig cfg;
   cfg.rays = parse_count("--rays", o.rays, 10'000'000'000ull);
@@ -63,29 +58,21 @@ int run(const SceneOptions& o) {
     kernels = parse_kernels("--kernels", "all");
     scene_kernels.assign(std::begin(kSceneKernels), std::end(kSceneKernels));
   } else {
-    std::size_t pos = 0;
-    while (pos <= o.kernels.size()) {
-      const std::size_t end = std::min(o.kernels.find(',', pos), o.kernels.size());
-      const std::string name = o.kernels.substr(pos, end - pos);
+    for (const std::string& name : split_list(o.kernels)) {
       if (is_scene_kernel(name))
         scene_kernels.push_back(name);
       else
         kernels.push_back(parse_kernels("--kernels", name).front());
-      pos = end + 1;
     }
   }
   std::vector<TraversalKind> travs;
   if (o.traversals == "all") {
     travs.assign(std::begin(kTraversals), std::end(kTraversals));
   } else {
-    std::size_t pos = 0;
-    while (pos <= o.traversals.size()) {
-      const std::size_t end = std::min(o.traversals.find(',', pos), o.traversals.size());
-      const auto t = traversal_from_string(o.traversals.substr(pos, end - pos));
-      if (!t) throw InputError("--traversals", "", "unknown traversal '" + o.traversals.substr(pos, end - pos) +
-                                                      "'; valid: all, standard, conservative, ize");
+    for (const std::string& name : split_list(o.traversals)) {
+      const auto t = traversal_from_string(name);
+      if (!t) throw InputError("--traversals", "", "unknown traversal '" + name + "'; valid: all, standard, conservative, ize");
       travs.push_back(*t);
-      pos = end + 1;
     }
   }
   std::vector<std::string> names;  // kernel+traversal of every tracer, in order
@@ -94,25 +81,21 @@ int run(const SceneOptions& o) {
   for (const std::string& k : scene_kernels) names.push_back(k + "+" + k);
   std::vector<std::string> gate;
   if (!o.gate.empty()) {
-    std::size_t pos = 0;
-    while (pos <= o.gate.size()) {
-      const std::size_t end = std::min(o.gate.find(',', pos), o.gate.size());
-      const std::string name = o.gate.substr(pos, end - pos);
+    for (const std::string& name : split_list(o.gate)) {
       if (std::find(names.begin(), names.end(), name) == names.end())
         throw InputError("--gate", "", "'" + name + "' is not a kernel+traversal of this run");
       gate.push_back(name);
-      pos = end + 1;
     }
   }
   cfg.origin = Vec3f(float(interior[0]), float(interior[1]), float(interior[2]));
 
   const auto t0 = std::chrono::steady_clock::now();
-  const Mesh mesh = uv_sphere(tris, radius3[0], shift);
+  const Mesh mesh = uv_sphere(tris, radius, shift);
   const auto soup = mesh.triangles();
   const Bvh bvh = build_bvh(soup);
   SceneResult res;
   res.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  res.scene = fmt::format("sphere:{} radius {} shift {},{},{}", soup.size(), radius3[0], shift[0], shift[1], shift[2]);
+  res.scene = fmt::format("sphere:{} radius {} shift {},{},{}", soup.size(), radius, shift[0], shift[1], shift[2]);
   res.triangles = soup.size();
   res.seed = cfg.seed;
   res.threads = cfg.threads;

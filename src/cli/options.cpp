@@ -6,9 +6,7 @@
 #include "io/input_error.h"
 
 namespace wtcheck::cli {
-namespace {
-
-std::vector<std::string> split(const std::string& text) {
+std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> out;
   std::string cur;
   for (char ch : text) {
@@ -23,6 +21,8 @@ std::vector<std::string> split(const std::string& text) {
   return out;
 }
 
+namespace {
+
 template <class Info, class Find, class All>
 std::vector<const Info*> parse_names(const std::string& flag, const std::string& text, Find find,
                                      All all, const std::string& valid) {
@@ -31,7 +31,7 @@ std::vector<const Info*> parse_names(const std::string& flag, const std::string&
     for (const Info& i : all()) out.push_back(&i);
     return out;
   }
-  for (const std::string& name : split(text)) {
+  for (const std::string& name : split_list(text)) {
     const Info* i = find(name);
     if (!i) throw InputError(flag, "", "unknown name '" + name + "'; valid: all, " + valid);
     if (std::find(out.begin(), out.end(), i) == out.end()) out.push_back(i);

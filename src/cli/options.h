@@ -10,6 +10,9 @@
 
 namespace wtcheck::cli {
 
+// "a,b,c" -> {"a", "b", "c"} (empty items kept, so that they are reported as unknown).
+std::vector<std::string> split_list(const std::string& text);
+
 // A positive (or, with allow_zero, non-negative) decimal integer no larger than `max`.
 std::uint64_t parse_count(const std::string& flag, const std::string& text, std::uint64_t max,
                           bool allow_zero = false);
