@@ -24,7 +24,7 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using P3 = K::Point_3;
 using P2 = K::Point_2;
 using Q = CGAL::Exact_rational;
-using I = CGAL::Interval_nt_advanced;  // needs upward rounding, set by the caller
+using I = CGAL::Interval_nt_advanced;  // needs upward rounding: see t_interval
 
 constexpr std::string_view kNames[kCategoryCount] = {
     "interior", "edge", "vertex", "outside", "parallel", "degenerate", "out_of_range"};
@@ -132,6 +132,26 @@ float round_to_float(const Q& q) {
 
 int isign(const I& x) { return x.inf() > 0 ? 1 : x.sup() < 0 ? -1 : 0; }
 
+// An interval enclosure of t = (a . n) / (d . n) in CGAL's interval arithmetic (under
+// upward rounding, restored on return); [-1, 1] when d . n may be 0, which sends the
+// caller to exact rationals.
+std::pair<double, double> t_interval(const Ray& ray, const Triangle& tri) {
+  CGAL::Protect_FPU_rounding<true> upward;
+  const I A[3] = {I(tri[0][0]), I(tri[0][1]), I(tri[0][2])};
+  I e1[3], e2[3], a[3];
+  for (int k = 0; k < 3; ++k) {
+    e1[k] = I(tri[1][k]) - A[k];
+    e2[k] = I(tri[2][k]) - A[k];
+    a[k] = A[k] - I(ray.org[k]);
+  }
+  const I n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+  const I an = a[0] * n[0] + a[1] * n[1] + a[2] * n[2];
+  const I dn = I(ray.dir[0]) * n[0] + I(ray.dir[1]) * n[1] + I(ray.dir[2]) * n[2];
+  if (isign(dn) == 0) return {-1.0, 1.0};
+  const I t = an / dn;
+  return {t.inf(), t.sup()};
+}
+
 // The union of all perturbed triangles is the convex hull of the three vertex boxes
 // (a convex combination of points of convex boxes). The ray (the origin of the sheared
 // plane) robustly misses when it lies strictly outside that hull: some corner a has every
@@ -213,30 +233,9 @@ PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
     }
   }
 
-  std::pair<double, double> t_iv{0.0, 0.0};
   if (need_t) {
-    CGAL::Protect_FPU_rounding<true> upward;
-    {
-      const I A[3] = {I(tri[0][0]), I(tri[0][1]), I(tri[0][2])};
-      I e1[3], e2[3], a[3];
-      for (int k = 0; k < 3; ++k) {
-        e1[k] = I(tri[1][k]) - A[k];
-        e2[k] = I(tri[2][k]) - A[k];
-        a[k] = A[k] - I(ray.org[k]);
-      }
-      const I n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-                      e1[0] * e2[1] - e1[1] * e2[0]};
-      const I an = a[0] * n[0] + a[1] * n[1] + a[2] * n[2];
-      const I dn = I(ray.dir[0]) * n[0] + I(ray.dir[1]) * n[1] + I(ray.dir[2]) * n[2];
-      if (isign(dn) != 0) {
-        const I t = an / dn;
-        t_iv = {t.inf(), t.sup()};
-      } else {
-        t_iv = {-1.0, 1.0};  // force the exact path below
-      }
-    }
-  }
-  if (need_t) {
+    // Rounded to float only once the rounding mode is back to nearest.
+    const std::pair<double, double> t_iv = t_interval(ray, tri);
     const float lo = float(t_iv.first), hi = float(t_iv.second);
     if (lo == hi) {
       r.t = lo;
