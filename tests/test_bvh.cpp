@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include "bvh/bvh.h"
 #include "bvh/traversal.h"
 #include "campaign/patch_topology.h"
 #include "generators/rng.h"
 #include "kernels/registry.h"
+#include "oracle/mesh_files.h"
 #include "scene/interior_visibility.h"
 #include "scene/meshes.h"
 
@@ -181,6 +183,54 @@ TEST(EmbreePeer, RobustDoesNotLeakOnTheShiftedSphere) {
   const auto h = robust->trace(Ray{Vec3f(1000, 0, 0), Vec3f(1, 0, 0), 0.0f, INFINITY}, ts, ks);
   ASSERT_TRUE(h.has_value());
   EXPECT_NEAR(h->t, 1.0f, 1e-3f);
+}
+
+}  // namespace
+}  // namespace wtcheck
+
+
+namespace wtcheck {
+namespace {
+
+TEST(MeshPremise, ClosedSpherePassesOpenAndInconsistentMeshesFail) {
+  Mesh sphere = uv_sphere(2000, 1.0, Vec3d(0, 0, 0));
+  EXPECT_TRUE(check_closed_mesh(sphere).ok) << check_closed_mesh(sphere).problem;
+  Mesh open = sphere;
+  open.faces.pop_back();
+  const PremiseReport o = check_closed_mesh(open);
+  EXPECT_FALSE(o.ok);
+  EXPECT_FALSE(o.closed);
+  Mesh flipped = sphere;
+  std::swap(flipped.faces[0][1], flipped.faces[0][2]);
+  EXPECT_FALSE(check_closed_mesh(flipped).manifold_oriented);
+}
+
+TEST(MeshFiles, ReadsOffWeldsVerticesAndRefusesBadFiles) {
+  const auto dir = std::filesystem::temp_directory_path() / "wtcheck_test_mesh_files";
+  std::filesystem::create_directories(dir);
+  // A tetrahedron written with every face's vertices repeated: welding by float bits
+  // must give back 4 vertices and a closed mesh.
+  {
+    std::ofstream f(dir / "tet.off");
+    f << "OFF\n12 4 0\n";
+    const char* v[4] = {"1 1 1", "1 -1 -1", "-1 1 -1", "-1 -1 1"};
+    const int faces[4][3] = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+    for (const auto& fc : faces)
+      for (int k : fc) f << v[k] << "\n";
+    for (int i = 0; i < 4; ++i) f << "3 " << 3 * i << " " << 3 * i + 1 << " " << 3 * i + 2 << "\n";
+  }
+  const MeshFileResult r = read_mesh_file(dir / "tet.off");
+  ASSERT_TRUE(r.mesh.has_value()) << r.error;
+  EXPECT_EQ(r.mesh->vertices.size(), 4u);
+  EXPECT_EQ(r.mesh->faces.size(), 4u);
+  EXPECT_TRUE(check_closed_mesh(*r.mesh).ok) << check_closed_mesh(*r.mesh).problem;
+  EXPECT_FALSE(read_mesh_file(dir / "missing.obj").mesh.has_value());
+  { std::ofstream(dir / "junk.off") << "this is not a mesh\n"; }
+  EXPECT_FALSE(read_mesh_file(dir / "junk.off").mesh.has_value());
+  const MeshFileResult capped = read_mesh_file(dir / "tet.off", 3);
+  EXPECT_FALSE(capped.mesh.has_value());
+  EXPECT_NE(capped.error.find("too many faces"), std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

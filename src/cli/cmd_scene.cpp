@@ -13,6 +13,7 @@
 #include "cli/options.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
+#include "oracle/mesh_files.h"
 #include "reports/scene_report.h"
 #include "scene/interior_visibility.h"
 #include "scene/meshes.h"
@@ -38,14 +39,35 @@ Vec3d parse_vec3(const std::string& flag, const std::string& text) {
   return Vec3d(parse_number(flag, parts[0]), parse_number(flag, parts[1]), parse_number(flag, parts[2]));
 }
 
+// The mesh: a procedural sphere, or a file through CGAL's readers, then the premise check.
+Mesh load_mesh(const SceneOptions& o, const Vec3d& shift, double radius, std::string& description) {
+  if (o.mesh.rfind("sphere:", 0) == 0) {
+    const std::uint64_t tris = parse_count("--mesh", o.mesh.substr(7), 64'000'000);
+    Mesh m = uv_sphere(tris, radius, shift);
+    description = fmt::format("sphere:{} radius {} shift {},{},{}", m.faces.size(), radius, shift[0], shift[1], shift[2]);
+    return m;
+  }
+  MeshFileResult file = read_mesh_file(o.mesh);
+  if (!file.mesh) throw InputError(o.mesh, "", file.error);
+  Mesh m = std::move(*file.mesh);
+  for (Vec3f& v : m.vertices)
+    for (int k = 0; k < 3; ++k) v[k] = float(double(v[k]) + shift[k]);
+  const PremiseReport premise = check_closed_mesh(m);
+  if (!premise.ok) throw InputError(o.mesh, "", "fails the closed-mesh premise (a leak count would mean nothing): " + premise.problem);
+  description = fmt::format("{} ({} triangles) shift {},{},{}", o.mesh, m.faces.size(), shift[0], shift[1], shift[2]);
+  return m;
+}
+
 int run(const SceneOptions& o) {
-  if (o.mesh.rfind("sphere:", 0) != 0)
-    throw InputError("--mesh", "", "expected sphere:N (a UV sphere of about N triangles)");
-  const std::uint64_t tris = parse_count("--mesh", o.mesh.substr(7), 64'000'000);
+  const bool sphere = o.mesh.rfind("sphere:", 0) == 0;
+  if (!sphere && o.interior.empty()) throw InputError("--interior", "", "required for a mesh file");
   const Vec3d shift = parse_vec3("--shift", o.shift);
   const double radius = parse_number("--radius", o.radius);
   if (!(radius > 0)) throw InputError("--radius", "", "must be positive");
-  const Vec3d interior = o.interior.empty() ? shift : parse_vec3("--interior", o.interior);
+  // For a file the interior point is in the file's coordinates, shifted with the mesh.
+  const Vec3d interior = o.interior.empty() ? shift
+                         : sphere           ? parse_vec3("--interior", o.interior)
+                                            : parse_vec3("--interior", o.interior) + shift;
   VisibilityConfig cfg;
   cfg.rays = parse_count("--rays", o.rays, 10'000'000'000ull);
   cfg.seed = parse_count("--seed", o.seed, UINT64_MAX, true);
@@ -90,12 +112,13 @@ int run(const SceneOptions& o) {
   cfg.origin = Vec3f(float(interior[0]), float(interior[1]), float(interior[2]));
 
   const auto t0 = std::chrono::steady_clock::now();
-  const Mesh mesh = uv_sphere(tris, radius, shift);
+  std::string description;
+  const Mesh mesh = load_mesh(o, shift, radius, description);
   const auto soup = mesh.triangles();
   const Bvh bvh = build_bvh(soup);
   SceneResult res;
   res.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  res.scene = fmt::format("sphere:{} radius {} shift {},{},{}", soup.size(), radius, shift[0], shift[1], shift[2]);
+  res.scene = description;
   res.triangles = soup.size();
   res.seed = cfg.seed;
   res.threads = cfg.threads;
@@ -128,10 +151,11 @@ int run(const SceneOptions& o) {
 void add_scene_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<SceneOptions>();
   auto* s = app.add_subcommand("scene", "leak test: rays from inside a closed mesh through a BVH");
-  s->add_option("--mesh", opts->mesh, "sphere:N, a UV sphere of about N triangles")->required();
+  s->add_option("--mesh", opts->mesh, "sphere:N (a UV sphere of about N triangles) or an OBJ, PLY or OFF file")
+      ->required();
   s->add_option("--radius", opts->radius, "sphere radius")->capture_default_str();
   s->add_option("--shift", opts->shift, "sphere center X,Y,Z")->capture_default_str();
-  s->add_option("--interior", opts->interior, "ray origin X,Y,Z (default: the center)");
+  s->add_option("--interior", opts->interior, "ray origin X,Y,Z (default: the sphere's center; required for files)");
   s->add_option("--rays", opts->rays, "rays per kernel and traversal")->capture_default_str();
   s->add_option("--kernels", opts->kernels, "comma-separated kernel names (also embree, embree_robust), or all")
       ->capture_default_str();

@@ -5,13 +5,6 @@
 
 namespace wtcheck {
 
-std::vector<Triangle> Mesh::triangles() const {
-  std::vector<Triangle> out;
-  out.reserve(faces.size());
-  for (const auto& f : faces) out.push_back(Triangle{{vertices[f[0]], vertices[f[1]], vertices[f[2]]}});
-  return out;
-}
-
 Mesh uv_sphere(std::uint64_t approx_triangles, double radius, const Vec3d& center) {
   // 2 S (R - 1) = N with S = 2 (R - 1): R - 1 = sqrt(N / 4).
   const std::uint32_t rings = std::max<std::uint32_t>(2, std::uint32_t(std::lround(std::sqrt(double(approx_triangles) / 4.0))) + 1);

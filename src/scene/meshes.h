@@ -2,19 +2,13 @@
 // placed (center included) and rounded to float once, so shared vertices stay shared.
 #pragma once
 
-#include <array>
 #include <cstdint>
-#include <vector>
 
-#include "geometry/triangle.h"
+#include "geometry/indexed_mesh.h"
 
 namespace wtcheck {
 
-struct Mesh {
-  std::vector<Vec3f> vertices;
-  std::vector<std::array<std::uint32_t, 3>> faces;  // outward (counter-clockwise seen from outside)
-  std::vector<Triangle> triangles() const;
-};
+using Mesh = IndexedMesh;
 
 // A UV sphere with about `approx_triangles` triangles: R rings and S = 2R slices
 // give 2 S (R - 1) triangles (fans at the poles, split quads between).
