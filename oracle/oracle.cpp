@@ -181,12 +181,6 @@ bool origin_outside_boxes_hull(const Band& b) {
 
 std::string_view to_string(Category c) { return kNames[int(c)]; }
 
-std::optional<Category> category_from_string(std::string_view s) {
-  for (int i = 0; i < kCategoryCount; ++i)
-    if (kNames[i] == s) return Category(i);
-  return std::nullopt;
-}
-
 PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
   ++stats.pairs;
   const Band b = compute_band(ray, tri);

@@ -28,7 +28,6 @@ enum class Category : std::uint8_t {
 inline constexpr int kCategoryCount = 7;
 
 std::string_view to_string(Category c);
-std::optional<Category> category_from_string(std::string_view s);
 inline bool is_hit(Category c) { return c <= Category::vertex; }
 
 struct PairResult {

@@ -131,7 +131,9 @@ TEST(InteriorVisibility, WatertightConservativeNeverLeaksPluckerLeaksWhenShifted
     EXPECT_EQ(wt.rays, 200000u);
     EXPECT_EQ(wt.leaks, 0u) << "shift " << shift;
     const SceneRow pl = visibility(bvh, centre, "plucker", TraversalKind::standard, 200000);
-    if (shift > 0) EXPECT_GT(pl.leaks, 0u);
+    if (shift > 0) {
+      EXPECT_GT(pl.leaks, 0u);
+    }
   }
 }
 

@@ -489,8 +489,12 @@ TEST_F(Cli, SceneReportsLeaksAndGates) {
                             "rays_per_second", "box_tests_per_ray", "triangle_tests_per_ray"})
       EXPECT_TRUE(row.contains(key)) << key;
     EXPECT_EQ(row.at("rays"), 50000);
-    if (row.at("kernel") == "watertight") EXPECT_EQ(row.at("leaks"), 0);
-    if (row.at("kernel") == "plucker") EXPECT_GT(row.at("leaks").get<int>(), 0);
+    if (row.at("kernel") == "watertight") {
+      EXPECT_EQ(row.at("leaks"), 0);
+    }
+    if (row.at("kernel") == "plucker") {
+      EXPECT_GT(row.at("leaks").get<int>(), 0);
+    }
   }
   // Plucker leaks on the shifted sphere: gating it fails.
   std::vector<std::string> gated = ok;
@@ -525,7 +529,9 @@ TEST_F(Cli, PaperTableWritesAllCellsAndRows) {
     EXPECT_EQ(cell.at("rows").size(), 7u);
     for (const json& row : cell.at("rows")) {
       EXPECT_EQ(row.at("rays"), 2000);
-      if (row.at("kernel") == "watertight" && row.at("traversal") == "conservative") EXPECT_EQ(row.at("leaks"), 0);
+      if (row.at("kernel") == "watertight" && row.at("traversal") == "conservative") {
+        EXPECT_EQ(row.at("leaks"), 0);
+      }
     }
   }
 }

@@ -11,7 +11,7 @@ bool same_bits(float a, float b) { return std::bit_cast<std::uint32_t>(a) == std
 
 Vec3f relabel(const Vec3f& v) { return Vec3f(v[2], v[0], v[1]); }
 
-// Per triangle: 0 same, 1 differs (in band), 2 differs outside the band.
+// Whether any triangle's answer changed, and whether one whose pair is outside the band did.
 struct Diff {
   bool any = false, outside = false;
   void add(bool differs, bool in_band) {

@@ -24,17 +24,14 @@ const KernelAdapter<Plucker<float>> plucker_impl;
 
 const KernelInfo kKernels[] = {
     {"watertight", "two-sided watertight test with double fallback on zero edges (Appendix A)",
-     kWoop2013, false, true, &watertight_impl},
-    {"watertight_cull", "watertight test with backface culling and double fallback", kWoop2013,
-     true, true, &watertight_cull_impl},
+     kWoop2013, false, &watertight_impl},
+    {"watertight_cull", "watertight test with backface culling and double fallback", kWoop2013, true, &watertight_cull_impl},
     {"watertight_nofallback", "two-sided watertight test without the double fallback (Sec. 3.2)",
-     kWoop2013, false, false, &watertight_nofallback_impl},
+     kWoop2013, false, &watertight_nofallback_impl},
     {"moller_trumbore", "Moller-Trumbore as published: float, |det| < 1e-6 rejected, u+v <= 1",
-     kMoller1997, false, false, &moller_trumbore_impl},
-    {"moller_trumbore_double", "Moller-Trumbore as published, in double precision", kMoller1997,
-     false, false, &moller_trumbore_double_impl},
-    {"plucker", "Plucker-coordinate world-space edge tests in float (Kin and Choi)", kKinChoi1995,
-     false, false, &plucker_impl},
+     kMoller1997, false, &moller_trumbore_impl},
+    {"moller_trumbore_double", "Moller-Trumbore as published, in double precision", kMoller1997, false, &moller_trumbore_double_impl},
+    {"plucker", "Plucker-coordinate world-space edge tests in float (Kin and Choi)", kKinChoi1995, false, &plucker_impl},
 };
 
 }  // namespace

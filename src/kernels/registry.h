@@ -15,7 +15,6 @@ struct KernelInfo {
   std::string_view description;
   std::string_view citation;
   bool culls_backfaces = false;  // only front faces (U, V, W >= 0 side) are expected hits
-  bool has_fallback = false;     // counts fallbacks in KernelStats
   const Kernel* impl = nullptr;
 };
 
