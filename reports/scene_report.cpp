@@ -16,7 +16,15 @@ json scene_report_to_json(const SceneResult& r) {
                     {"effect", row.effect},
                     {"rays", row.rays},
                     {"leaks", row.leaks},
-                    {"wrong_closest", nullptr},  // not measured by interior_visibility
+                    {"wrong_closest", row.judged_closest ? json(row.wrong_closest) : json(nullptr)},
+                    {"t_error_max_ulps", row.judged_closest ? json(row.t_error_max_ulps) : json(nullptr)},
+                    {"t_error_mean_ulps", row.judged_closest && row.t_error_count
+                                              ? json(row.t_error_sum_ulps / double(row.t_error_count))
+                                              : json(nullptr)},
+                    {"must_hit", row.judged_grazing ? json(row.must_hit) : json(nullptr)},
+                    {"must_miss", row.judged_grazing ? json(row.must_miss) : json(nullptr)},
+                    {"false_hits", row.judged_grazing ? json(row.false_hits) : json(nullptr)},
+                    {"saved_cases", row.saved_cases},
                     {"fallbacks", row.fallbacks},
                     {"rays_per_second", row.rays_per_second()},
                     {"box_tests_per_ray", row.counted ? json(double(row.box_tests) / n) : json(nullptr)},
@@ -29,7 +37,10 @@ json scene_report_to_json(const SceneResult& r) {
                      {"build_type", r.build.build_type}}},
           {"threads", r.threads},
           {"scene", r.scene},
+          {"scene_file", r.scene_file.empty() ? json(nullptr) : json(r.scene_file)},
           {"triangles", r.triangles},
+          {"bvh_bytes_per_triangle", r.triangles ? double(r.bvh_bytes) / double(r.triangles) : 0.0},
+          {"oracle", {{"pairs", r.oracle_pairs}, {"exact_path", r.oracle_exact_path}}},
           {"bvh_build_seconds", r.build_seconds},
           {"wall_seconds", r.wall_seconds},
           {"results", rows},
@@ -38,14 +49,23 @@ json scene_report_to_json(const SceneResult& r) {
 
 std::string scene_summary(const SceneResult& r) {
   std::string out = fmt::format("scene {} ({} triangles, BVH built in {:.2f} s)\n", r.scene, r.triangles, r.build_seconds);
-  out += fmt::format("{:<24} {:<13} {:>12} {:>10} {:>12} {:>10} {:>10}\n", "kernel", "traversal", "rays", "leaks",
-                     "rays/s", "boxes/ray", "tris/ray");
+  std::string effect;
   for (const SceneRow& row : r.rows) {
+    if (row.effect != effect) {
+      effect = row.effect;
+      out += fmt::format("{}:\n{:<24} {:<13} {:>12} {:>10} {:>12} {:>10} {:>10} {}\n", effect, "kernel", "traversal", "rays",
+                         "leaks", "rays/s", "boxes/ray", "tris/ray", row.judged_closest ? "wrong_closest t_err_max(ulp)"
+                                                                    : row.judged_grazing ? "must_hit must_miss false_hits"
+                                                                                         : "");
+    }
     const double n = row.rays ? double(row.rays) : 1.0;
     const std::string boxes = row.counted ? fmt::format("{:.1f}", double(row.box_tests) / n) : "-";
     const std::string trist = row.counted ? fmt::format("{:.1f}", double(row.triangle_tests) / n) : "-";
-    out += fmt::format("{:<24} {:<13} {:>12} {:>10} {:>12.0f} {:>10} {:>10}\n", row.kernel, row.traversal, row.rays,
-                       row.leaks, row.rays_per_second(), boxes, trist);
+    std::string extra;
+    if (row.judged_closest) extra = fmt::format("{:>13} {:>16}", row.wrong_closest, row.t_error_max_ulps);
+    if (row.judged_grazing) extra = fmt::format("{:>8} {:>9} {:>10}", row.must_hit, row.must_miss, row.false_hits);
+    out += fmt::format("{:<24} {:<13} {:>12} {:>10} {:>12.0f} {:>10} {:>10} {}\n", row.kernel, row.traversal, row.rays,
+                       row.leaks, row.rays_per_second(), boxes, trist, extra);
   }
   if (!r.gate.empty())
     out += r.gate_failed.empty() ? fmt::format("gate: PASSED ({})\n", fmt::join(r.gate, ", "))

@@ -15,10 +15,10 @@ add_library(wtcheck::bvh ALIAS wtcheck_bvh)
 target_link_libraries(wtcheck_bvh PUBLIC wtcheck::geometry wtcheck::kernels)
 
 # Scenes: procedural meshes and the effects they declare.
-add_library(wtcheck_scene STATIC scene/meshes.cpp scene/interior_visibility.cpp scene/bvh_tracer.cpp
+add_library(wtcheck_scene STATIC scene/meshes.cpp scene/effects.cpp scene/ray_oracle.cpp scene/scene_cases.cpp scene/scene_file.cpp scene/bvh_tracer.cpp
   scene/embree_tracer.cpp)
 add_library(wtcheck::scene ALIAS wtcheck_scene)
-target_link_libraries(wtcheck_scene PUBLIC wtcheck::bvh wtcheck::results wtcheck::generators Threads::Threads
+target_link_libraries(wtcheck_scene PUBLIC wtcheck::bvh wtcheck::results wtcheck::generators wtcheck::oracle wtcheck::io fmt::fmt Threads::Threads
   PRIVATE embree)
 
 # Case files and atomic writes.

@@ -12,7 +12,7 @@
 #include "generators/rng.h"
 #include "kernels/registry.h"
 #include "oracle/mesh_files.h"
-#include "scene/interior_visibility.h"
+#include "scene/effects.h"
 #include "scene/meshes.h"
 
 namespace wtcheck {

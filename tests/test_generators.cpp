@@ -158,6 +158,7 @@ std::string check_declared_topology(const Case& c) {
     case Topology::shared_edge: return check_shared_edge(c);
     case Topology::fan: return check_fan(c);
     case Topology::closed: return check_closed(c);
+    case Topology::mesh_patch: return "mesh_patch: generators do not emit cut-out mesh patches";
   }
   return "unknown topology";
 }

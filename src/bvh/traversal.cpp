@@ -112,12 +112,47 @@ std::optional<TraversalKind> traversal_from_string(std::string_view s) {
   return std::nullopt;
 }
 
+namespace {
+
+SlabRay slabs_for(TraversalKind kind, const Ray& ray, const Aabb& scene) {
+  return kind == TraversalKind::conservative ? conservative_slabs(ray, scene)
+         : kind == TraversalKind::ize        ? ize_slabs(ray)
+                                             : standard_slabs(ray);
+}
+
+}  // namespace
+
+std::optional<SceneHit> trace_leaves(std::span<const CaseLeaf> leaves, std::span<const Triangle> triangles,
+                                     const Aabb& scene_bounds, const Ray& ray, const Kernel& kernel,
+                                     TraversalKind kind, KernelStats& kstats, TraversalStats& tstats) {
+  const SlabRay s = slabs_for(kind, ray, scene_bounds);
+  PreparedRay pr;
+  kernel.prepare(ray, pr);
+  float tfar = ray.tfar;
+  std::optional<SceneHit> best;
+  for (const CaseLeaf& leaf : leaves) {
+    ++tstats.box_tests;
+    Aabb box;
+    box.lo = leaf.lo;
+    box.hi = leaf.hi;
+    if (!slab_hit(s, box, tfar)) continue;
+    for (std::uint32_t i = leaf.first; i < leaf.first + leaf.count && i < triangles.size(); ++i) {
+      ++tstats.triangle_tests;
+      const auto h = kernel.test(pr, triangles[i], kstats);
+      if (h && h->t < tfar) {
+        tfar = h->t;
+        kernel.set_tfar(pr, tfar);
+        best = SceneHit{i, *h};
+      }
+    }
+  }
+  return best;
+}
+
 std::optional<SceneHit> trace(const Bvh& bvh, const Ray& ray, const Kernel& kernel, TraversalKind kind,
                               KernelStats& kstats, TraversalStats& tstats) {
   if (bvh.nodes.empty() || bvh.triangles.empty()) return std::nullopt;
-  const SlabRay s = kind == TraversalKind::conservative ? conservative_slabs(ray, bvh.bounds())
-                    : kind == TraversalKind::ize        ? ize_slabs(ray)
-                                                        : standard_slabs(ray);
+  const SlabRay s = slabs_for(kind, ray, bvh.bounds());
   PreparedRay pr;
   kernel.prepare(ray, pr);
   float tfar = ray.tfar;

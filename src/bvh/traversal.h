@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "bvh/bvh.h"
+#include "geometry/case.h"
 #include "geometry/ray.h"
 #include "kernels/kernel.h"
 
@@ -37,5 +38,12 @@ struct SceneHit {
 
 std::optional<SceneHit> trace(const Bvh& bvh, const Ray& ray, const Kernel& kernel, TraversalKind kind,
                               KernelStats& kstats, TraversalStats& tstats);
+
+// Replays a traversal over the leaves saved in a case (geometry/case.h): every leaf
+// whose box passes `kind`'s slab test, with the error terms of `scene_bounds`, has its
+// triangles tested; the closest hit, as an index into `triangles`.
+std::optional<SceneHit> trace_leaves(std::span<const CaseLeaf> leaves, std::span<const Triangle> triangles,
+                                     const Aabb& scene_bounds, const Ray& ray, const Kernel& kernel,
+                                     TraversalKind kind, KernelStats& kstats, TraversalStats& tstats);
 
 }  // namespace wtcheck

@@ -14,7 +14,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "io/atomic_file.h"
-#include "scene/interior_visibility.h"
+#include "scene/effects.h"
 #include "scene/meshes.h"
 
 namespace wtcheck::cli {

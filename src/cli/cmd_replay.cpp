@@ -9,6 +9,8 @@
 #include "cli/options.h"
 #include "io/case_io.h"
 #include "oracle/oracle.h"
+#include "bvh/traversal.h"
+#include "scene/ray_oracle.h"
 
 namespace wtcheck::cli {
 namespace {
@@ -69,6 +71,39 @@ int run(const ReplayOptions& o) {
       if ((failed >> i) & 1u) v.push_back(failure_kind_name(i));
     j["verdicts"][std::string(k->name)] = v;
   }
+  // A case cut from a scene also replays the traversal over its saved leaves.
+  const auto kind = c.scene ? traversal_from_string(c.scene->traversal) : std::nullopt;
+  if (kind) {
+    RayAnalysis a;  // the oracle over the case's triangles, as the scene effect judged it
+    for (std::size_t i = 0; i < verdicts.size(); ++i) {
+      a.triangles.push_back(std::uint32_t(i));
+      a.results.push_back(verdicts[i]);
+      if (oracle::is_hit(verdicts[i].category) && (!a.closest_t || verdicts[i].t < *a.closest_t)) a.closest_t = verdicts[i].t;
+    }
+    Aabb bounds;
+    bounds.lo = c.scene->bounds_lo;
+    bounds.hi = c.scene->bounds_hi;
+    nlohmann::json st = {{"traversal", c.scene->traversal}, {"leaves", c.scene->leaves.size()},
+                         {"finding", c.scene->finding}, {"kernels", nlohmann::json::object()}};
+    for (const KernelInfo* k : kernels) {
+      KernelStats ks;
+      TraversalStats ts;
+      const auto h = trace_leaves(c.scene->leaves, c.triangles, bounds, c.ray, *k->impl, *kind, ks, ts);
+      // Does this kernel, through the saved leaves, fail the way the scene run recorded?
+      bool fails = false;
+      if (c.scene->finding == "leak")
+        fails = !h && (c.scene->effect != "grazing_visibility" || obligation(a, k->culls_backfaces).must_hit);
+      else if (c.scene->finding == "false_hit")
+        fails = h && obligation(a, k->culls_backfaces).must_miss;
+      else if (c.scene->finding == "wrong_closest")
+        fails = h && !acceptable_closest(a, h->triangle, k->culls_backfaces);
+      st["kernels"][std::string(k->name)] = {{"hit", h.has_value()},
+                                             {"triangle", h ? nlohmann::json(h->triangle) : nlohmann::json(nullptr)},
+                                             {"t", h ? nlohmann::json(hex_float(h->hit.t)) : nlohmann::json(nullptr)},
+                                             {"fails_as_recorded", fails}};
+    }
+    j["scene_trace"] = st;
+  }
   if (o.json) {
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -89,6 +124,22 @@ int run(const ReplayOptions& o) {
     const auto& v = j["verdicts"][std::string(k->name)];
     line += v.empty() ? "  ok" : fmt::format("  {}", fmt::join(v.get<std::vector<std::string>>(), ", "));
     fmt::print("{}\n", line);
+  }
+  if (c.scene) {
+    fmt::print("from scene {}: effect {}, {} with {} traversal, ray {}: {}\n", c.scene->scene, c.scene->effect,
+               c.scene->kernel, c.scene->traversal, c.scene->ray_index, c.scene->finding);
+    if (!kind) fmt::print("  ({} brings its own traversal: only the kernel tests above replay)\n", c.scene->traversal);
+  }
+  if (kind) {
+    const auto& st = j["scene_trace"];
+    fmt::print("through {} over the {} saved leaves:\n", c.scene->traversal, c.scene->leaves.size());
+    for (const KernelInfo* k : kernels) {
+      const auto& r = st["kernels"][std::string(k->name)];
+      fmt::print("{:<24} {}{}\n", k->name,
+                 r["hit"].get<bool>() ? fmt::format("hit triangle {} t={}", r["triangle"].get<std::uint32_t>(), r["t"].get<std::string>())
+                                      : std::string("miss"),
+                 r["fails_as_recorded"].get<bool>() ? "  (" + c.scene->finding + ")" : "");
+    }
   }
   return 0;
 }

@@ -1,5 +1,5 @@
-// `wtcheck scene --mesh sphere:N [--shift X,Y,Z] ...`: one interior_visibility effect
-// on a procedural sphere (scene files come later; see the README).
+// `wtcheck scene FILE.json` (a wtcheck-scene/1 file) or the shorthand
+// `wtcheck scene --mesh sphere:N|icosphere:N|PATH ...` for one interior_visibility effect.
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -12,18 +12,20 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "io/atomic_file.h"
+#include "io/case_io.h"
 #include "io/input_error.h"
-#include "oracle/mesh_files.h"
 #include "reports/scene_report.h"
-#include "scene/interior_visibility.h"
-#include "scene/meshes.h"
+#include "generators/rng.h"
+#include "scene/effects.h"
+#include "scene/ray_oracle.h"
+#include "scene/scene_file.h"
 
 namespace wtcheck::cli {
 namespace {
 
 struct SceneOptions {
-  std::string mesh, shift = "0,0,0", radius = "1", interior, rays = "1000000", kernels = "all",
-                    traversals = "all", threads, out = "wtcheck-scene-out", gate, seed = "1";
+  std::string file, mesh, shift, radius, interior, rays, kernels, traversals, threads, out = "wtcheck-scene-out",
+                                                                                      gate, seed, max_saved;
 };
 
 double parse_number(const std::string& flag, const std::string& part) {
@@ -39,106 +41,191 @@ Vec3d parse_vec3(const std::string& flag, const std::string& text) {
   return Vec3d(parse_number(flag, parts[0]), parse_number(flag, parts[1]), parse_number(flag, parts[2]));
 }
 
-// The mesh: a procedural sphere, or a file through CGAL's readers, then the premise check.
-Mesh load_mesh(const SceneOptions& o, const Vec3d& shift, double radius, std::string& description) {
-  if (o.mesh.rfind("sphere:", 0) == 0) {
-    const std::uint64_t tris = parse_count("--mesh", o.mesh.substr(7), 64'000'000);
-    Mesh m = uv_sphere(tris, radius, shift);
-    description = fmt::format("sphere:{} radius {} shift {},{},{}", m.faces.size(), radius, shift[0], shift[1], shift[2]);
-    return m;
+// The shorthand as a scene: one interior_visibility effect.
+SceneSpec shorthand_scene(const SceneOptions& o) {
+  SceneSpec s;
+  EffectSpec e;
+  GeometrySpec& g = s.geometry;
+  const auto colon = o.mesh.find(':');
+  const std::string kind = colon == std::string::npos ? "" : o.mesh.substr(0, colon);
+  if (kind == "sphere" || kind == "uv_sphere" || kind == "icosphere") {
+    g.mesh = kind == "icosphere" ? "icosphere" : "uv_sphere";
+    g.triangles = parse_count("--mesh", o.mesh.substr(colon + 1), 64'000'000);
+    if (!o.radius.empty()) g.radius = parse_number("--radius", o.radius);
+    if (!(g.radius > 0)) throw InputError("--radius", "", "must be positive");
+  } else {
+    if (!o.radius.empty()) throw InputError("--radius", "", "applies to procedural spheres only");
+    if (o.interior.empty()) throw InputError("--interior", "", "required for a mesh file (a point inside it)");
+    g.mesh = "file";
+    g.path = o.mesh;
   }
-  MeshFileResult file = read_mesh_file(o.mesh);
-  if (!file.mesh) throw InputError(o.mesh, "", file.error);
-  Mesh m = std::move(*file.mesh);
-  for (Vec3f& v : m.vertices)
-    for (int k = 0; k < 3; ++k) v[k] = float(double(v[k]) + shift[k]);
-  const PremiseReport premise = check_closed_mesh(m);
-  if (!premise.ok) throw InputError(o.mesh, "", "fails the closed-mesh premise (a leak count would mean nothing): " + premise.problem);
-  description = fmt::format("{} ({} triangles) shift {},{},{}", o.mesh, m.faces.size(), shift[0], shift[1], shift[2]);
-  return m;
+  if (!o.shift.empty()) g.shift = parse_vec3("--shift", o.shift);
+  if (!o.interior.empty()) {
+    e.origin.kind = OriginSpec::Kind::point;
+    e.origin.point = parse_vec3("--interior", o.interior);
+  }
+  s.effects.push_back(e);
+  return s;
+}
+
+// An interior origin, checked to be strictly inside by exact parity.
+Vec3f checked_origin(const Bvh& bvh, const Vec3d& p, std::uint64_t seed, const std::string& source,
+                     const std::string& field) {
+  const Vec3f o{float(p[0]), float(p[1]), float(p[2])};
+  oracle::Stats stats;
+  for (std::uint64_t attempt = 0; attempt < 32; ++attempt) {
+    Rng r = case_rng(seed, "origin_parity", attempt);
+    const Vec3f dir(float(r.uniform(-1, 1)), float(r.uniform(-1, 1)), float(r.uniform(-1, 1)));
+    if (dir == Vec3f()) continue;
+    const auto inside = inside_by_parity(bvh, o, dir, stats);
+    if (!inside) continue;
+    if (!*inside) throw InputError(source, field, fmt::format("({}, {}, {}) is not inside the closed mesh", o[0], o[1], o[2]));
+    return o;
+  }
+  throw InputError(source, field, "cannot decide whether the point is inside (on the surface?)");
+}
+
+// Random interior points: uniform in the bounding box, kept when exact parity says inside.
+std::vector<Vec3f> random_origins(const Bvh& bvh, std::uint32_t count, std::uint64_t seed, const std::string& source,
+                                  const std::string& field) {
+  std::vector<Vec3f> out;
+  oracle::Stats stats;
+  const Aabb& b = bvh.bounds();
+  for (std::uint64_t i = 0; out.size() < count; ++i) {
+    if (i > 1000ull * count) throw InputError(source, field, "found too few interior points in the bounding box");
+    Rng r = case_rng(seed, "random_origin", i);
+    const Vec3f p(float(r.uniform(b.lo[0], b.hi[0])), float(r.uniform(b.lo[1], b.hi[1])), float(r.uniform(b.lo[2], b.hi[2])));
+    const Vec3f dir(float(r.uniform(-1, 1)), float(r.uniform(-1, 1)), float(r.uniform(-1, 1)));
+    if (dir == Vec3f()) continue;
+    const auto inside = inside_by_parity(bvh, p, dir, stats);
+    if (inside && *inside) out.push_back(p);
+  }
+  return out;
 }
 
 int run(const SceneOptions& o) {
-  const bool sphere = o.mesh.rfind("sphere:", 0) == 0;
-  if (!sphere && o.interior.empty()) throw InputError("--interior", "", "required for a mesh file");
-  const Vec3d shift = parse_vec3("--shift", o.shift);
-  const double radius = parse_number("--radius", o.radius);
-  if (!(radius > 0)) throw InputError("--radius", "", "must be positive");
-  // For a file the interior point is in the file's coordinates, shifted with the mesh.
-  const Vec3d interior = o.interior.empty() ? shift
-                         : sphere           ? parse_vec3("--interior", o.interior)
-                                            : parse_vec3("--interior", o.interior) + shift;
-  VisibilityConfig cfg;
-  cfg.rays = parse_count("--rays", o.rays, 10'000'000'000ull);
-  cfg.seed = parse_count("--seed", o.seed, UINT64_MAX, true);
-  cfg.threads = o.threads.empty() ? std::max(1u, std::thread::hardware_concurrency())
-                                  : unsigned(parse_count("--threads", o.threads, 256));
+  if (o.file.empty() == o.mesh.empty())
+    throw InputError("wtcheck scene", "", "give either a scene file or --mesh (not both)");
+  if (!o.file.empty())
+    for (const auto& [flag, value] : {std::pair{"--shift", o.shift}, {"--radius", o.radius}, {"--interior", o.interior}})
+      if (!value.empty()) throw InputError(flag, "", "applies to the --mesh shorthand only; set it in the scene file");
+  const std::string source = o.file.empty() ? "--mesh" : o.file;
+  SceneSpec spec = o.file.empty() ? shorthand_scene(o) : load_scene_file(o.file);
+  // Flags override the file.
+  if (!o.rays.empty()) {
+    const std::uint64_t rays = parse_count("--rays", o.rays, 10'000'000'000ull);
+    for (EffectSpec& e : spec.effects) e.rays = rays;
+  }
+  if (!o.max_saved.empty()) {
+    const std::size_t n = std::size_t(parse_count("--max-saved", o.max_saved, 10000, true));
+    for (EffectSpec& e : spec.effects) e.save = n;
+  }
+  if (!o.seed.empty()) spec.seed = parse_count("--seed", o.seed, UINT64_MAX, true);
+  if (!o.kernels.empty()) spec.kernels = split_list(o.kernels);
+  if (!o.traversals.empty()) spec.traversals = split_list(o.traversals);
+  if (!o.gate.empty()) spec.gate = split_list(o.gate);
+  const unsigned threads = o.threads.empty() ? std::max(1u, std::thread::hardware_concurrency())
+                                             : unsigned(parse_count("--threads", o.threads, 256));
+  const std::string kflag = o.kernels.empty() ? source + ": kernels" : "--kernels";
+  const std::string tflag = o.traversals.empty() ? source + ": traversals" : "--traversals";
+
   // Registered kernels go through our traversals; scene-level kernels bring their own.
   std::vector<const KernelInfo*> kernels;
   std::vector<std::string> scene_kernels;
-  if (o.kernels == "all") {
-    kernels = parse_kernels("--kernels", "all");
-    scene_kernels.assign(std::begin(kSceneKernels), std::end(kSceneKernels));
-  } else {
-    for (const std::string& name : split_list(o.kernels)) {
-      if (is_scene_kernel(name))
-        scene_kernels.push_back(name);
-      else
-        kernels.push_back(parse_kernels("--kernels", name).front());
+  for (const std::string& name : spec.kernels) {
+    if (name == "all") {
+      for (const KernelInfo* k : parse_kernels(kflag, "all")) kernels.push_back(k);
+      scene_kernels.assign(std::begin(kSceneKernels), std::end(kSceneKernels));
+    } else if (is_scene_kernel(name)) {
+      scene_kernels.push_back(name);
+    } else {
+      kernels.push_back(parse_kernels(kflag, name).front());
     }
   }
   std::vector<TraversalKind> travs;
-  if (o.traversals == "all") {
-    travs.assign(std::begin(kTraversals), std::end(kTraversals));
-  } else {
-    for (const std::string& name : split_list(o.traversals)) {
-      const auto t = traversal_from_string(name);
-      if (!t) throw InputError("--traversals", "", "unknown traversal '" + name + "'; valid: all, standard, conservative, ize");
-      travs.push_back(*t);
+  for (const std::string& name : spec.traversals) {
+    if (name == "all") {
+      travs.assign(std::begin(kTraversals), std::end(kTraversals));
+      continue;
     }
+    const auto t = traversal_from_string(name);
+    if (!t) throw InputError(tflag, "", "unknown traversal '" + name + "'; valid: all, standard, conservative, ize");
+    travs.push_back(*t);
   }
   std::vector<std::string> names;  // kernel+traversal of every tracer, in order
   for (const KernelInfo* k : kernels)
     for (TraversalKind t : travs) names.push_back(std::string(k->name) + "+" + std::string(to_string(t)));
   for (const std::string& k : scene_kernels) names.push_back(k + "+" + k);
-  std::vector<std::string> gate;
-  if (!o.gate.empty()) {
-    for (const std::string& name : split_list(o.gate)) {
-      if (std::find(names.begin(), names.end(), name) == names.end())
-        throw InputError("--gate", "", "'" + name + "' is not a kernel+traversal of this run");
-      gate.push_back(name);
-    }
-  }
-  cfg.origin = Vec3f(float(interior[0]), float(interior[1]), float(interior[2]));
+  for (const std::string& g : spec.gate)
+    if (std::find(names.begin(), names.end(), g) == names.end())
+      throw InputError(o.gate.empty() ? source : "--gate", o.gate.empty() ? "gate" : "",
+                       "'" + g + "' is not a kernel+traversal of this run");
 
   const auto t0 = std::chrono::steady_clock::now();
-  std::string description;
-  const Mesh mesh = load_mesh(o, shift, radius, description);
+  SceneResult res;
+  const IndexedMesh mesh = load_geometry(spec.geometry, source, res.scene);
+  if (!spec.name.empty()) res.scene = spec.name + ": " + res.scene;
   const auto soup = mesh.triangles();
   const Bvh bvh = build_bvh(soup);
-  SceneResult res;
   res.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  res.scene = description;
+  res.scene_file = o.file;
   res.triangles = soup.size();
-  res.seed = cfg.seed;
-  res.threads = cfg.threads;
+  res.bvh_bytes = bvh.nodes.size() * sizeof(BvhNode) + bvh.triangles.size() * sizeof(Triangle) +
+                  bvh.order.size() * sizeof(std::uint32_t);
+  res.seed = spec.seed;
+  res.threads = threads;
   res.build = this_build();
   std::vector<std::unique_ptr<SceneTracer>> tracers;
   for (const KernelInfo* k : kernels)
     for (TraversalKind t : travs) tracers.push_back(make_bvh_tracer(bvh, *k, t));
   for (const std::string& k : scene_kernels) tracers.push_back(make_scene_kernel(k, soup));
-  for (const auto& t : tracers) cfg.tracers.push_back(t.get());
-  res.rows = run_interior_visibility(cfg);
-  for (SceneRow& r : res.rows) r.scene = res.scene;
+
+  std::vector<std::pair<std::string, Case>> cases;  // path under --out, case
+  for (std::size_t ei = 0; ei < spec.effects.size(); ++ei) {
+    const EffectSpec& es = spec.effects[ei];
+    const std::string field = o.file.empty() ? "" : "effects[" + std::to_string(ei) + "].origin";
+    const std::string osource = o.file.empty() ? "--interior" : source;
+    EffectConfig cfg;
+    cfg.kind = es.kind;
+    cfg.bvh = &bvh;
+    cfg.rays = es.rays;
+    cfg.seed = spec.seed;
+    cfg.threads = threads;
+    cfg.max_saved = es.save;
+    cfg.scene = res.scene;
+    for (const auto& t : tracers) cfg.tracers.push_back(t.get());
+    if (es.kind != EffectKind::grazing_visibility) {
+      if (es.origin.kind == OriginSpec::Kind::random)
+        cfg.origins = random_origins(bvh, es.origin.count, spec.seed, osource, field);
+      else
+        cfg.origins = {checked_origin(bvh, place_point(spec.geometry, es.origin.kind == OriginSpec::Kind::point ? es.origin.point : spec.geometry.center),
+                                      spec.seed, osource, field)};
+    }
+    EffectResult er = run_effect(cfg);
+    res.oracle_pairs += er.oracle.pairs;
+    res.oracle_exact_path += er.oracle.exact_path;
+    for (std::size_t c = 0; c < er.rows.size(); ++c) {
+      er.rows[c].scene = res.scene;
+      for (Case& k : er.saved[c])
+        cases.emplace_back(fmt::format("cases/{}+{}/{}-{}-{}.json", k.scene->kernel, k.scene->traversal, k.scene->effect,
+                                       k.scene->finding, case_content_hash(k)),
+                           std::move(k));
+      res.rows.push_back(std::move(er.rows[c]));
+    }
+  }
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  res.gate = gate;
-  for (const SceneRow& r : res.rows)
-    for (const std::string& g : gate)
-      if (g == r.kernel + "+" + r.traversal && r.leaks > 0) res.gate_failed.push_back(g);
+  res.gate = spec.gate;
+  for (const std::string& g : spec.gate) {
+    bool failed = false;
+    for (const SceneRow& r : res.rows) failed = failed || (g == r.kernel + "+" + r.traversal && r.leaks > 0);
+    if (failed) res.gate_failed.push_back(g);
+  }
   std::cout << scene_summary(res);
   const std::filesystem::path out(o.out);
+  for (const auto& [path, c] : cases) write_file_atomic(out / path, case_to_json(c).dump(2) + "\n");
   write_file_atomic(out / "report.json", scene_report_to_json(res).dump(2) + "\n");
   write_file_atomic(out / "report.md", "```\n" + scene_summary(res) + "```\n");
+  if (!cases.empty()) std::cout << fmt::format("saved {} failing ray(s) under {}\n", cases.size(), (out / "cases").string());
   if (!res.gate_failed.empty()) {
     std::cerr << "wtcheck: gate failed: leaks in " << fmt::format("{}", fmt::join(res.gate_failed, ", ")) << "\n";
     return 1;
@@ -150,20 +237,22 @@ int run(const SceneOptions& o) {
 
 void add_scene_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<SceneOptions>();
-  auto* s = app.add_subcommand("scene", "leak test: rays from inside a closed mesh through a BVH");
-  s->add_option("--mesh", opts->mesh, "sphere:N (a UV sphere of about N triangles) or an OBJ, PLY or OFF file")
-      ->required();
-  s->add_option("--radius", opts->radius, "sphere radius")->capture_default_str();
-  s->add_option("--shift", opts->shift, "sphere center X,Y,Z")->capture_default_str();
-  s->add_option("--interior", opts->interior, "ray origin X,Y,Z (default: the sphere's center; required for files)");
-  s->add_option("--rays", opts->rays, "rays per kernel and traversal")->capture_default_str();
-  s->add_option("--kernels", opts->kernels, "comma-separated kernel names (also embree, embree_robust), or all")
-      ->capture_default_str();
-  s->add_option("--traversals", opts->traversals, "standard, conservative, ize, or all")->capture_default_str();
+  auto* s = app.add_subcommand("scene", "leak and closest-hit tests through a BVH: a scene file or --mesh");
+  s->add_option("file", opts->file, "a wtcheck-scene/1 file (docs/scenes.md)");
+  s->add_option("--mesh", opts->mesh,
+                "shorthand: sphere:N or icosphere:N (about N triangles) or an OBJ, PLY or OFF file");
+  s->add_option("--radius", opts->radius, "shorthand sphere radius (default 1)");
+  s->add_option("--shift", opts->shift, "shorthand: move the mesh by X,Y,Z");
+  s->add_option("--interior", opts->interior,
+                "shorthand ray origin X,Y,Z before the shift (default: the sphere's center; required for files)");
+  s->add_option("--rays", opts->rays, "rays per effect, kernel and traversal (default: the file's, or 1000000)");
+  s->add_option("--kernels", opts->kernels, "comma-separated kernel names (also embree, embree_robust), or all");
+  s->add_option("--traversals", opts->traversals, "standard, conservative, ize, or all");
   s->add_option("--threads", opts->threads, "worker threads (default: all cores)");
-  s->add_option("--seed", opts->seed, "ray seed")->capture_default_str();
+  s->add_option("--seed", opts->seed, "ray seed (default: the file's, or 1)");
   s->add_option("--out", opts->out, "output folder")->capture_default_str();
   s->add_option("--gate", opts->gate, "kernel+traversal pairs that must not leak; exit 1 otherwise");
+  s->add_option("--max-saved", opts->max_saved, "failing rays saved per effect, kernel and traversal (default 8)");
   s->callback([opts, &action] { action = [opts] { return run(*opts); }; });
 }
 

@@ -39,6 +39,60 @@ Vec3f parse_vec(const json& j, const std::string& source, const std::string& fie
   return v;
 }
 
+json scene_to_json(const SceneRecord& s) {
+  json leaves = json::array();
+  for (const CaseLeaf& l : s.leaves)
+    leaves.push_back({{"lo", vec_to_json(l.lo)}, {"hi", vec_to_json(l.hi)}, {"first", l.first}, {"count", l.count}});
+  return {{"scene", s.scene},         {"effect", s.effect},
+          {"kernel", s.kernel},       {"traversal", s.traversal},
+          {"finding", s.finding},     {"ray_index", s.ray_index},
+          {"bounds", {{"lo", vec_to_json(s.bounds_lo)}, {"hi", vec_to_json(s.bounds_hi)}}},
+          {"leaves", leaves}};
+}
+
+std::string string_field(const json& j, const char* key, const std::string& source, const std::string& field) {
+  const json& v = require(j, key, source, field);
+  if (!v.is_string()) throw InputError(source, field + "." + key, "expected a string");
+  return v.get<std::string>();
+}
+
+std::uint64_t count_field(const json& j, const char* key, const std::string& source, const std::string& field) {
+  const json& v = require(j, key, source, field);
+  if (!v.is_number_unsigned()) throw InputError(source, field + "." + key, "expected a non-negative integer");
+  return v.get<std::uint64_t>();
+}
+
+SceneRecord scene_from_json(const json& j, const std::string& source, std::size_t triangles) {
+  const std::string f = "scene";
+  if (!j.is_object()) throw InputError(source, f, "expected an object");
+  SceneRecord s;
+  s.scene = string_field(j, "scene", source, f);
+  s.effect = string_field(j, "effect", source, f);
+  s.kernel = string_field(j, "kernel", source, f);
+  s.traversal = string_field(j, "traversal", source, f);
+  s.finding = string_field(j, "finding", source, f);
+  s.ray_index = count_field(j, "ray_index", source, f);
+  const json& b = require(j, "bounds", source, f);
+  s.bounds_lo = parse_vec(require(b, "lo", source, f + ".bounds"), source, f + ".bounds.lo");
+  s.bounds_hi = parse_vec(require(b, "hi", source, f + ".bounds"), source, f + ".bounds.hi");
+  const json& leaves = require(j, "leaves", source, f);
+  if (!leaves.is_array()) throw InputError(source, f + ".leaves", "expected an array");
+  for (std::size_t i = 0; i < leaves.size(); ++i) {
+    const std::string lf = f + ".leaves[" + std::to_string(i) + "]";
+    CaseLeaf l;
+    l.lo = parse_vec(require(leaves[i], "lo", source, lf), source, lf + ".lo");
+    l.hi = parse_vec(require(leaves[i], "hi", source, lf), source, lf + ".hi");
+    const std::uint64_t first = count_field(leaves[i], "first", source, lf);
+    const std::uint64_t count = count_field(leaves[i], "count", source, lf);
+    if (count == 0 || first > triangles || count > triangles - first)
+      throw InputError(source, lf, "the range [first, first + count) must be a non-empty range of the case's triangles");
+    l.first = std::uint32_t(first);
+    l.count = std::uint32_t(count);
+    s.leaves.push_back(l);
+  }
+  return s;
+}
+
 }  // namespace
 
 float parse_float_field(const json& j, const std::string& source, const std::string& field,
@@ -66,7 +120,7 @@ float parse_float_field(const json& j, const std::string& source, const std::str
 json case_to_json(const Case& c) {
   json tris = json::array();
   for (const Triangle& t : c.triangles) tris.push_back({vec_to_json(t[0]), vec_to_json(t[1]), vec_to_json(t[2])});
-  return {{"format", kCaseFormat},
+  json j = {{"format", kCaseFormat},
           {"ray",
            {{"org", vec_to_json(c.ray.org)},
             {"dir", vec_to_json(c.ray.dir)},
@@ -77,6 +131,8 @@ json case_to_json(const Case& c) {
           {"generator", c.generator},
           {"seed", c.seed},
           {"index", c.index}};
+  if (c.scene) j["scene"] = scene_to_json(*c.scene);
+  return j;
 }
 
 Case case_from_json(const json& j, const std::string& source) {
@@ -104,7 +160,7 @@ Case case_from_json(const json& j, const std::string& source) {
   }
   const json& topo = require(j, "topology", source, "");
   const auto t = topo.is_string() ? topology_from_string(topo.get<std::string>()) : std::nullopt;
-  if (!t) throw InputError(source, "topology", "expected one of single, shared_edge, fan, closed");
+  if (!t) throw InputError(source, "topology", "expected one of single, shared_edge, fan, closed, mesh_patch");
   c.topology = *t;
   // Provenance is optional on input (hand-written cases need not have it).
   if (auto it = j.find("generator"); it != j.end()) {
@@ -117,6 +173,7 @@ Case case_from_json(const json& j, const std::string& source) {
       (std::string(key) == "seed" ? c.seed : c.index) = it->get<std::uint64_t>();
     }
   }
+  if (auto it = j.find("scene"); it != j.end()) c.scene = scene_from_json(*it, source, c.triangles.size());
   return c;
 }
 

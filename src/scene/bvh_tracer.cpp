@@ -8,10 +8,11 @@ class BvhTracer final : public SceneTracer {
   BvhTracer(const Bvh& bvh, const KernelInfo& k, TraversalKind t) : bvh_(bvh), kernel_(k), kind_(t) {}
   std::string kernel() const override { return std::string(kernel_.name); }
   std::string traversal() const override { return std::string(to_string(kind_)); }
+  bool culls_backfaces() const override { return kernel_.culls_backfaces; }
   std::optional<TraceResult> trace(const Ray& ray, TraversalStats& ts, KernelStats& ks) const override {
     const auto h = wtcheck::trace(bvh_, ray, *kernel_.impl, kind_, ks, ts);
     if (!h) return std::nullopt;
-    return TraceResult{h->hit.t};
+    return TraceResult{h->hit.t, bvh_.order[h->triangle]};
   }
 
  private:

@@ -60,7 +60,7 @@ class EmbreeTracer final : public SceneTracer {
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene_, &ctx, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-    return TraceResult{rh.ray.tfar};
+    return TraceResult{rh.ray.tfar, rh.hit.primID};
   }
 
  private:

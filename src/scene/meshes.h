@@ -14,4 +14,8 @@ using Mesh = IndexedMesh;
 // give 2 S (R - 1) triangles (fans at the poles, split quads between).
 Mesh uv_sphere(std::uint64_t approx_triangles, double radius, const Vec3d& center);
 
+// An icosphere: the icosahedron subdivided L times (20 * 4^L triangles, L chosen so the
+// count is nearest to `approx_triangles` in ratio), vertices projected onto the sphere.
+Mesh icosphere(std::uint64_t approx_triangles, double radius, const Vec3d& center);
+
 }  // namespace wtcheck

@@ -12,7 +12,20 @@ namespace wtcheck {
 struct SceneRow {
   std::string kernel, traversal, scene, effect;
   std::uint64_t rays = 0;
-  std::uint64_t leaks = 0;  // interior_visibility: rays that hit nothing
+  // Rays that must hit and hit nothing: every ray of interior_visibility and
+  // exact_closest_hit (closed mesh, interior origin); grazing rays with a robust hit.
+  std::uint64_t leaks = 0;
+  // exact_closest_hit (`judged_closest`): hits on a robust miss, or behind a robust hit
+  // beyond both t enclosures; the t error of acceptable hits in float ulps.
+  bool judged_closest = false;
+  std::uint64_t wrong_closest = 0;
+  std::uint64_t t_error_max_ulps = 0, t_error_count = 0;
+  double t_error_sum_ulps = 0.0;
+  // grazing_visibility (`judged_grazing`): rays with a robust hit / all robust misses,
+  // and hits on rays that must miss.
+  bool judged_grazing = false;
+  std::uint64_t must_hit = 0, must_miss = 0, false_hits = 0;
+  std::uint64_t saved_cases = 0;
   std::uint64_t box_tests = 0, triangle_tests = 0, fallbacks = 0;
   double seconds = 0.0;  // time in traversal and kernel, summed over threads
   bool counted = true;   // box_tests and triangle_tests are measured
@@ -21,11 +34,14 @@ struct SceneRow {
 
 struct SceneResult {
   std::string scene;  // a description: mesh, triangle count, shift
+  std::string scene_file;  // the wtcheck-scene/1 file, when run from one
   std::uint64_t triangles = 0;
   std::uint64_t seed = 0;
   unsigned threads = 1;
   double build_seconds = 0.0, wall_seconds = 0.0;
   std::vector<SceneRow> rows;
+  std::uint64_t oracle_pairs = 0, oracle_exact_path = 0;
+  std::uint64_t bvh_bytes = 0;  // nodes, reordered triangles and the order map
   std::vector<std::string> gate, gate_failed;  // "kernel+traversal"
   BuildMeta build;
 };

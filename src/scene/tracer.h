@@ -16,6 +16,7 @@ namespace wtcheck {
 
 struct TraceResult {
   float t = 0.0f;
+  std::uint32_t triangle = 0;  // index into the scene's input triangles
 };
 
 class SceneTracer {
@@ -26,6 +27,8 @@ class SceneTracer {
   virtual std::optional<TraceResult> trace(const Ray& ray, TraversalStats& ts, KernelStats& ks) const = 0;
   // Whether `trace` counts box and triangle tests (Embree does not expose them).
   virtual bool counts_tests() const { return true; }
+  // Whether the kernel reports front faces only (the oracle's cull-mode obligations apply).
+  virtual bool culls_backfaces() const { return false; }
 };
 
 // One of our kernels through one of our traversals of `bvh` (which must outlive it).

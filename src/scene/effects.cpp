@@ -1,0 +1,280 @@
+#include "scene/effects.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "generators/rng.h"
+#include "geometry/float_bits.h"
+#include "scene/ray_oracle.h"
+#include "scene/scene_cases.h"
+
+namespace wtcheck {
+namespace {
+
+constexpr std::uint64_t kChunk = 4096;
+
+// A uniformly random unit direction (rejection from the cube, in double).
+Vec3d random_direction(Rng& r) {
+  for (;;) {
+    const double x = r.uniform(-1, 1), y = r.uniform(-1, 1), z = r.uniform(-1, 1);
+    const double l2 = x * x + y * y + z * z;
+    if (l2 > 1e-4 && l2 <= 1.0) {
+      const double l = std::sqrt(l2);
+      return Vec3d(x / l, y / l, z / l);
+    }
+  }
+}
+
+Vec3f to_float(const Vec3d& v) { return Vec3f(float(v[0]), float(v[1]), float(v[2])); }
+Vec3d to_double(const Vec3f& v) { return Vec3d(v[0], v[1], v[2]); }
+Vec3d unit(const Vec3d& v) {
+  const double l = std::sqrt(dot(v, v));
+  return Vec3d(v[0] / l, v[1] / l, v[2] / l);
+}
+
+// A ray nearly tangent to the surface at a point of a random face: the point is inside
+// the face, on one of its edges or at one of its vertices (a third each); the direction
+// lies in the face's plane, tilted towards the inside (against the outward normal) or the
+// outside by 0 (a quarter of the rays) or a log-uniform angle in [1e-9, 1e-2]; the origin
+// is half the scene diagonal back along the direction.
+Ray grazing_ray(const Bvh& bvh, std::uint64_t seed, std::uint64_t i) {
+  Rng r = case_rng(seed, "grazing_visibility", i);
+  const Triangle& tri = bvh.triangles[std::size_t(r.integer(0, std::int64_t(bvh.triangles.size()) - 1))];
+  const Vec3d a = to_double(tri[0]), b = to_double(tri[1]), c = to_double(tri[2]);
+  double w[3];
+  switch (r.integer(0, 2)) {
+    case 0: {  // inside: uniform barycentrics
+      const double s = std::sqrt(r.unit()), t = r.unit();
+      w[0] = 1 - s, w[1] = s * (1 - t), w[2] = s * t;
+      break;
+    }
+    case 1: {  // on an edge
+      const int e = int(r.integer(0, 2));
+      const double t = r.unit();
+      w[e] = 0, w[(e + 1) % 3] = t, w[(e + 2) % 3] = 1 - t;
+      break;
+    }
+    default: {  // at a vertex
+      const int v = int(r.integer(0, 2));
+      w[0] = w[1] = w[2] = 0;
+      w[v] = 1;
+    }
+  }
+  const Vec3d p(w[0] * a[0] + w[1] * b[0] + w[2] * c[0], w[0] * a[1] + w[1] * b[1] + w[2] * c[1],
+                w[0] * a[2] + w[1] * b[2] + w[2] * c[2]);
+  const Vec3d n = unit(cross(b - a, c - a));
+  Vec3d t0 = random_direction(r);
+  const Vec3d tangent = unit(t0 - dot(t0, n) * n);
+  double tilt = 0.0;
+  if (r.integer(0, 3) != 0) tilt = (r.coin() ? 1.0 : -1.0) * std::pow(10.0, r.uniform(-9, -2));
+  const Vec3d dir = std::cos(tilt) * tangent - std::sin(tilt) * n;
+  const Vec3d diag = to_double(bvh.bounds().hi) - to_double(bvh.bounds().lo);
+  const double back = 0.5 * std::sqrt(dot(diag, diag));
+  return Ray{to_float(p - back * dir), to_float(dir), 0.0f, INFINITY};
+}
+
+bool needs_oracle(EffectKind k) { return k != EffectKind::interior_visibility; }
+
+// Per thread and tracer: counts, and the first failing ray indices (a thread takes chunks
+// in increasing order, so its first `max_saved` failures are its lowest).
+struct Tally {
+  SceneRow row;
+  std::vector<std::pair<std::uint64_t, std::string>> failures;
+};
+
+}  // namespace
+
+std::string_view to_string(EffectKind e) {
+  switch (e) {
+    case EffectKind::interior_visibility: return "interior_visibility";
+    case EffectKind::exact_closest_hit: return "exact_closest_hit";
+    case EffectKind::grazing_visibility: return "grazing_visibility";
+  }
+  return "interior_visibility";
+}
+
+std::optional<EffectKind> effect_from_string(std::string_view s) {
+  for (EffectKind e : kEffects)
+    if (to_string(e) == s) return e;
+  return std::nullopt;
+}
+
+Ray effect_ray(const EffectConfig& cfg, std::uint64_t i) {
+  if (cfg.kind == EffectKind::grazing_visibility) return grazing_ray(*cfg.bvh, cfg.seed, i);
+  // The interior effects share their ray stream, so exact_closest_hit judges the very
+  // rays interior_visibility counts leaks on.
+  Rng r = case_rng(cfg.seed, "interior_visibility", i);
+  return Ray{cfg.origins[i % cfg.origins.size()], to_float(random_direction(r)), 0.0f, INFINITY};
+}
+
+EffectResult run_effect(const EffectConfig& cfg) {
+  using Clock = std::chrono::steady_clock;
+  if ((needs_oracle(cfg.kind) || cfg.max_saved > 0) && (!cfg.bvh || cfg.bvh->triangles.empty()))
+    throw std::invalid_argument("run_effect: this effect needs the scene's BVH");
+  if (cfg.kind != EffectKind::grazing_visibility && cfg.origins.empty())
+    throw std::invalid_argument("run_effect: interior effects need at least one origin");
+  const std::size_t nt = cfg.tracers.size();
+  const unsigned threads = std::max(1u, cfg.threads);
+  // Bvh::triangles index of each input triangle (tracers report input indices).
+  std::vector<std::uint32_t> bvh_index;
+  if (cfg.bvh && (cfg.kind == EffectKind::exact_closest_hit || cfg.max_saved > 0)) {
+    bvh_index.resize(cfg.bvh->order.size());
+    for (std::size_t i = 0; i < cfg.bvh->order.size(); ++i) bvh_index[cfg.bvh->order[i]] = std::uint32_t(i);
+  }
+  std::vector<std::vector<Tally>> tallies(threads, std::vector<Tally>(nt));
+  std::vector<oracle::Stats> ostats(threads);
+  std::atomic<std::uint64_t> next{0};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  auto worker = [&](unsigned tid) {
+    try {
+      std::vector<Ray> rays;
+      std::vector<RayAnalysis> analyses;
+      std::vector<std::optional<TraceResult>> hits;
+      for (;;) {
+        const std::uint64_t first = next.fetch_add(kChunk);
+        if (first >= cfg.rays) break;
+        const std::uint64_t n = std::min(kChunk, cfg.rays - first);
+        rays.resize(n);
+        for (std::uint64_t i = 0; i < n; ++i) rays[i] = effect_ray(cfg, first + i);
+        if (needs_oracle(cfg.kind)) {
+          analyses.resize(n);
+          for (std::uint64_t i = 0; i < n; ++i) analyze_ray(*cfg.bvh, rays[i], ostats[tid], analyses[i]);
+        }
+        hits.resize(n);
+        // Every tracer traces the same rays, one after the other, timed alone.
+        for (std::size_t c = 0; c < nt; ++c) {
+          Tally& tally = tallies[tid][c];
+          SceneRow& row = tally.row;
+          const bool cull = cfg.tracers[c]->culls_backfaces();
+          KernelStats ks;
+          TraversalStats ts;
+          const auto t0 = Clock::now();
+          for (std::uint64_t i = 0; i < n; ++i) hits[i] = cfg.tracers[c]->trace(rays[i], ts, ks);
+          row.seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+          row.rays += n;
+          row.box_tests += ts.box_tests;
+          row.triangle_tests += ts.triangle_tests;
+          row.fallbacks += ks.fallbacks;
+          for (std::uint64_t i = 0; i < n; ++i) {
+            const char* finding = nullptr;
+            const auto& h = hits[i];
+            switch (cfg.kind) {
+              case EffectKind::interior_visibility:
+                if (!h) finding = "leak";
+                break;
+              case EffectKind::exact_closest_hit: {
+                const RayAnalysis& a = analyses[i];
+                if (!h) {
+                  finding = "leak";
+                } else if (!acceptable_closest(a, bvh_index[h->triangle], cull)) {
+                  finding = "wrong_closest";
+                } else if (a.closest_t) {
+                  const std::uint64_t e = ulps_between(h->t, *a.closest_t);
+                  row.t_error_max_ulps = std::max(row.t_error_max_ulps, e);
+                  row.t_error_sum_ulps += double(e);
+                  ++row.t_error_count;
+                }
+                break;
+              }
+              case EffectKind::grazing_visibility: {
+                const RayObligation ob = obligation(analyses[i], cull);
+                row.must_hit += ob.must_hit;
+                row.must_miss += ob.must_miss;
+                if (ob.must_hit && !h) finding = "leak";
+                if (ob.must_miss && h) finding = "false_hit";
+                break;
+              }
+            }
+            if (!finding) continue;
+            const std::string f = finding;
+            if (f == "leak") ++row.leaks;
+            if (f == "wrong_closest") ++row.wrong_closest;
+            if (f == "false_hit") ++row.false_hits;
+            if (tally.failures.size() < cfg.max_saved) tally.failures.emplace_back(first + i, f);
+          }
+        }
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      next = cfg.rays;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+  worker(0);
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+
+  EffectResult res;
+  res.rows.resize(nt);
+  res.saved.resize(nt);
+  for (const oracle::Stats& s : ostats) res.oracle += s;
+  for (std::size_t c = 0; c < nt; ++c) {
+    SceneRow& r = res.rows[c];
+    r.kernel = cfg.tracers[c]->kernel();
+    r.traversal = cfg.tracers[c]->traversal();
+    r.counted = cfg.tracers[c]->counts_tests();
+    r.effect = std::string(to_string(cfg.kind));
+    r.judged_closest = cfg.kind == EffectKind::exact_closest_hit;
+    r.judged_grazing = cfg.kind == EffectKind::grazing_visibility;
+    std::vector<std::pair<std::uint64_t, std::string>> failures;
+    for (const auto& per_thread : tallies) {
+      const SceneRow& t = per_thread[c].row;
+      r.rays += t.rays;
+      r.leaks += t.leaks;
+      r.wrong_closest += t.wrong_closest;
+      r.t_error_max_ulps = std::max(r.t_error_max_ulps, t.t_error_max_ulps);
+      r.t_error_sum_ulps += t.t_error_sum_ulps;
+      r.t_error_count += t.t_error_count;
+      r.must_hit += t.must_hit;
+      r.must_miss += t.must_miss;
+      r.false_hits += t.false_hits;
+      r.box_tests += t.box_tests;
+      r.triangle_tests += t.triangle_tests;
+      r.fallbacks += t.fallbacks;
+      r.seconds += t.seconds;
+      failures.insert(failures.end(), per_thread[c].failures.begin(), per_thread[c].failures.end());
+    }
+    // The lowest indices over all threads, then each failing ray re-shot and cut out.
+    std::sort(failures.begin(), failures.end());
+    if (failures.size() > cfg.max_saved) failures.resize(cfg.max_saved);
+    for (const auto& [index, finding] : failures) {
+      const Ray ray = effect_ray(cfg, index);
+      RayAnalysis a;
+      analyze_ray(*cfg.bvh, ray, res.oracle, a);
+      KernelStats ks;
+      TraversalStats ts;
+      const auto h = cfg.tracers[c]->trace(ray, ts, ks);
+      SceneRecord rec;
+      rec.scene = cfg.scene;
+      rec.effect = r.effect;
+      rec.kernel = r.kernel;
+      rec.traversal = r.traversal;
+      rec.finding = finding;
+      rec.ray_index = index;
+      res.saved[c].push_back(scene_case(*cfg.bvh, ray, a, h ? std::optional(bvh_index[h->triangle]) : std::nullopt, rec));
+      res.saved[c].back().seed = cfg.seed;
+    }
+    r.saved_cases = res.saved[c].size();
+  }
+  return res;
+}
+
+std::vector<SceneRow> run_interior_visibility(const VisibilityConfig& cfg) {
+  EffectConfig e;
+  e.origins = {cfg.origin};
+  e.rays = cfg.rays;
+  e.seed = cfg.seed;
+  e.threads = cfg.threads;
+  e.tracers = cfg.tracers;
+  return run_effect(e).rows;
+}
+
+}  // namespace wtcheck

@@ -1,0 +1,67 @@
+// The effects a scene declares (docs/scenes.md). Only these are simulated: no shading,
+// no image, just rays and what they must hit.
+//  - interior_visibility: rays from interior points in uniform random directions; a
+//    miss is a leak (the paper's Table 2 false negatives).
+//  - exact_closest_hit: the same rays, and each reported closest hit judged against the
+//    exact oracle over every triangle the ray may meet: wrong_closest and the t error.
+//  - grazing_visibility: rays nearly tangent to the surface at sampled points (interior,
+//    edge or vertex of a face; tilted into or out of it by 0 to 1e-2 radians); a ray
+//    with a robust hit must hit, a ray whose every candidate is a robust miss must miss.
+// Ray i comes from its own RNG, so counts do not depend on the thread count.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "geometry/case.h"
+#include "oracle/oracle.h"
+#include "scene/scene_results.h"
+#include "scene/tracer.h"
+
+namespace wtcheck {
+
+enum class EffectKind { interior_visibility, exact_closest_hit, grazing_visibility };
+inline constexpr EffectKind kEffects[] = {EffectKind::interior_visibility, EffectKind::exact_closest_hit,
+                                          EffectKind::grazing_visibility};
+std::string_view to_string(EffectKind e);
+std::optional<EffectKind> effect_from_string(std::string_view s);
+
+struct EffectConfig {
+  EffectKind kind = EffectKind::interior_visibility;
+  // The scene as our BVH sees it: the exact side prunes with it and saved cases record
+  // its leaves. Required for exact_closest_hit, grazing_visibility and saving cases.
+  const Bvh* bvh = nullptr;
+  std::vector<Vec3f> origins;  // interior effects: ray i starts at origins[i % size]
+  std::uint64_t rays = 0;
+  std::uint64_t seed = 1;
+  unsigned threads = 1;
+  std::vector<const SceneTracer*> tracers;
+  std::size_t max_saved = 0;  // failing rays saved per tracer, lowest ray indices first
+  std::string scene;          // description, recorded in saved cases
+};
+
+struct EffectResult {
+  std::vector<SceneRow> rows;              // in the order of `tracers`
+  std::vector<std::vector<Case>> saved;    // per tracer, by ray index
+  oracle::Stats oracle;
+};
+
+// Ray i of an effect, exactly as run_effect shoots it.
+Ray effect_ray(const EffectConfig& cfg, std::uint64_t i);
+
+EffectResult run_effect(const EffectConfig& cfg);
+
+// The shorthand of the paper-table: one interior point, no oracle, nothing saved.
+struct VisibilityConfig {
+  Vec3f origin;
+  std::uint64_t rays = 0;
+  std::uint64_t seed = 1;
+  unsigned threads = 1;
+  std::vector<const SceneTracer*> tracers;
+};
+std::vector<SceneRow> run_interior_visibility(const VisibilityConfig& cfg);
+
+}  // namespace wtcheck
