@@ -7,6 +7,7 @@ namespace wtcheck {
 using nlohmann::json;
 
 json scene_report_to_json(const SceneResult& r) {
+  auto per_tri = [&](std::uint64_t bytes) { return r.triangles ? double(bytes) / double(r.triangles) : 0.0; };
   json rows = json::array();
   for (const SceneRow& row : r.rows) {
     const double n = row.rays ? double(row.rays) : 1.0;
@@ -39,7 +40,11 @@ json scene_report_to_json(const SceneResult& r) {
           {"scene", r.scene},
           {"scene_file", r.scene_file.empty() ? json(nullptr) : json(r.scene_file)},
           {"triangles", r.triangles},
-          {"bvh_bytes_per_triangle", r.triangles ? double(r.bvh_bytes) / double(r.triangles) : 0.0},
+          {"bvh",
+           {{"bytes_per_triangle_beyond_mesh", per_tri(r.bvh_node_bytes + r.bvh_index_bytes)},
+            {"node_bytes_per_triangle", per_tri(r.bvh_node_bytes)},
+            {"index_bytes_per_triangle", per_tri(r.bvh_index_bytes)},
+            {"triangle_bytes_per_triangle", per_tri(r.bvh_triangle_bytes)}}},
           {"oracle", {{"pairs", r.oracle_pairs}, {"exact_path", r.oracle_exact_path}}},
           {"bvh_build_seconds", r.build_seconds},
           {"wall_seconds", r.wall_seconds},

@@ -170,8 +170,9 @@ int run(const SceneOptions& o) {
   res.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.scene_file = o.file;
   res.triangles = soup.size();
-  res.bvh_bytes = bvh.nodes.size() * sizeof(BvhNode) + bvh.triangles.size() * sizeof(Triangle) +
-                  bvh.order.size() * sizeof(std::uint32_t);
+  res.bvh_node_bytes = bvh.nodes.size() * sizeof(BvhNode);
+  res.bvh_index_bytes = bvh.order.size() * sizeof(std::uint32_t);
+  res.bvh_triangle_bytes = bvh.triangles.size() * sizeof(Triangle);
   res.seed = spec.seed;
   res.threads = threads;
   res.build = this_build();

@@ -41,7 +41,9 @@ struct SceneResult {
   double build_seconds = 0.0, wall_seconds = 0.0;
   std::vector<SceneRow> rows;
   std::uint64_t oracle_pairs = 0, oracle_exact_path = 0;
-  std::uint64_t bvh_bytes = 0;  // nodes, reordered triangles and the order map
+  // BVH memory: nodes and the leaf-order index map are beyond the mesh; the triangles
+  // stored in leaf order are the mesh itself (the traversal reads no other copy).
+  std::uint64_t bvh_node_bytes = 0, bvh_index_bytes = 0, bvh_triangle_bytes = 0;
   std::vector<std::string> gate, gate_failed;  // "kernel+traversal"
   BuildMeta build;
 };
