@@ -19,16 +19,22 @@ struct SlabRay {
   float tnear, tfar_scale;
 };
 
-bool slab_hit(const SlabRay& s, const Aabb& b, float tfar) {
+// The entry distance of the box, or +inf when the box is missed.
+inline float slab_entry(const SlabRay& s, const Aabb& b, float tfar) {
   float t0 = s.tnear, t1 = tfar;
   for (int k = 0; k < 3; ++k) {
     const float pn = s.near_is_hi[k] ? b.hi[k] : b.lo[k];
     const float pf = s.near_is_hi[k] ? b.lo[k] : b.hi[k];
-    t0 = std::fmax(t0, (pn - s.org_near[k]) * s.rdir_near[k]);
-    t1 = std::fmin(t1, (pf - s.org_far[k]) * s.rdir_far[k] * s.tfar_scale);
+    // As fmax and fmin (a NaN operand loses), without the library calls.
+    const float a = (pn - s.org_near[k]) * s.rdir_near[k];
+    const float b = (pf - s.org_far[k]) * s.rdir_far[k] * s.tfar_scale;
+    t0 = a > t0 ? a : t0;
+    t1 = b < t1 ? b : t1;
   }
-  return t0 <= t1;
+  return t0 <= t1 ? t0 : INFINITY;
 }
+
+bool slab_hit(const SlabRay& s, const Aabb& b, float tfar) { return slab_entry(s, b, tfar) != INFINITY || (s.tnear == INFINITY); }
 
 SlabRay standard_slabs(const Ray& r) {
   SlabRay s;
@@ -157,14 +163,23 @@ std::optional<SceneHit> trace(const Bvh& bvh, const Ray& ray, const Kernel& kern
   kernel.prepare(ray, pr);
   float tfar = ray.tfar;
   std::optional<SceneHit> best;
-  thread_local std::vector<std::uint32_t> stack;
+  // Nodes to visit with the entry distance their box test gave; a node whose entry lies
+  // beyond a hit found since is skipped: exactly what testing its box again would decide.
+  struct Pending {
+    std::uint32_t node;
+    float entry;
+  };
+  thread_local std::vector<Pending> stack;
   stack.clear();
   ++tstats.box_tests;
-  if (!slab_hit(s, bvh.nodes[0].box, tfar)) return std::nullopt;
-  stack.push_back(0);
+  const float root = slab_entry(s, bvh.nodes[0].box, tfar);
+  if (root == INFINITY) return std::nullopt;
+  stack.push_back({0, root});
   while (!stack.empty()) {
-    const BvhNode& node = bvh.nodes[stack.back()];
+    const Pending p = stack.back();
     stack.pop_back();
+    if (p.entry > tfar) continue;
+    const BvhNode& node = bvh.nodes[p.node];
     if (node.count > 0) {
       for (std::uint32_t i = node.index; i < node.index + node.count; ++i) {
         ++tstats.triangle_tests;
@@ -177,11 +192,21 @@ std::optional<SceneHit> trace(const Bvh& bvh, const Ray& ray, const Kernel& kern
       }
       continue;
     }
+    // Both children; the nearer is visited first (pushed last), so that its hits shrink
+    // tfar before the farther one is reached.
     tstats.box_tests += 2;
-    const bool hl = slab_hit(s, bvh.nodes[node.index].box, tfar);
-    const bool hr = slab_hit(s, bvh.nodes[node.index + 1].box, tfar);
-    if (hl) stack.push_back(node.index);
-    if (hr) stack.push_back(node.index + 1);
+    const std::uint32_t l = node.index, r = node.index + 1;
+    const float el = slab_entry(s, bvh.nodes[l].box, tfar);
+    const float er = slab_entry(s, bvh.nodes[r].box, tfar);
+    if (el != INFINITY && er != INFINITY) {
+      const bool left_first = el <= er;
+      stack.push_back(left_first ? Pending{r, er} : Pending{l, el});
+      stack.push_back(left_first ? Pending{l, el} : Pending{r, er});
+    } else if (el != INFINITY) {
+      stack.push_back({l, el});
+    } else if (er != INFINITY) {
+      stack.push_back({r, er});
+    }
   }
   return best;
 }

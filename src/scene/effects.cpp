@@ -147,8 +147,10 @@ EffectResult run_effect(const EffectConfig& cfg) {
           for (std::uint64_t i = 0; i < n; ++i) analyze_ray(*cfg.bvh, rays[i], ostats[tid], analyses[i]);
         }
         hits.resize(n);
-        // Every tracer traces the same rays, one after the other, timed alone.
-        for (std::size_t c = 0; c < nt; ++c) {
+        // Every tracer traces the same rays, one after the other, timed alone; the
+        // order rotates from chunk to chunk so that no tracer always goes first.
+        for (std::size_t step = 0; step < nt; ++step) {
+          const std::size_t c = (step + first / kChunk) % nt;
           Tally& tally = tallies[tid][c];
           SceneRow& row = tally.row;
           const bool cull = cfg.tracers[c]->culls_backfaces();
