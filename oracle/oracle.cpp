@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "oracle/band.h"
 
@@ -274,6 +275,32 @@ std::optional<std::string> exact_plane_t(const Ray& ray, const Triangle& tri) {
   std::ostringstream os;
   os << exact_t(ray, tri);
   return os.str();
+}
+
+IntervalSelfCheck interval_self_check() {
+  IntervalSelfCheck r;
+  struct Probe {
+    const char* what;
+    Q exact;
+    std::pair<double, double> enclosure;
+  };
+  std::vector<Probe> probes;
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    const I one(1.0), two(2.0), three(3.0), tenth(0.1), tiny(0x1p-149);
+    const I a = one / three, b = two / three - one / three, c = tenth * three, d = tiny / three;
+    probes.push_back({"1/3", Q(1) / Q(3), {a.inf(), a.sup()}});
+    probes.push_back({"2/3 - 1/3", Q(1) / Q(3), {b.inf(), b.sup()}});
+    probes.push_back({"0.1 * 3 (0.1 as the double)", Q(0.1) * Q(3), {c.inf(), c.sup()}});
+    probes.push_back({"2^-149 / 3", Q(0x1p-149) / Q(3), {d.inf(), d.sup()}});
+  }
+  for (const Probe& p : probes) {
+    ++r.checked;
+    const bool in = Q(p.enclosure.first) <= p.exact && p.exact <= Q(p.enclosure.second);
+    r.contained += in;
+    if (!in && r.detail.empty()) r.detail = std::string(p.what) + " is not inside its enclosure";
+  }
+  return r;
 }
 
 }  // namespace wtcheck::oracle

@@ -71,4 +71,13 @@ PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats);
 // rational "p/q", or nullopt when the triangle is degenerate or parallel.
 std::optional<std::string> exact_plane_t(const Ray& ray, const Triangle& tri);
 
+// The interval arithmetic the oracle relies on (CGAL Interval_nt under upward rounding),
+// checked against exact rationals on known values (1/3, 2/3 - 1/3, 0.1 * 3, 1e-45 / 3):
+// each enclosure must contain the true value under this build's flags.
+struct IntervalSelfCheck {
+  int checked = 0, contained = 0;
+  std::string detail;  // the first value not contained, if any
+};
+IntervalSelfCheck interval_self_check();
+
 }  // namespace wtcheck::oracle

@@ -29,6 +29,15 @@ json report_to_json(const CampaignResult& r) {
                                                  {"winding", c.metamorphic_by_relation[1]},
                                                  {"scale", c.metamorphic_by_relation[2]},
                                                  {"relabel", c.metamorphic_by_relation[3]}}},
+                    {"sign_checked_pairs", c.sign_checked_pairs},
+                    {"sign_violations", c.sign_checked_pairs ? json(c.sign_violations) : json(nullptr)},
+                    {"sign_by_kind", c.sign_checked_pairs
+                                         ? json{{"conservative", c.sign_by_kind[0]},
+                                                {"anticommutative", c.sign_by_kind[1]},
+                                                {"shared_sign_mismatch", c.sign_by_kind[2]},
+                                                {"fallback_wide", c.sign_by_kind[3]}}
+                                         : json(nullptr)},
+                    {"fallback_sign_lost", c.sign_checked_pairs ? json(c.fallback_sign_lost) : json(nullptr)},
                     {"ns_per_pair", row.ns_per_pair()}});
   }
   json gens = json::array();

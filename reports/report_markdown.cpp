@@ -9,7 +9,7 @@ namespace {
 
 constexpr const char* kColumns[] = {"pairs",          "FN",          "FP",       "cracks",
                                     "double",         "bnd_miss",    "bnd_hit",  "fallback",
-                                    "nonfinite",      "t_ulps_max",  "metamorph", "ns/pair"};
+                                    "nonfinite",      "t_ulps_max",  "metamorph", "sign_viol", "ns/pair"};
 
 std::vector<std::string> cells(const ResultRow& row) {
   const Counts& c = row.counts;
@@ -19,6 +19,7 @@ std::vector<std::string> cells(const ResultRow& row) {
           fmt::format("{}", c.boundary_hits),   fmt::format("{}", c.fallbacks),
           fmt::format("{}", c.nonfinite_results), fmt::format("{}", c.t_error_ulps_max),
           fmt::format("{}", c.metamorphic_violations),
+          c.sign_checked_pairs ? fmt::format("{}", c.sign_violations) : std::string("-"),
           fmt::format("{:.1f}", row.ns_per_pair())};
 }
 

@@ -37,4 +37,41 @@ add_library(wtcheck_campaign STATIC
 add_library(wtcheck::campaign ALIAS wtcheck_campaign)
 target_include_directories(wtcheck_campaign PUBLIC ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(wtcheck_campaign PUBLIC
-  wtcheck::results wtcheck::kernels wtcheck::oracle wtcheck::generators wtcheck::io Threads::Threads)
+  wtcheck::results wtcheck::kernels wtcheck::oracle wtcheck::generators wtcheck::io wtcheck::verify Threads::Threads)
+
+# The verifier's exact checks of the paper's claims (no CGAL: integer arithmetic).
+add_library(wtcheck_verify STATIC verify/exact_sign.cpp verify/sign_checks.cpp)
+add_library(wtcheck::verify ALIAS wtcheck_verify)
+target_link_libraries(wtcheck_verify PUBLIC wtcheck::kernels)
+target_include_directories(wtcheck_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# `wtcheck verify`: the claims ledger (generators, scenes, exact rationals, Gappa).
+add_library(wtcheck_verify_claims STATIC verify/pair_claims.cpp verify/rounding_claims.cpp verify/scene_claims.cpp
+  verify/gappa_runner.cpp)
+add_library(wtcheck::verify_claims ALIAS wtcheck_verify_claims)
+target_link_libraries(wtcheck_verify_claims PUBLIC wtcheck::verify wtcheck::scene wtcheck::generators wtcheck::io
+  wtcheck::oracle nlohmann_json::nlohmann_json fmt::fmt Boost::headers gmp Threads::Threads)
+target_include_directories(wtcheck_verify_claims PRIVATE ${CMAKE_BINARY_DIR}/generated)
+
+# The Gappa scripts, embedded so that `wtcheck verify` runs the very proofs in the repo.
+file(GLOB WTCHECK_GAPPA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/verify/gappa/*.g)
+list(SORT WTCHECK_GAPPA_SOURCES)
+find_program(WTCHECK_GAPPA_PROGRAM gappa)
+if(NOT WTCHECK_GAPPA_PROGRAM)
+  set(WTCHECK_GAPPA_PROGRAM "")
+endif()
+set(WTCHECK_GAPPA_HEADER "// Generated from src/verify/gappa/*.g by src/CMakeLists.txt.\n#pragma once\n#include <utility>\n")
+string(APPEND WTCHECK_GAPPA_HEADER "namespace wtcheck {\ninline constexpr const char* kGappaProgram = \"${WTCHECK_GAPPA_PROGRAM}\";\n")
+string(APPEND WTCHECK_GAPPA_HEADER "inline constexpr std::pair<const char*, const char*> kGappaScripts[] = {\n")
+foreach(script ${WTCHECK_GAPPA_SOURCES})
+  get_filename_component(name ${script} NAME)
+  file(READ ${script} text)
+  string(APPEND WTCHECK_GAPPA_HEADER "  {\"${name}\", R\"gappa(${text})gappa\"},\n")
+endforeach()
+if(NOT WTCHECK_GAPPA_SOURCES)
+  string(APPEND WTCHECK_GAPPA_HEADER "  {\"\", \"\"},\n")
+endif()
+string(APPEND WTCHECK_GAPPA_HEADER "};\n}  // namespace wtcheck\n")
+# Written through a copy so that an unchanged script set does not trigger a rebuild.
+file(WRITE ${CMAKE_BINARY_DIR}/generated/gappa_scripts.h.tmp "${WTCHECK_GAPPA_HEADER}")
+configure_file(${CMAKE_BINARY_DIR}/generated/gappa_scripts.h.tmp ${CMAKE_BINARY_DIR}/generated/wtcheck/gappa_scripts.h COPYONLY)

@@ -128,6 +128,10 @@ SlabRay slabs_for(TraversalKind kind, const Ray& ray, const Aabb& scene) {
 
 }  // namespace
 
+bool box_passes(TraversalKind kind, const Ray& ray, const Aabb& scene_bounds, const Aabb& box, float tfar) {
+  return slab_hit(slabs_for(kind, ray, scene_bounds), box, tfar);
+}
+
 std::optional<SceneHit> trace_leaves(std::span<const CaseLeaf> leaves, std::span<const Triangle> triangles,
                                      const Aabb& scene_bounds, const Ray& ray, const Kernel& kernel,
                                      TraversalKind kind, KernelStats& kstats, TraversalStats& tstats) {

@@ -39,6 +39,10 @@ struct SceneHit {
 std::optional<SceneHit> trace(const Bvh& bvh, const Ray& ray, const Kernel& kernel, TraversalKind kind,
                               KernelStats& kstats, TraversalStats& tstats);
 
+// One box test of a traversal, with the per-ray terms it would use in `scene_bounds`
+// (the verifier checks Appendix B's claim with it, box by box).
+bool box_passes(TraversalKind kind, const Ray& ray, const Aabb& scene_bounds, const Aabb& box, float tfar);
+
 // Replays a traversal over the leaves saved in a case (geometry/case.h): every leaf
 // whose box passes `kind`'s slab test, with the error terms of `scene_bounds`, has its
 // triangles tested; the closest hit, as an index into `triangles`.

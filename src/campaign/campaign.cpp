@@ -11,6 +11,7 @@
 #include "io/atomic_file.h"
 #include "io/case_io.h"
 #include "oracle/oracle.h"
+#include "verify/sign_checks.h"
 #include "wtcheck/build_info.h"
 
 namespace wtcheck {
@@ -80,6 +81,7 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
     std::vector<std::vector<std::optional<KernelHit>>> hits;
     std::vector<CaseContext> contexts;
     MetamorphicChecker metamorphic;
+    std::vector<EdgeSample> samples;
     for (;;) {
       const std::uint64_t chunk = next_chunk.fetch_add(1);
       if (chunk >= total_chunks) break;
@@ -136,6 +138,25 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
           for (int kind = 0; kind < kFailureKinds; ++kind)
             if ((o.failures >> kind) & 1u)
               keep_smallest(a.failures[k * kFailureKinds + kind], {g, first + i}, cfg.max_failures);
+        }
+        // Claims 1-3 on the instrumented 2D stage, on every pair of the chunk.
+        if (kern.edges) {
+          for (std::uint64_t i = 0; i < n; ++i) {
+            samples.resize(cases[i].triangles.size());
+            SignViolations sv;
+            for (std::size_t t = 0; t < cases[i].triangles.size(); ++t) {
+              samples[t] = kern.edges(cases[i].ray, cases[i].triangles[t]);
+              check_edge_signs(samples[t], sv);
+            }
+            check_anticommutativity(cases[i].triangles, samples, sv);
+            cnt.sign_checked_pairs += cases[i].triangles.size();
+            cnt.sign_violations += sv.total();
+            cnt.sign_by_kind[0] += sv.conservative;
+            cnt.sign_by_kind[1] += sv.anticommutative;
+            cnt.sign_by_kind[2] += sv.shared_sign_mismatch;
+            cnt.sign_by_kind[3] += sv.fallback_wide;
+            cnt.fallback_sign_lost += sv.fallback_cast;
+          }
         }
       }
       a.timing[g].total_seconds += seconds(Clock::now() - g0);

@@ -105,7 +105,7 @@ std::vector<Vec3f> random_origins(const Bvh& bvh, std::uint32_t count, std::uint
 
 int run(const SceneOptions& o) {
   if (o.file.empty() == o.mesh.empty())
-    throw InputError("wtcheck scene", "", "give either a scene file or --mesh (not both)");
+    throw InputError(o.file.empty() ? "wtcheck scene" : o.file, "--mesh", "give either a scene file or --mesh, not both");
   if (!o.file.empty())
     for (const auto& [flag, value] : {std::pair{"--shift", o.shift}, {"--radius", o.radius}, {"--interior", o.interior}})
       if (!value.empty()) throw InputError(flag, "", "applies to the --mesh shorthand only; set it in the scene file");

@@ -14,6 +14,7 @@ void add_campaign_command(CLI::App& app, Action& action);
 void add_replay_command(CLI::App& app, Action& action);
 void add_shrink_command(CLI::App& app, Action& action);
 void add_scene_command(CLI::App& app, Action& action);
+void add_verify_command(CLI::App& app, Action& action);
 void add_paper_table_command(CLI::App& app, Action& action);
 
 }  // namespace wtcheck::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   wtcheck::cli::add_replay_command(app, action);
   wtcheck::cli::add_shrink_command(app, action);
   wtcheck::cli::add_scene_command(app, action);
+  wtcheck::cli::add_verify_command(app, action);
   wtcheck::cli::add_paper_table_command(app, action);
   try {
     app.parse(argc, argv);

@@ -22,12 +22,26 @@ const KernelAdapter<MollerTrumbore<float>> moller_trumbore_impl;
 const KernelAdapter<MollerTrumbore<double>> moller_trumbore_double_impl;
 const KernelAdapter<Plucker<float>> plucker_impl;
 
+template <bool Fallback>
+EdgeSample watertight_probe(const Ray& ray, const Triangle& tri) {
+  KernelStats stats;
+  const auto e = watertight_edges<float, Fallback>(watertight_prepare<float>(ray), tri, stats);
+  EdgeSample s;
+  s.Ax = e.Ax, s.Ay = e.Ay, s.Bx = e.Bx, s.By = e.By, s.Cx = e.Cx, s.Cy = e.Cy;
+  s.U0 = e.U0, s.V0 = e.V0, s.W0 = e.W0;
+  s.fell_back = e.fell_back;
+  s.Uw = e.Uw, s.Vw = e.Vw, s.Ww = e.Ww;
+  s.U = e.U, s.V = e.V, s.W = e.W;
+  return s;
+}
+
 const KernelInfo kKernels[] = {
     {"watertight", "two-sided watertight test with double fallback on zero edges (Appendix A)",
-     kWoop2013, false, &watertight_impl},
-    {"watertight_cull", "watertight test with backface culling and double fallback", kWoop2013, true, &watertight_cull_impl},
+     kWoop2013, false, &watertight_impl, &watertight_probe<true>},
+    {"watertight_cull", "watertight test with backface culling and double fallback", kWoop2013, true, &watertight_cull_impl,
+     &watertight_probe<true>},
     {"watertight_nofallback", "two-sided watertight test without the double fallback (Sec. 3.2)",
-     kWoop2013, false, &watertight_nofallback_impl},
+     kWoop2013, false, &watertight_nofallback_impl, &watertight_probe<false>},
     {"moller_trumbore", "Moller-Trumbore as published: float, |det| < 1e-6 rejected, u+v <= 1",
      kMoller1997, false, &moller_trumbore_impl},
     {"moller_trumbore_double", "Moller-Trumbore as published, in double precision", kMoller1997, false, &moller_trumbore_double_impl},

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "kernels/edge_probe.h"
 #include "kernels/kernel.h"
 
 namespace wtcheck {
@@ -16,6 +17,8 @@ struct KernelInfo {
   std::string_view citation;
   bool culls_backfaces = false;  // only front faces (U, V, W >= 0 side) are expected hits
   const Kernel* impl = nullptr;
+  // Watertight-family float kernels: the same 2D stage, instrumented (else nullptr).
+  EdgeProbe edges = nullptr;
 };
 
 std::span<const KernelInfo> all_kernels();

@@ -52,36 +52,64 @@ WatertightRay<Real> watertight_prepare(const Ray& ray) {
   return r;
 }
 
+// The 2D stage of one triangle: the translated and sheared vertices and the edge
+// functions, in `Real` and, after a fallback, in the wider type. The kernel below runs
+// exactly this code; instrumented runs (the sign checks of `wtcheck verify` and of
+// campaigns) read the intermediate values.
+template <class Real>
+struct WatertightEdges {
+  using Wide = typename WiderThan<Real>::type;
+  Vec3<Real> A, B, C;            // vertices relative to the ray origin
+  Real Ax, Ay, Bx, By, Cx, Cy;   // sheared x and y
+  Real U0, V0, W0;               // edge functions in Real
+  bool fell_back = false;        // some edge function was exactly 0 in Real
+  Wide Uw = 0, Vw = 0, Ww = 0;   // the fallback's values in the wider type
+  Real U, V, W;                  // what the edge tests use
+};
+
+template <class Real, bool Fallback>
+WatertightEdges<Real> watertight_edges(const WatertightRay<Real>& r, const Triangle& tri, KernelStats& stats) {
+  using Wide = typename WiderThan<Real>::type;
+  WatertightEdges<Real> e;
+  // Vertices relative to the ray origin.
+  e.A = Vec3<Real>(tri[0]) - r.org;
+  e.B = Vec3<Real>(tri[1]) - r.org;
+  e.C = Vec3<Real>(tri[2]) - r.org;
+  // Shear and scale of the vertices.
+  e.Ax = e.A[r.kx] - r.Sx * e.A[r.kz];
+  e.Ay = e.A[r.ky] - r.Sy * e.A[r.kz];
+  e.Bx = e.B[r.kx] - r.Sx * e.B[r.kz];
+  e.By = e.B[r.ky] - r.Sy * e.B[r.kz];
+  e.Cx = e.C[r.kx] - r.Sx * e.C[r.kz];
+  e.Cy = e.C[r.ky] - r.Sy * e.C[r.kz];
+  // Scaled barycentric coordinates (2D edge functions).
+  e.U = e.U0 = e.Cx * e.By - e.Cy * e.Bx;
+  e.V = e.V0 = e.Ax * e.Cy - e.Ay * e.Cx;
+  e.W = e.W0 = e.Bx * e.Ay - e.By * e.Ax;
+  // Fall back to the wider type, where each product is exact, when an edge is exactly 0.
+  if constexpr (Fallback) {
+    if (e.U0 == Real(0) || e.V0 == Real(0) || e.W0 == Real(0)) {
+      ++stats.fallbacks;
+      e.fell_back = true;
+      e.Uw = Wide(e.Cx) * Wide(e.By) - Wide(e.Cy) * Wide(e.Bx);
+      e.Vw = Wide(e.Ax) * Wide(e.Cy) - Wide(e.Ay) * Wide(e.Cx);
+      e.Ww = Wide(e.Bx) * Wide(e.Ay) - Wide(e.By) * Wide(e.Ax);
+      e.U = Real(e.Uw);
+      e.V = Real(e.Vw);
+      e.W = Real(e.Ww);
+    }
+  }
+  return e;
+}
+
 // The per-triangle test. `Cull` rejects back faces (U, V, W must all be >= 0);
 // `Fallback` recomputes all three edge functions in the wider type when any is 0.
 template <class Real, bool Cull, bool Fallback>
 std::optional<KernelHit> watertight_intersect(const WatertightRay<Real>& r, const Triangle& tri,
                                               KernelStats& stats) {
-  using Wide = typename WiderThan<Real>::type;
-  // Vertices relative to the ray origin.
-  const Vec3<Real> A = Vec3<Real>(tri[0]) - r.org;
-  const Vec3<Real> B = Vec3<Real>(tri[1]) - r.org;
-  const Vec3<Real> C = Vec3<Real>(tri[2]) - r.org;
-  // Shear and scale of the vertices.
-  const Real Ax = A[r.kx] - r.Sx * A[r.kz];
-  const Real Ay = A[r.ky] - r.Sy * A[r.kz];
-  const Real Bx = B[r.kx] - r.Sx * B[r.kz];
-  const Real By = B[r.ky] - r.Sy * B[r.kz];
-  const Real Cx = C[r.kx] - r.Sx * C[r.kz];
-  const Real Cy = C[r.ky] - r.Sy * C[r.kz];
-  // Scaled barycentric coordinates (2D edge functions).
-  Real U = Cx * By - Cy * Bx;
-  Real V = Ax * Cy - Ay * Cx;
-  Real W = Bx * Ay - By * Ax;
-  // Fall back to the wider type, where each product is exact, when an edge is exactly 0.
-  if constexpr (Fallback) {
-    if (U == Real(0) || V == Real(0) || W == Real(0)) {
-      ++stats.fallbacks;
-      U = Real(Wide(Cx) * Wide(By) - Wide(Cy) * Wide(Bx));
-      V = Real(Wide(Ax) * Wide(Cy) - Wide(Ay) * Wide(Cx));
-      W = Real(Wide(Bx) * Wide(Ay) - Wide(By) * Wide(Ax));
-    }
-  }
+  const WatertightEdges<Real> e = watertight_edges<Real, Fallback>(r, tri, stats);
+  const Real U = e.U, V = e.V, W = e.W;
+  const Vec3<Real>&A = e.A, &B = e.B, &C = e.C;
   // Edge tests: a zero edge value counts as inside, on both sides of the triangle.
   if constexpr (Cull) {
     if (U < Real(0) || V < Real(0) || W < Real(0)) return std::nullopt;

@@ -10,7 +10,7 @@ namespace wtcheck {
 
 Mesh uv_sphere(std::uint64_t approx_triangles, double radius, const Vec3d& center) {
   // 2 S (R - 1) = N with S = 2 (R - 1): R - 1 = sqrt(N / 4).
-  const std::uint32_t rings = std::max<std::uint32_t>(2, std::uint32_t(std::lround(std::sqrt(double(approx_triangles) / 4.0))) + 1);
+  const std::uint32_t rings = std::max<std::uint32_t>(3, std::uint32_t(std::lround(std::sqrt(double(approx_triangles) / 4.0))) + 1);
   const std::uint32_t slices = 2 * (rings - 1);
   Mesh m;
   auto put = [&](double x, double y, double z) {

@@ -10,8 +10,9 @@ namespace wtcheck {
 
 using Mesh = IndexedMesh;
 
-// A UV sphere with about `approx_triangles` triangles: R rings and S = 2R slices
-// give 2 S (R - 1) triangles (fans at the poles, split quads between).
+// A UV sphere with about `approx_triangles` triangles: R rings and S = 2 (R - 1) slices
+// give 2 S (R - 1) = 4 (R - 1)^2 triangles (fans of S at each pole, 2 S per band between);
+// at least R = 3 (16 triangles: with R = 2 the two fans coincide).
 Mesh uv_sphere(std::uint64_t approx_triangles, double radius, const Vec3d& center);
 
 // An icosphere: the icosahedron subdivided L times (20 * 4^L triangles, L chosen so the

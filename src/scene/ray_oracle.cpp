@@ -6,16 +6,26 @@
 namespace wtcheck {
 namespace {
 
-// The exact point where the ray meets a triangle lies in the triangle's float box (exact
-// min and max of its vertices) and in every ancestor's box. Each axis's slab test below is
-// evaluated in double, with an error of at most a few units of 2^-52 |plane - o| / |d|; the
-// boxes are widened by m >= 2^-40 (|plane| + |o|), far more than that, so the computed slab
-// interval of the widened box contains the exact t of every point of the original box.
-bool enlarged_box_meets(const Aabb& b, const Ray& r, double t0, double t1) {
+// Every triangle that is not a robust miss has a perturbation inside the tolerance band
+// (docs/band.md) that the ray meets. The band moves each sheared coordinate of a vertex v
+// by at most (5 eps + 7 u)(|v_k - o_k| + |v_kz - o_kz|) + 2^-148 (1 + 2 |v_kz - o_kz|),
+// eps = 2^-24, u = 2^-53, and shearing moves x and y only (with |Sx|, |Sy| <= 1), so the
+// perturbed triangle lies in its float box widened by that much in world space. Below,
+// every box is widened by m_k = 2^-20 (A_k + A) + 2^-120, where A_k is the box's largest
+// |coordinate - o_k| and A the largest over the axes: three times the band's relative term
+// and more than its floor. Each axis's slab test is then evaluated in double, with an
+// error of a few units of 2^-52 |plane - o| / |d|, far below the widening, so the computed
+// slab interval contains the exact t of every point of the band-widened box. Hence no
+// triangle that is hit, or in band, is pruned.
+bool widened_box_meets(const Aabb& b, const Ray& r, double t0, double t1) {
+  double reach[3], far_reach = 0;
+  for (int k = 0; k < 3; ++k) {
+    reach[k] = std::max(std::fabs(double(b.lo[k]) - r.org[k]), std::fabs(double(b.hi[k]) - r.org[k]));
+    far_reach = std::max(far_reach, reach[k]);
+  }
   for (int k = 0; k < 3; ++k) {
     const double o = r.org[k], d = r.dir[k];
-    const double m = 0x1p-40 * (std::max(std::fabs(double(b.lo[k])), std::fabs(double(b.hi[k]))) + std::fabs(o)) +
-                     0x1p-149;
+    const double m = 0x1p-20 * (reach[k] + far_reach) + 0x1p-120;
     const double lo = double(b.lo[k]) - m, hi = double(b.hi[k]) + m;
     if (d == 0.0) {
       if (o < lo || o > hi) return false;
@@ -41,7 +51,7 @@ void candidate_leaves(const Bvh& bvh, const Ray& ray, std::vector<std::uint32_t>
     const std::uint32_t n = stack.back();
     stack.pop_back();
     const BvhNode& node = bvh.nodes[n];
-    if (!enlarged_box_meets(node.box, ray, t0, t1)) continue;
+    if (!widened_box_meets(node.box, ray, t0, t1)) continue;
     if (node.count > 0) {
       leaves.push_back(n);
     } else {

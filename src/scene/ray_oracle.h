@@ -1,6 +1,7 @@
 // The exact answer for one ray against a whole BVH scene: the BVH is pruned with boxes
-// enlarged enough to cover every rounding of a double slab test (so no triangle the ray
-// meets is pruned), and every remaining triangle is classified by the exact oracle.
+// widened by more than the tolerance band and every rounding of a double slab test (so
+// no triangle the ray meets, or that is in band, is pruned), and every remaining
+// triangle is classified by the exact oracle.
 // Nothing here is a float kernel or a float traversal: this is the truth side.
 #pragma once
 
@@ -13,8 +14,9 @@
 
 namespace wtcheck {
 
-// Leaves (node indices) whose enlarged boxes the ray's (tnear, tfar) segment may meet.
-// Every triangle the exact ray meets in (tnear, tfar) is in one of them.
+// Leaves (node indices) whose widened boxes the ray's (tnear, tfar) segment may meet.
+// Every triangle the exact ray meets in (tnear, tfar), and every triangle in band, is in
+// one of them.
 void candidate_leaves(const Bvh& bvh, const Ray& ray, std::vector<std::uint32_t>& leaves);
 
 struct RayAnalysis {

@@ -14,7 +14,21 @@ Case scene_case(const Bvh& bvh, const Ray& ray, const RayAnalysis& a, std::optio
     for (std::uint32_t i = 0; i < node.count; ++i, ++k) near = near || !robust_miss(a.results[k], false);
     if (near) keep.push_back(n);
   }
+  // The reported hit may lie outside every candidate (a robust miss far from the ray):
+  // its leaf is found by range.
+  if (reported && std::none_of(keep.begin(), keep.end(), [&](std::uint32_t n) {
+        return *reported >= bvh.nodes[n].index && *reported < bvh.nodes[n].index + bvh.nodes[n].count;
+      })) {
+    for (std::uint32_t n = 0; n < bvh.nodes.size(); ++n)
+      if (bvh.nodes[n].count > 0 && *reported >= bvh.nodes[n].index && *reported < bvh.nodes[n].index + bvh.nodes[n].count)
+        keep.push_back(n);
+  }
   if (keep.empty()) keep = a.leaves;  // nothing near: keep every candidate leaf
+  // Still nothing (the ray meets no box at all): the leaf nearest the start of the tree,
+  // so that the case has triangles to replay.
+  if (keep.empty())
+    for (std::uint32_t n = 0; n < bvh.nodes.size() && keep.empty(); ++n)
+      if (bvh.nodes[n].count > 0) keep.push_back(n);
   Case c;
   c.ray = ray;
   c.topology = Topology::mesh_patch;

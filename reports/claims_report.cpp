@@ -1,0 +1,54 @@
+#include "reports/claims_report.h"
+
+#include <fmt/format.h>
+
+namespace wtcheck {
+
+using nlohmann::json;
+
+json ledger_to_json(const Ledger& l) {
+  json claims = json::array();
+  for (const Claim& c : l.claims)
+    claims.push_back({{"id", c.id},
+                      {"section", c.section},
+                      {"claim", c.claim},
+                      {"method", c.method},
+                      {"status", std::string(to_string(c.status))},
+                      {"result", c.result},
+                      {"evidence", c.evidence.size() == 1 ? json(c.evidence[0]) : json(c.evidence)},
+                      {"counterexample", c.counterexample.empty() ? json(nullptr) : json(c.counterexample)},
+                      {"kernel_depends", c.kernel_depends},
+                      {"data", c.data.is_null() ? json::object() : c.data}});
+  return {{"format", kClaimsFormat},
+          {"version", l.build.version},
+          {"build", {{"compiler", l.build.compiler}, {"flags", l.build.flags}, {"fp_flags", l.build.fp_flags},
+                     {"build_type", l.build.build_type}}},
+          {"cases_per_generator", l.cases},
+          {"seed", l.seed},
+          {"claims", claims},
+          {"disagreements", l.disagreements}};
+}
+
+std::string ledger_markdown(const Ledger& l) {
+  std::string md = "# Claims ledger: Woop, Benthin, Wald 2013\n\n";
+  md += fmt::format("Build: {} `{}`; seed {}; {} cases per generator.\n\n", l.build.compiler, l.build.flags, l.seed,
+                    l.cases);
+  md += "| id | section | status | result |\n|---|---|---|---|\n";
+  for (const Claim& c : l.claims)
+    md += fmt::format("| `{}` | {} | **{}**{} | {} |\n", c.id, c.section, to_string(c.status),
+                      c.kernel_depends ? " (kernel)" : "", c.result);
+  md += "\n";
+  for (const Claim& c : l.claims) {
+    md += fmt::format("## `{}` (Section {})\n\n{}\n\n- method: {}\n- status: **{}**: {}\n", c.id, c.section, c.claim,
+                      c.method, to_string(c.status), c.result);
+    for (const std::string& e : c.evidence) md += fmt::format("- evidence: `{}`\n", e);
+    if (!c.counterexample.empty()) md += fmt::format("- counterexample: `{}` (`wtcheck replay` it)\n", c.counterexample);
+    md += "\n";
+  }
+  md += "## Where the paper's text and the arithmetic disagree\n\n";
+  if (l.disagreements.empty()) md += "None found by the checks above.\n";
+  for (const std::string& d : l.disagreements) md += "- " + d + "\n";
+  return md;
+}
+
+}  // namespace wtcheck

@@ -1,0 +1,145 @@
+// `wtcheck verify [--cases N] [--seed S] [--out DIR]`: the paper's claims, one by one,
+// in a ledger (claims.json, claims.md; docs/claims.md).
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "campaign/campaign.h"
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "io/atomic_file.h"
+#include "oracle/oracle.h"
+#include "reports/claims_report.h"
+#include "verify/gappa_runner.h"
+#include "verify/pair_claims.h"
+#include "verify/rounding_claims.h"
+#include "verify/scene_claims.h"
+
+namespace wtcheck::cli {
+namespace {
+
+struct VerifyOptions {
+  std::string cases = "5000", seed = "1", out = "wtcheck-verify-out", threads, rays = "20000", leak_rays = "1000000";
+};
+
+Claim* find(std::vector<Claim>& claims, const std::string& id) {
+  for (Claim& c : claims)
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
+int run(const VerifyOptions& o) {
+  const std::uint64_t cases = parse_count("--cases", o.cases, 100'000'000);
+  const std::uint64_t seed = parse_count("--seed", o.seed, UINT64_MAX, true);
+  const std::uint64_t rays = parse_count("--rays", o.rays, 100'000'000);
+  const std::uint64_t leak_rays = parse_count("--leak-rays", o.leak_rays, 10'000'000'000ull);
+  const unsigned threads = o.threads.empty() ? std::max(1u, std::thread::hardware_concurrency())
+                                             : unsigned(parse_count("--threads", o.threads, 256));
+  // Everything is computed into a staging folder and moved into place at the end, so an
+  // interrupted run leaves no half-written ledger.
+  const std::filesystem::path out(o.out);
+  const std::filesystem::path stage = out.string() + ".partial";
+  std::filesystem::remove_all(stage);
+  std::filesystem::create_directories(stage);
+
+  Ledger ledger;
+  ledger.cases = cases;
+  ledger.seed = seed;
+  ledger.build = this_build();
+  std::cerr << "verify: pair claims on every generator...\n";
+  for (Claim& c : check_pair_claims({cases, seed, threads, stage})) ledger.claims.push_back(std::move(c));
+  std::cerr << "verify: rounding workaround, every float...\n";
+  ledger.claims.push_back(check_rounding_claim(threads));
+  std::cerr << "verify: scenes and traversals...\n";
+  SceneClaimsConfig sc;
+  sc.rays = rays;
+  sc.leak_rays = leak_rays;
+  sc.seed = seed;
+  sc.threads = threads;
+  sc.out = stage;
+  for (Claim& c : check_scene_claims(sc)) ledger.claims.push_back(std::move(c));
+
+  // Interval arithmetic the oracle rests on.
+  const oracle::IntervalSelfCheck iv = oracle::interval_self_check();
+  Claim ic;
+  ic.id = "interval_enclosure";
+  ic.section = "(oracle)";
+  ic.claim = "The oracle's interval arithmetic (CGAL Interval_nt under upward rounding) encloses the true value "
+             "under this build's flags.";
+  ic.method = fmt::format("exact check of {} known values against rationals", iv.checked);
+  ic.status = iv.contained == iv.checked ? ClaimStatus::holds : ClaimStatus::refuted;
+  ic.result = fmt::format("{} of {} enclosures contain the true value{}", iv.contained, iv.checked,
+                          iv.detail.empty() ? "" : ": " + iv.detail);
+  ic.kernel_depends = false;
+  ledger.claims.push_back(ic);
+
+  // Gappa: a claim is proved only when its script is proved and no counterexample stands.
+  std::cerr << "verify: Gappa proofs...\n";
+  const auto runs = run_gappa_scripts(stage);
+  for (const GappaRun& g : runs) {
+    const std::string id = g.script.rfind("shear_bound", 0) == 0          ? "shear_bound"
+                           : g.script.rfind("appendix_b", 0) == 0         ? "rounding_workaround"
+                                                                          : "";
+    Claim* c = id.empty() ? nullptr : find(ledger.claims, id);
+    if (!c) continue;
+    c->evidence.push_back("gappa/" + g.script);
+    c->evidence.push_back(g.log);
+    c->method += fmt::format("; Gappa proof {} ({})", g.script, !g.ran ? "gappa not run" : g.proved ? "proved" : "NOT proved");
+    if (id == "shear_bound" && g.proved && c->status == ClaimStatus::holds) c->status = ClaimStatus::proved;
+    if (id == "rounding_workaround") c->result += fmt::format("; Gappa, normal range: {}", g.proved ? "proved" : "not proved");
+  }
+  for (const Claim& c : ledger.claims) {
+    if (c.id == "shear_range" && c.status == ClaimStatus::refuted)
+      ledger.disagreements.push_back("Section 3.3 states |Sx|, |Sy| in [1/2, 1]; they lie in [0, 1] (" + c.result + ").");
+    if (c.id == "shear_bound_underflow" && c.status == ClaimStatus::refuted)
+      ledger.disagreements.push_back("Section 3.3's bound 5 eps (|x - Px| + |z - Pz|) uses a relative-error model that "
+                                     "fails when an intermediate is subnormal (" + c.result + ").");
+    if (c.id == "rounding_workaround" && c.status == ClaimStatus::refuted)
+      ledger.disagreements.push_back("Appendix B's multiply-by-(1 +/- 2^-23) rounding does not move subnormal numbers or "
+                                     "zero (" + c.result + ").");
+    if (c.id == "det_zero_parallel" && c.status == ClaimStatus::refuted)
+      ledger.disagreements.push_back("Section 3.1: det = U + V + W can be 0 in float for a ray that is not parallel (" +
+                                     c.result + ").");
+    if (c.id == "fallback_cast" && c.status == ClaimStatus::refuted)
+      ledger.disagreements.push_back("Appendix A casts the fallback's exact double back to float: a nonzero value below "
+                                     "2^-150 becomes 0 and counts as inside, so the fallback is exact in double but not "
+                                     "as used (" + c.result + ").");
+    if (c.id == "anticommutativity")
+      ledger.disagreements.push_back("Section 3.1's anti-commutativity holds as numbers, not bit for bit: an exactly "
+                                     "zero edge is +0 from both triangles.");
+  }
+  write_file_atomic(stage / "claims.json", ledger_to_json(ledger).dump(2) + "\n");
+  const std::string md = ledger_markdown(ledger);
+  write_file_atomic(stage / "claims.md", md);
+  std::filesystem::remove_all(out);
+  std::filesystem::rename(stage, out);
+  // The summary table, then the verdict.
+  std::cout << md.substr(0, md.find("\n## "));
+  std::vector<std::string> broken;
+  for (const Claim& c : ledger.claims)
+    if (c.kernel_depends && c.status == ClaimStatus::refuted) broken.push_back(c.id);
+  std::cout << fmt::format("\nledger: {}\n", (out / "claims.md").string());
+  if (!broken.empty()) {
+    std::cerr << fmt::format("wtcheck: refuted claims the watertight kernel depends on: {}\n", fmt::join(broken, ", "));
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_verify_command(CLI::App& app, Action& action) {
+  auto opts = std::make_shared<VerifyOptions>();
+  auto* v = app.add_subcommand("verify", "check the paper's claims one by one and write a claims ledger");
+  v->add_option("--cases", opts->cases, "cases per generator for the pair claims")->capture_default_str();
+  v->add_option("--seed", opts->seed, "seed")->capture_default_str();
+  v->add_option("--rays", opts->rays, "rays per scene and ray kind for the traversal claim")->capture_default_str();
+  v->add_option("--leak-rays", opts->leak_rays, "rays per sphere for the Table 2 claim")->capture_default_str();
+  v->add_option("--threads", opts->threads, "worker threads (default: all cores)");
+  v->add_option("--out", opts->out, "output folder")->capture_default_str();
+  v->callback([opts, &action] { action = [opts] { return run(*opts); }; });
+}
+
+}  // namespace wtcheck::cli

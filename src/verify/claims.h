@@ -1,0 +1,39 @@
+// The claims ledger of `wtcheck verify`: one entry per claim of the paper, with how it
+// was checked, what came out, and the files that show it (docs/claims.md).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace wtcheck {
+
+enum class ClaimStatus { proved, holds, refuted, measured };
+inline std::string_view to_string(ClaimStatus s) {
+  switch (s) {
+    case ClaimStatus::proved: return "proved";
+    case ClaimStatus::holds: return "holds";
+    case ClaimStatus::refuted: return "refuted";
+    case ClaimStatus::measured: return "measured";
+  }
+  return "measured";
+}
+
+struct Claim {
+  std::string id;       // stable key, e.g. "sign_conservative"
+  std::string section;  // the paper's section
+  std::string claim;    // in our own words
+  std::string method;   // exact check on N cases, Gappa proof, bounded exhaustive search, ...
+  ClaimStatus status = ClaimStatus::measured;
+  std::string result;   // one line: counts, slack, measured value
+  std::vector<std::string> evidence;  // files under the output folder
+  std::string counterexample;         // a replayable case file, when refuted
+  // The shipped `watertight` kernel's correctness rests on this claim: a refutation
+  // makes `wtcheck verify` exit 1.
+  bool kernel_depends = false;
+  nlohmann::json data;  // the numbers behind `result`
+};
+
+}  // namespace wtcheck

@@ -1,0 +1,48 @@
+// Claims 1-3 of the paper, checked on the values an instrumented watertight kernel
+// computed (kernels/edge_probe.h):
+//  1. sign conservativeness (Sec. 3.1): a nonzero single-precision edge value has the
+//     sign of the exact edge value of the same float transformed vertices;
+//  2. anti-commutativity (Sec. 3.1): an edge shared by two triangles of a case gets
+//     exactly negated single-precision values from the two (equal values when both
+//     traverse it the same way), and the signs the edge tests use agree;
+//  3. the double fallback (Sec. 3.2) has the exact sign; separately, whether the float
+//     the edge tests then use (the paper's cast back to float) keeps it.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "geometry/triangle.h"
+#include "kernels/edge_probe.h"
+
+namespace wtcheck {
+
+struct SignViolations {
+  std::uint64_t conservative = 0;     // claim 1
+  std::uint64_t anticommutative = 0;  // claim 2: single-precision values not negated
+  std::uint64_t shared_sign_mismatch = 0;  // claim 2: signs the tests use disagree
+  std::uint64_t fallback_wide = 0;    // claim 3: the double value's sign
+  // Not counted in total(): the paper's own code (Appendix A) casts the fallback's double
+  // back to float, which turns a nonzero value below 2^-150 into 0 (counted as inside).
+  std::uint64_t fallback_cast = 0;
+  std::uint64_t exact_zero_edges = 0;  // not violations: exact ties (0 is allowed there)
+  std::uint64_t total() const { return conservative + anticommutative + shared_sign_mismatch + fallback_wide; }
+  SignViolations& operator+=(const SignViolations& o) {
+    conservative += o.conservative;
+    anticommutative += o.anticommutative;
+    shared_sign_mismatch += o.shared_sign_mismatch;
+    fallback_wide += o.fallback_wide;
+    fallback_cast += o.fallback_cast;
+    exact_zero_edges += o.exact_zero_edges;
+    return *this;
+  }
+};
+
+// Claims 1 and 3 on one pair.
+void check_edge_signs(const EdgeSample& s, SignViolations& out);
+
+// Claim 2 on a case: every edge shared by two triangles (vertices equal bit for bit).
+void check_anticommutativity(std::span<const Triangle> tris, std::span<const EdgeSample> samples,
+                             SignViolations& out);
+
+}  // namespace wtcheck
