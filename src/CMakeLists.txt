@@ -53,6 +53,12 @@ target_link_libraries(wtcheck_verify_claims PUBLIC wtcheck::verify wtcheck::scen
   wtcheck::oracle nlohmann_json::nlohmann_json fmt::fmt Boost::headers gmp Threads::Threads)
 target_include_directories(wtcheck_verify_claims PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
+# Bounded exhaustive verification at reduced precision: the watertight kernel instantiated
+# with 6-, 8- and 11-bit Boost.Multiprecision binary floats on a grid, judged exactly.
+add_library(wtcheck_verify_exhaustive STATIC verify/exhaustive.cpp)
+add_library(wtcheck::verify_exhaustive ALIAS wtcheck_verify_exhaustive)
+target_link_libraries(wtcheck_verify_exhaustive PUBLIC wtcheck::geometry Boost::headers PRIVATE gmp Threads::Threads)
+
 # The Gappa scripts, embedded so that `wtcheck verify` runs the very proofs in the repo.
 file(GLOB WTCHECK_GAPPA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/verify/gappa/*.g)
 list(SORT WTCHECK_GAPPA_SOURCES)

@@ -164,7 +164,7 @@ TEST_F(Verify, WritesALedgerWithEveryClaimAndItsEvidence) {
   }
   for (const char* id : {"sign_conservative", "anticommutativity", "fallback_exact", "det_zero_degenerate", "shear_bound",
                          "shear_range", "rounding_workaround", "conservative_traversal", "table2_zero_leaks",
-                         "fallback_rate", "conservative_cost", "interval_enclosure"})
+                         "fallback_rate", "conservative_cost", "interval_enclosure", "exhaustive_low_precision"})
     EXPECT_TRUE(ids.count(id)) << id;
   EXPECT_TRUE(std::filesystem::exists(dir() / "v" / "claims.md"));
   EXPECT_FALSE(std::filesystem::exists(dir() / "v.partial"));

@@ -10,8 +10,10 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "io/atomic_file.h"
+#include "io/input_error.h"
 #include "oracle/oracle.h"
 #include "reports/claims_report.h"
+#include "verify/exhaustive.h"
 #include "verify/gappa_runner.h"
 #include "verify/pair_claims.h"
 #include "verify/rounding_claims.h"
@@ -21,7 +23,8 @@ namespace wtcheck::cli {
 namespace {
 
 struct VerifyOptions {
-  std::string cases = "5000", seed = "1", out = "wtcheck-verify-out", threads, rays = "20000", leak_rays = "1000000";
+  std::string cases = "5000", seed = "1", out = "wtcheck-verify-out", threads, rays = "20000", leak_rays = "1000000",
+              exhaustive = "reduced";
 };
 
 Claim* find(std::vector<Claim>& claims, const std::string& id) {
@@ -35,6 +38,8 @@ int run(const VerifyOptions& o) {
   const std::uint64_t seed = parse_count("--seed", o.seed, UINT64_MAX, true);
   const std::uint64_t rays = parse_count("--rays", o.rays, 100'000'000);
   const std::uint64_t leak_rays = parse_count("--leak-rays", o.leak_rays, 10'000'000'000ull);
+  if (o.exhaustive != "reduced" && o.exhaustive != "full")
+    throw InputError("--exhaustive", "", "expected reduced or full, got '" + o.exhaustive + "'");
   const unsigned threads = o.threads.empty() ? std::max(1u, std::thread::hardware_concurrency())
                                              : unsigned(parse_count("--threads", o.threads, 256));
   // Everything is computed into a staging folder and moved into place at the end, so an
@@ -60,6 +65,43 @@ int run(const VerifyOptions& o) {
   sc.threads = threads;
   sc.out = stage;
   for (Claim& c : check_scene_claims(sc)) ledger.claims.push_back(std::move(c));
+
+  // Claims 1-3 and watertightness by bounded exhaustive search at reduced precision.
+  std::cerr << "verify: bounded exhaustive search at 6, 8 and 11 bits...\n";
+  ExhaustiveOptions eo;
+  eo.grid = o.exhaustive == "full" ? ExhaustiveGrid::full : ExhaustiveGrid::reduced;
+  eo.threads = threads;
+  const ExhaustiveResult ex = run_exhaustive(eo);
+  write_file_atomic(stage / "exhaustive.txt", format_exhaustive_report(ex));
+  {
+    Claim c;
+    c.id = "exhaustive_low_precision";
+    c.section = "3.1-3.2";
+    c.claim = "The watertight test's structural argument holds at any precision: with P-bit floats and a fallback of "
+              "2P + 1 bits, shared edges and closed fans have no crack, and claims 1-3 hold.";
+    std::uint64_t configs = 0, rays = 0, cracks = 0, violations = 0;
+    std::string per;
+    for (const PrecisionResult& p : ex.precisions) {
+      configs += p.configurations;
+      rays += p.rays;
+      cracks += p.cracks;
+      violations += p.claim1_violations + p.claim2_violations + p.claim2_final_sign_violations + p.claim3_violations;
+      per += fmt::format("{}P = {}: {} patches, {} rays, {} cracks, claim 1/2/3 violations {}/{}/{}", per.empty() ? "" : "; ",
+                         p.precision, p.configurations, p.rays, p.cracks, p.claim1_violations,
+                         p.claim2_violations + p.claim2_final_sign_violations, p.claim3_violations);
+      c.data[fmt::format("P{}", p.precision)] = {{"configurations", p.configurations}, {"rays", p.rays},
+                                                   {"cracks", p.cracks}, {"claim1_violations", p.claim1_violations},
+                                                   {"claim2_violations", p.claim2_violations},
+                                                   {"claim3_violations", p.claim3_violations}};
+    }
+    c.method = "bounded exhaustive search (" + std::string(o.exhaustive) + " grid): " + ex.grid_description +
+               "; exact judgement in integer arithmetic, cross-checked with GMP rationals";
+    c.status = ex.ok() ? ClaimStatus::holds : ClaimStatus::refuted;
+    c.result = per;
+    c.evidence = {"exhaustive.txt"};
+    c.kernel_depends = true;
+    ledger.claims.push_back(c);
+  }
 
   // Interval arithmetic the oracle rests on.
   const oracle::IntervalSelfCheck iv = oracle::interval_self_check();
@@ -138,6 +180,7 @@ void add_verify_command(CLI::App& app, Action& action) {
   v->add_option("--rays", opts->rays, "rays per scene and ray kind for the traversal claim")->capture_default_str();
   v->add_option("--leak-rays", opts->leak_rays, "rays per sphere for the Table 2 claim")->capture_default_str();
   v->add_option("--threads", opts->threads, "worker threads (default: all cores)");
+  v->add_option("--exhaustive", opts->exhaustive, "grid of the low-precision search: reduced or full")->capture_default_str();
   v->add_option("--out", opts->out, "output folder")->capture_default_str();
   v->callback([opts, &action] { action = [opts] { return run(*opts); }; });
 }
