@@ -1,6 +1,10 @@
 #include "verify/sign_checks.h"
 
+#include <algorithm>
+#include <array>
 #include <bit>
+#include <cstdint>
+#include <vector>
 
 #include "verify/exact_sign.h"
 
@@ -17,11 +21,6 @@ struct EdgeValues {
 
 EdgeValues sheared(const EdgeSample& s) { return {{s.Ax, s.Bx, s.Cx}, {s.Ay, s.By, s.Cy}}; }
 
-bool same_bits(const Vec3f& a, const Vec3f& b) {
-  for (int k = 0; k < 3; ++k)
-    if (std::bit_cast<std::uint32_t>(a[k]) != std::bit_cast<std::uint32_t>(b[k])) return false;
-  return true;
-}
 
 }  // namespace
 
@@ -46,41 +45,55 @@ void check_edge_signs(const EdgeSample& s, SignViolations& out) {
 
 void check_anticommutativity(std::span<const Triangle> tris, std::span<const EdgeSample> samples,
                              SignViolations& out) {
-  const float* single[2][3];
-  const float* used[2][3];
-  for (std::size_t i = 0; i < tris.size(); ++i) {
-    for (std::size_t j = i + 1; j < tris.size(); ++j) {
-      const EdgeSample* s[2] = {&samples[i], &samples[j]};
-      const Triangle* t[2] = {&tris[i], &tris[j]};
-      for (int m = 0; m < 2; ++m) {
-        single[m][0] = &s[m]->U0;
-        single[m][1] = &s[m]->V0;
-        single[m][2] = &s[m]->W0;
-        used[m][0] = &s[m]->U;
-        used[m][1] = &s[m]->V;
-        used[m][2] = &s[m]->W;
-      }
-      for (int a = 0; a < 3; ++a) {
-        const Vec3f& p0 = (*t[0])[(a + 1) % 3];
-        const Vec3f& q0 = (*t[0])[(a + 2) % 3];
-        for (int b = 0; b < 3; ++b) {
-          const Vec3f& p1 = (*t[1])[(b + 1) % 3];
-          const Vec3f& q1 = (*t[1])[(b + 2) % 3];
-          const bool opposite = same_bits(p0, q1) && same_bits(q0, p1);
-          const bool same = same_bits(p0, p1) && same_bits(q0, q1);
-          if (!opposite && !same) continue;
-          if (same_bits(p0, q0)) continue;  // a degenerate edge
-          // The single-precision values, compared as numbers: x - x rounds to +0 in both
-          // triangles, so a zero edge is +0 on both sides, equal but not bitwise negated.
-          const float x = *single[0][a], y = *single[1][b];
-          if (opposite ? x != -y : x != y) ++out.anticommutative;
-          // The values the tests use: one triangle may have fallen back (for another
-          // edge) and the other not, so only their signs must agree.
-          const int sx = sign_of(*used[0][a]), sy = sign_of(*used[1][b]);
-          if (opposite ? sx != -sy : sx != sy) ++out.shared_sign_mismatch;
-        }
-      }
+  // Edge k of triangle i, directed from vertex k+1 to vertex k+2, keyed by its two
+  // endpoints' bits (smaller key first) so that the two uses of an edge meet: O(n log n).
+  struct Use {
+    std::array<std::uint32_t, 6> key;  // the endpoints' bits, the smaller endpoint first
+    bool forward;                      // traversed from the smaller endpoint
+    std::uint32_t tri;
+    int k;
+  };
+  auto bits = [](const Vec3f& v) {
+    return std::array<std::uint32_t, 3>{std::bit_cast<std::uint32_t>(v[0]), std::bit_cast<std::uint32_t>(v[1]),
+                                        std::bit_cast<std::uint32_t>(v[2])};
+  };
+  std::vector<Use> uses;
+  uses.reserve(3 * tris.size());
+  for (std::uint32_t i = 0; i < tris.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const auto p = bits(tris[i][(k + 1) % 3]), q = bits(tris[i][(k + 2) % 3]);
+      if (p == q) continue;  // a degenerate edge
+      Use u;
+      const bool forward = p < q;
+      const auto& a = forward ? p : q;
+      const auto& b = forward ? q : p;
+      for (int c = 0; c < 3; ++c) u.key[c] = a[c], u.key[3 + c] = b[c];
+      u.forward = forward;
+      u.tri = i;
+      u.k = k;
+      uses.push_back(u);
     }
+  std::sort(uses.begin(), uses.end(), [](const Use& x, const Use& y) { return x.key < y.key; });
+  auto single = [&](const Use& u) { const EdgeSample& s = samples[u.tri]; return u.k == 0 ? s.U0 : u.k == 1 ? s.V0 : s.W0; };
+  auto used = [&](const Use& u) { const EdgeSample& s = samples[u.tri]; return u.k == 0 ? s.U : u.k == 1 ? s.V : s.W; };
+  for (std::size_t a = 0; a < uses.size();) {
+    std::size_t b = a;
+    while (b < uses.size() && uses[b].key == uses[a].key) ++b;
+    // Every pair of uses of the same edge (two for a manifold patch).
+    for (std::size_t i = a; i < b; ++i)
+      for (std::size_t j = i + 1; j < b; ++j) {
+        if (uses[i].tri == uses[j].tri) continue;
+        const bool opposite = uses[i].forward != uses[j].forward;
+        // The single-precision values, compared as numbers: x - x rounds to +0 in both
+        // triangles, so a zero edge is +0 on both sides, equal but not bitwise negated.
+        const float x = single(uses[i]), y = single(uses[j]);
+        if (opposite ? x != -y : x != y) ++out.anticommutative;
+        // The values the tests use: one triangle may have fallen back (for another edge)
+        // and the other not, so only their signs must agree.
+        const int sx = sign_of(used(uses[i])), sy = sign_of(used(uses[j]));
+        if (opposite ? sx != -sy : sx != sy) ++out.shared_sign_mismatch;
+      }
+    a = b;
   }
 }
 
