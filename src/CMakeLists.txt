@@ -22,7 +22,7 @@ target_link_libraries(wtcheck_scene PUBLIC wtcheck::bvh wtcheck::results wtcheck
   PRIVATE embree)
 
 # Case files and atomic writes.
-add_library(wtcheck_io STATIC io/case_io.cpp io/atomic_file.cpp)
+add_library(wtcheck_io STATIC io/case_io.cpp io/atomic_file.cpp io/json_file.cpp)
 add_library(wtcheck::io ALIAS wtcheck_io)
 target_link_libraries(wtcheck_io PUBLIC wtcheck::geometry nlohmann_json::nlohmann_json)
 

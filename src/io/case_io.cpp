@@ -5,10 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "io/input_error.h"
+#include "io/json_file.h"
 
 namespace wtcheck {
 
@@ -177,20 +176,7 @@ Case case_from_json(const json& j, const std::string& source) {
   return c;
 }
 
-Case load_case(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "", "cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  json j;
-  try {
-    j = json::parse(ss.str());
-  } catch (const json::exception& e) {
-    // parse_error, and out_of_range for numbers that overflow a double (1e400).
-    throw InputError(path.string(), "", std::string("not valid JSON: ") + e.what());
-  }
-  return case_from_json(j, path.string());
-}
+Case load_case(const std::filesystem::path& path) { return case_from_json(read_json_file(path), path.string()); }
 
 std::string case_content_hash(const Case& c) {
   std::uint64_t h = 0xcbf29ce484222325ull;

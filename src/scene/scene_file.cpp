@@ -2,13 +2,12 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
 #include "bvh/traversal.h"
 #include "io/input_error.h"
+#include "io/json_file.h"
 #include "kernels/registry.h"
 #include "oracle/mesh_files.h"
 #include "scene/meshes.h"
@@ -172,17 +171,7 @@ SceneSpec scene_from_json(const json& j, const std::string& source, const std::f
 }
 
 SceneSpec load_scene_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "", "cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  json j;
-  try {
-    j = json::parse(ss.str());
-  } catch (const json::exception& e) {
-    throw InputError(path.string(), "", std::string("not valid JSON: ") + e.what());
-  }
-  return scene_from_json(j, path.string(), path.parent_path());
+  return scene_from_json(read_json_file(path), path.string(), path.parent_path());
 }
 
 Vec3d place_point(const GeometrySpec& g, const Vec3d& p) {
