@@ -148,7 +148,15 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
               samples[t] = kern.edges(cases[i].ray, cases[i].triangles[t]);
               check_edge_signs(samples[t], sv);
             }
-            check_anticommutativity(cases[i].triangles, samples, sv);
+            // Claim 2 on the edges the patch topology found shared (vertices equal bit for bit).
+            const PatchTopology& topo = contexts[i].all;
+            for (const auto& slots : topo.edge_slots) {
+              if (slots[1] < 0) continue;
+              const int ta = slots[0] / 3, ka = slots[0] % 3, tb = slots[1] / 3, kb = slots[1] % 3;
+              if (ta == tb || topo.vertex_id[ta][(ka + 1) % 3] == topo.vertex_id[ta][(ka + 2) % 3]) continue;
+              const bool opposite = topo.vertex_id[ta][(ka + 1) % 3] == topo.vertex_id[tb][(kb + 2) % 3];
+              check_shared_edge(samples[ta], ka, samples[tb], kb, opposite, sv);
+            }
             cnt.sign_checked_pairs += cases[i].triangles.size();
             cnt.sign_violations += sv.total();
             cnt.sign_by_kind[0] += sv.conservative;

@@ -43,6 +43,19 @@ void check_edge_signs(const EdgeSample& s, SignViolations& out) {
   }
 }
 
+void check_shared_edge(const EdgeSample& a, int ka, const EdgeSample& b, int kb, bool opposite, SignViolations& out) {
+  auto single = [](const EdgeSample& s, int k) { return k == 0 ? s.U0 : k == 1 ? s.V0 : s.W0; };
+  auto used = [](const EdgeSample& s, int k) { return k == 0 ? s.U : k == 1 ? s.V : s.W; };
+  // The single-precision values, compared as numbers: x - x rounds to +0 in both
+  // triangles, so a zero edge is +0 on both sides, equal but not bitwise negated.
+  const float x = single(a, ka), y = single(b, kb);
+  if (opposite ? x != -y : x != y) ++out.anticommutative;
+  // The values the tests use: one triangle may have fallen back (for another edge) and
+  // the other not, so only their signs must agree.
+  const int sx = sign_of(used(a, ka)), sy = sign_of(used(b, kb));
+  if (opposite ? sx != -sy : sx != sy) ++out.shared_sign_mismatch;
+}
+
 void check_anticommutativity(std::span<const Triangle> tris, std::span<const EdgeSample> samples,
                              SignViolations& out) {
   // Edge k of triangle i, directed from vertex k+1 to vertex k+2, keyed by its two
@@ -57,8 +70,9 @@ void check_anticommutativity(std::span<const Triangle> tris, std::span<const Edg
     return std::array<std::uint32_t, 3>{std::bit_cast<std::uint32_t>(v[0]), std::bit_cast<std::uint32_t>(v[1]),
                                         std::bit_cast<std::uint32_t>(v[2])};
   };
-  std::vector<Use> uses;
-  uses.reserve(3 * tris.size());
+  thread_local std::vector<Use> uses;  // reused: campaigns call this once per case
+  uses.clear();
+  if (tris.size() < 2) return;
   for (std::uint32_t i = 0; i < tris.size(); ++i)
     for (int k = 0; k < 3; ++k) {
       const auto p = bits(tris[i][(k + 1) % 3]), q = bits(tris[i][(k + 2) % 3]);
@@ -74,25 +88,15 @@ void check_anticommutativity(std::span<const Triangle> tris, std::span<const Edg
       uses.push_back(u);
     }
   std::sort(uses.begin(), uses.end(), [](const Use& x, const Use& y) { return x.key < y.key; });
-  auto single = [&](const Use& u) { const EdgeSample& s = samples[u.tri]; return u.k == 0 ? s.U0 : u.k == 1 ? s.V0 : s.W0; };
-  auto used = [&](const Use& u) { const EdgeSample& s = samples[u.tri]; return u.k == 0 ? s.U : u.k == 1 ? s.V : s.W; };
   for (std::size_t a = 0; a < uses.size();) {
     std::size_t b = a;
     while (b < uses.size() && uses[b].key == uses[a].key) ++b;
     // Every pair of uses of the same edge (two for a manifold patch).
     for (std::size_t i = a; i < b; ++i)
-      for (std::size_t j = i + 1; j < b; ++j) {
-        if (uses[i].tri == uses[j].tri) continue;
-        const bool opposite = uses[i].forward != uses[j].forward;
-        // The single-precision values, compared as numbers: x - x rounds to +0 in both
-        // triangles, so a zero edge is +0 on both sides, equal but not bitwise negated.
-        const float x = single(uses[i]), y = single(uses[j]);
-        if (opposite ? x != -y : x != y) ++out.anticommutative;
-        // The values the tests use: one triangle may have fallen back (for another edge)
-        // and the other not, so only their signs must agree.
-        const int sx = sign_of(used(uses[i])), sy = sign_of(used(uses[j]));
-        if (opposite ? sx != -sy : sx != sy) ++out.shared_sign_mismatch;
-      }
+      for (std::size_t j = i + 1; j < b; ++j)
+        if (uses[i].tri != uses[j].tri)
+          check_shared_edge(samples[uses[i].tri], uses[i].k, samples[uses[j].tri], uses[j].k,
+                            uses[i].forward != uses[j].forward, out);
     a = b;
   }
 }

@@ -41,6 +41,11 @@ struct SignViolations {
 // Claims 1 and 3 on one pair.
 void check_edge_signs(const EdgeSample& s, SignViolations& out);
 
+// Claim 2 on one shared edge: edge `ka` of the triangle sampled in `a` and edge `kb` of
+// the one in `b` (edge k joins vertices k+1 and k+2), traversed in opposite directions
+// or not.
+void check_shared_edge(const EdgeSample& a, int ka, const EdgeSample& b, int kb, bool opposite, SignViolations& out);
+
 // Claim 2 on a case: every edge shared by two triangles (vertices equal bit for bit).
 void check_anticommutativity(std::span<const Triangle> tris, std::span<const EdgeSample> samples,
                              SignViolations& out);
