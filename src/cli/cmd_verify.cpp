@@ -120,17 +120,34 @@ int run(const VerifyOptions& o) {
   // Gappa: a claim is proved only when its script is proved and no counterexample stands.
   std::cerr << "verify: Gappa proofs...\n";
   const auto runs = run_gappa_scripts(stage);
+  // Which claim each script speaks to, and what its proof adds.
+  struct Role {
+    const char* script;
+    const char* claim;
+    const char* adds;  // appended to the claim's result when proved
+    bool proves_claim;
+  };
+  const Role roles[] = {
+      {"shear_bound.g", "shear_bound", "Gappa proves the 5 eps bound without underflow", true},
+      {"shear_bound_sharp.g", "shear_bound", "Gappa also proves the sharper 3.5625 eps", false},
+      {"shear_bound_subnormal.g", "shear_bound_underflow", "Gappa proves the bound with an added absolute 2^-150, "
+                                                           "subnormals included", false},
+  };
   for (const GappaRun& g : runs) {
-    const std::string id = g.script.rfind("shear_bound", 0) == 0          ? "shear_bound"
-                           : g.script.rfind("appendix_b", 0) == 0         ? "rounding_workaround"
-                                                                          : "";
-    Claim* c = id.empty() ? nullptr : find(ledger.claims, id);
+    const Role* role = nullptr;
+    for (const Role& r : roles)
+      if (g.script == r.script) role = &r;
+    const bool appendix_b = g.script.rfind("appendix_b", 0) == 0;
+    Claim* c = role ? find(ledger.claims, role->claim) : appendix_b ? find(ledger.claims, "rounding_workaround") : nullptr;
     if (!c) continue;
     c->evidence.push_back("gappa/" + g.script);
     c->evidence.push_back(g.log);
-    c->method += fmt::format("; Gappa proof {} ({})", g.script, !g.ran ? "gappa not run" : g.proved ? "proved" : "NOT proved");
-    if (id == "shear_bound" && g.proved && c->status == ClaimStatus::holds) c->status = ClaimStatus::proved;
-    if (id == "rounding_workaround") c->result += fmt::format("; Gappa, normal range: {}", g.proved ? "proved" : "not proved");
+    c->method += fmt::format("; Gappa script {} ({})", g.script, !g.ran ? "gappa not run" : g.proved ? "proved" : "NOT proved");
+    if (role && g.proved) {
+      c->result += std::string("; ") + role->adds;
+      if (role->proves_claim && c->status == ClaimStatus::holds) c->status = ClaimStatus::proved;
+    }
+    if (appendix_b) c->result += fmt::format("; Gappa, {}: {}", g.script, g.proved ? "proved" : "not proved");
   }
   for (const Claim& c : ledger.claims) {
     if (c.id == "shear_range" && c.status == ClaimStatus::refuted)
