@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libcgal-dev libboost-dev libgmp-dev libmpfr-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev nlohmann-json3-dev libfmt-dev libtbb-dev libembree-dev
+  libcli11-dev nlohmann-json3-dev libfmt-dev libtbb-dev libembree-dev gappa
 )
 
 missing=()

@@ -166,6 +166,9 @@ TEST_F(Verify, WritesALedgerWithEveryClaimAndItsEvidence) {
                          "shear_range", "rounding_workaround", "conservative_traversal", "table2_zero_leaks",
                          "fallback_rate", "conservative_cost", "interval_enclosure", "exhaustive_low_precision"})
     EXPECT_TRUE(ids.count(id)) << id;
+  // Claim 5 is proved by Gappa (scripts/setup.sh installs it) and holds on every case.
+  for (const auto& c : j["claims"])
+    if (c["id"] == "shear_bound") EXPECT_EQ(c["status"], "proved") << c["method"];
   EXPECT_TRUE(std::filesystem::exists(dir() / "v" / "claims.md"));
   EXPECT_FALSE(std::filesystem::exists(dir() / "v.partial"));
   // A refuted claim's counterexample replays.
