@@ -33,3 +33,8 @@ wtcheck_test(test_scene test_scene.cpp)
 wtcheck_test(test_verify test_verify.cpp)
 wtcheck_test(test_exhaustive test_exhaustive.cpp)
 target_link_libraries(test_exhaustive PRIVATE wtcheck::verify_exhaustive)
+
+# The Gappa proofs in src/verify/gappa/: each script is proved, too-strong variants are not.
+find_program(WTCHECK_GAPPA gappa REQUIRED)
+wtcheck_test(test_gappa test_gappa.cpp)
+target_compile_definitions(test_gappa PRIVATE WTCHECK_GAPPA="${WTCHECK_GAPPA}")

@@ -130,25 +130,44 @@ int run(const VerifyOptions& o) {
   const Role roles[] = {
       {"shear_bound.g", "shear_bound", "Gappa proves the 5 eps bound without underflow", true},
       {"shear_bound_sharp.g", "shear_bound", "Gappa also proves the sharper 3.5625 eps", false},
-      {"shear_bound_subnormal.g", "shear_bound_underflow", "Gappa proves the bound with an added absolute 2^-150, "
-                                                           "subnormals included", false},
+      {"shear_bound_subnormal.g", "shear_bound_underflow",
+       "Gappa proves the bound with an added absolute 2^-150, subnormals included", false},
+      {"counterexamples.g", "shear_bound_underflow",
+       "Gappa computes exact counterexamples to the bound without its 2^-150 term and to Appendix B's error term as "
+       "written", false},
+      {"appendix_b_rounding.g", "rounding_workaround",
+       "Gappa proves Up/Dn (and up/dn) move every float a with 2^-127 < |a| <= 2^127 by a relative 2^-24 to 2^-22", false},
+      {"appendix_b_round_to_nearest.g", "rounding_workaround",
+       "Gappa proves Dn(round(y)) <= y <= Up(round(y)) for every real y in [2^-126, 2^127]", false},
+      {"appendix_b_error_term.g", "conservative_traversal",
+       "Gappa: Appendix B's per-ray error term as written (distances rounded down by Dn) can fall short of "
+       "5 eps (|Kxmin - Px| + max |Kz - Pz|); it proves 5 eps (1 - 2^-21) (...), which still covers the sharp "
+       "3.5625 eps shear error", false},
   };
+  bool error_term_short = false;
   for (const GappaRun& g : runs) {
     const Role* role = nullptr;
     for (const Role& r : roles)
       if (g.script == r.script) role = &r;
-    const bool appendix_b = g.script.rfind("appendix_b", 0) == 0;
-    Claim* c = role ? find(ledger.claims, role->claim) : appendix_b ? find(ledger.claims, "rounding_workaround") : nullptr;
-    if (!c) continue;
+    Claim* c = role ? find(ledger.claims, role->claim) : nullptr;
+    if (!c) {
+      std::cerr << "verify: Gappa script " << g.script << " is not mapped to a claim\n";
+      continue;
+    }
     c->evidence.push_back("gappa/" + g.script);
     c->evidence.push_back(g.log);
     c->method += fmt::format("; Gappa script {} ({})", g.script, !g.ran ? "gappa not run" : g.proved ? "proved" : "NOT proved");
-    if (role && g.proved) {
+    if (g.proved) {
       c->result += std::string("; ") + role->adds;
       if (role->proves_claim && c->status == ClaimStatus::holds) c->status = ClaimStatus::proved;
+      if (g.script == "appendix_b_error_term.g") error_term_short = true;
     }
-    if (appendix_b) c->result += fmt::format("; Gappa, {}: {}", g.script, g.proved ? "proved" : "not proved");
   }
+  if (error_term_short)
+    ledger.disagreements.push_back("Appendix B computes the per-ray error term from distances rounded down "
+                                   "(Dn(|org - box.lower|)), so it can fall short of Section 3.3's "
+                                   "5 eps (|Kxmin - Px| + max |Kz - Pz|) (by 9 * 2^-47 in Gappa's counterexample); "
+                                   "the true shear error is at most 3.5625 eps (...), which the computed term covers.");
   for (const Claim& c : ledger.claims) {
     if (c.id == "shear_range" && c.status == ClaimStatus::refuted)
       ledger.disagreements.push_back("Section 3.3 states |Sx|, |Sy| in [1/2, 1]; they lie in [0, 1] (" + c.result + ").");
