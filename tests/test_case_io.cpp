@@ -591,3 +591,25 @@ TEST(LoadCase, NumberOverflowingDoubleIsAnInputError) {
 
 }  // namespace
 }  // namespace wtcheck
+
+namespace wtcheck {
+namespace {
+
+// Documents built in memory hold small integers as signed values: they are counts too,
+// but a negative one is not.
+TEST(CaseJson, SignedCountsBuiltInMemoryAreAcceptedNegativeOnesAreNot) {
+  Case c = find_generator("random")->make(1, 0);
+  nlohmann::json j = case_to_json(c);
+  j["seed"] = std::int64_t(7);
+  EXPECT_EQ(case_from_json(j, "mem").seed, 7u);
+  j["seed"] = std::int64_t(-1);
+  try {
+    case_from_json(j, "mem");
+    FAIL() << "a negative seed was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("seed"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace wtcheck

@@ -57,7 +57,7 @@ std::string string_field(const json& j, const char* key, const std::string& sour
 
 std::uint64_t count_field(const json& j, const char* key, const std::string& source, const std::string& field) {
   const json& v = require(j, key, source, field);
-  if (!v.is_number_unsigned()) throw InputError(source, field + "." + key, "expected a non-negative integer");
+  if (!is_count(v)) throw InputError(source, field + "." + key, "expected a non-negative integer");
   return v.get<std::uint64_t>();
 }
 
@@ -168,7 +168,7 @@ Case case_from_json(const json& j, const std::string& source) {
   }
   for (const char* key : {"seed", "index"}) {
     if (auto it = j.find(key); it != j.end()) {
-      if (!it->is_number_unsigned()) throw InputError(source, key, "expected a non-negative integer");
+      if (!is_count(*it)) throw InputError(source, key, "expected a non-negative integer");
       (std::string(key) == "seed" ? c.seed : c.index) = it->get<std::uint64_t>();
     }
   }

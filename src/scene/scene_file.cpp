@@ -49,7 +49,7 @@ struct Reader {
     return x;
   }
   std::uint64_t count(const json& j, const std::string& field, std::uint64_t max, bool allow_zero = false) const {
-    if (!j.is_number_unsigned()) fail(field, "expected a non-negative integer");
+    if (!is_count(j)) fail(field, "expected a non-negative integer");
     const std::uint64_t n = j.get<std::uint64_t>();
     if (n == 0 && !allow_zero) fail(field, "must be positive");
     if (n > max) fail(field, fmt::format("must be at most {}", max));
