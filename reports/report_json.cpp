@@ -30,14 +30,14 @@ json report_to_json(const CampaignResult& r) {
                                                  {"scale", c.metamorphic_by_relation[2]},
                                                  {"relabel", c.metamorphic_by_relation[3]}}},
                     {"sign_checked_pairs", c.sign_checked_pairs},
-                    {"sign_violations", c.sign_checked_pairs ? json(c.sign_violations) : json(nullptr)},
+                    {"sign_violations", c.sign_checked_pairs ? json(c.sign_violations()) : json(nullptr)},
                     {"sign_by_kind", c.sign_checked_pairs
-                                         ? json{{"conservative", c.sign_by_kind[0]},
-                                                {"anticommutative", c.sign_by_kind[1]},
-                                                {"shared_sign_mismatch", c.sign_by_kind[2]},
-                                                {"fallback_wide", c.sign_by_kind[3]}}
+                                         ? json{{"conservative", c.sign.conservative},
+                                                {"anticommutative", c.sign.anticommutative},
+                                                {"shared_sign_mismatch", c.sign.shared_sign_mismatch},
+                                                {"fallback_wide", c.sign.fallback_wide}}
                                          : json(nullptr)},
-                    {"fallback_sign_lost", c.sign_checked_pairs ? json(c.fallback_sign_lost) : json(nullptr)},
+                    {"fallback_sign_lost", c.sign_checked_pairs ? json(c.sign.fallback_cast) : json(nullptr)},
                     {"ns_per_pair", row.ns_per_pair()}});
   }
   json gens = json::array();

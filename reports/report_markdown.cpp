@@ -19,7 +19,7 @@ std::vector<std::string> cells(const ResultRow& row) {
           fmt::format("{}", c.boundary_hits),   fmt::format("{}", c.fallbacks),
           fmt::format("{}", c.nonfinite_results), fmt::format("{}", c.t_error_ulps_max),
           fmt::format("{}", c.metamorphic_violations),
-          c.sign_checked_pairs ? fmt::format("{}", c.sign_violations) : std::string("-"),
+          c.sign_checked_pairs ? fmt::format("{}", c.sign_violations()) : std::string("-"),
           fmt::format("{:.1f}", row.ns_per_pair())};
 }
 

@@ -132,7 +132,7 @@ TEST(Campaign, WatertightHasNoSignViolationsOnAnyGenerator) {
       continue;
     }
     EXPECT_EQ(row.counts.sign_checked_pairs, row.counts.pairs) << row.kernel << " " << row.generator;
-    EXPECT_EQ(row.counts.sign_violations, 0u) << row.kernel << " " << row.generator;
+    EXPECT_EQ(row.counts.sign_violations(), 0u) << row.kernel << " " << row.generator;
   }
 }
 
@@ -168,7 +168,9 @@ TEST_F(Verify, WritesALedgerWithEveryClaimAndItsEvidence) {
     EXPECT_TRUE(ids.count(id)) << id;
   // Claim 5 is proved by Gappa (scripts/setup.sh installs it) and holds on every case.
   for (const auto& c : j["claims"])
-    if (c["id"] == "shear_bound") EXPECT_EQ(c["status"], "proved") << c["method"];
+    if (c["id"] == "shear_bound") {
+      EXPECT_EQ(c["status"], "proved") << c["method"];
+    }
   EXPECT_TRUE(std::filesystem::exists(dir() / "v" / "claims.md"));
   EXPECT_FALSE(std::filesystem::exists(dir() / "v.partial"));
   // A refuted claim's counterexample replays.

@@ -158,12 +158,7 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
               check_shared_edge(samples[ta], ka, samples[tb], kb, opposite, sv);
             }
             cnt.sign_checked_pairs += cases[i].triangles.size();
-            cnt.sign_violations += sv.total();
-            cnt.sign_by_kind[0] += sv.conservative;
-            cnt.sign_by_kind[1] += sv.anticommutative;
-            cnt.sign_by_kind[2] += sv.shared_sign_mismatch;
-            cnt.sign_by_kind[3] += sv.fallback_wide;
-            cnt.fallback_sign_lost += sv.fallback_cast;
+            cnt.sign += sv;
           }
         }
       }

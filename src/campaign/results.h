@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "verify/sign_checks.h"
+
 namespace wtcheck {
 
 // Verdict counts of one kernel on one generator (see docs/verdicts.md).
@@ -28,13 +30,11 @@ struct Counts {
   // Of those, cases where a differing triangle's pair is outside the tolerance band.
   std::uint64_t metamorphic_outside_band = 0;
   // Instrumented watertight-family kernels only (src/verify/sign_checks.h): pairs whose
-  // edge functions were checked, and violations of claims 1-3, in total and by kind
-  // (conservative, anticommutative, shared_sign_mismatch, fallback_wide); and, not a
-  // violation of the claims as stated, edge signs lost by the fallback's cast to float.
+  // edge functions were checked, and what the checks found (claims 1-3 by kind, and the
+  // edge signs lost by the fallback's cast to float, which the claims do not cover).
   std::uint64_t sign_checked_pairs = 0;
-  std::uint64_t sign_violations = 0;
-  std::array<std::uint64_t, 4> sign_by_kind{};
-  std::uint64_t fallback_sign_lost = 0;
+  SignViolations sign;
+  std::uint64_t sign_violations() const { return sign.total(); }
 
   Counts& operator+=(const Counts& o) {
     cases += o.cases;
@@ -52,9 +52,7 @@ struct Counts {
     metamorphic_outside_band += o.metamorphic_outside_band;
     for (std::size_t i = 0; i < metamorphic_by_relation.size(); ++i) metamorphic_by_relation[i] += o.metamorphic_by_relation[i];
     sign_checked_pairs += o.sign_checked_pairs;
-    sign_violations += o.sign_violations;
-    for (std::size_t i = 0; i < sign_by_kind.size(); ++i) sign_by_kind[i] += o.sign_by_kind[i];
-    fallback_sign_lost += o.fallback_sign_lost;
+    sign += o.sign;
     return *this;
   }
   bool operator==(const Counts&) const = default;

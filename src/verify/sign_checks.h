@@ -36,6 +36,7 @@ struct SignViolations {
     exact_zero_edges += o.exact_zero_edges;
     return *this;
   }
+  bool operator==(const SignViolations&) const = default;
 };
 
 // Claims 1 and 3 on one pair.
