@@ -40,7 +40,7 @@ Enc cross2(const Enc& x1, const Enc& y1, const Enc& x2, const Enc& y2, double& m
 
 }  // namespace
 
-Band compute_band(const Ray& ray, const Triangle& tri) {
+Band compute_band(const Ray& ray, const Triangle& tri, bool premise) {
   const ShearAxes ax = shear_axes(ray.dir);
   // One reciprocal: rz = fl(1/Dz) errs by u relative, so the shear constants
   // sx = fl(Dx rz) err by at most 2u (1 + u) |Dx/Dz| <= 2.01u (kz is dominant) and
@@ -91,13 +91,15 @@ Band compute_band(const Ray& ray, const Triangle& tri) {
   const bool opposite = (b.robust[0] > 0 || b.robust[1] > 0 || b.robust[2] > 0) &&
                         (b.robust[0] < 0 || b.robust[1] < 0 || b.robust[2] < 0);
   if (b.det_sign == 0 || opposite) return b;
-  // Sign of (T - bound det) = sum_k U_k (z'_k - bound) relative to det, widened by the
-  // kernel's float evaluation error of its depth test: each float U carries at most
-  // 2 eps M_k + 2 eta, and T and bound * det add at most 3 eps of their terms
-  // (docs/band.md). The midpoint sum has at most 4u of its terms' magnitudes as error.
-  // Enclosure of (T - bound det) including the kernel's evaluation error.
+  // Enclosure of T - bound det = sum_k U_k (z'_k - bound) over the perturbed vertices.
+  // Inside the paper's premise (no underflow, no overflow) it is widened by the kernel's
+  // float evaluation error of its depth test: each float U carries at most 2 eps M_k, and
+  // T and bound * det add at most 3 eps of their terms (docs/band.md). Outside the premise
+  // that analysis does not hold and nothing is added: the band is the perturbation alone.
+  // The midpoint sum has at most 4u of its terms' magnitudes as error.
+  const double eval = premise ? 8 * kEps : 0.0;
   auto depth = [&](double bound) {
-    double n = 0.0, spread = 0.0, terms = 0.0, err_mag = 0.0, err_cnt = 1.0;
+    double n = 0.0, spread = 0.0, terms = 0.0, err_mag = 0.0;
     for (int k = 0; k < 3; ++k) {
       const double dzk = z[k].m - bound;
       const double rzk = z[k].r + kU * std::fabs(dzk);
@@ -106,18 +108,19 @@ Band compute_band(const Ray& ray, const Triangle& tri) {
       spread += std::fabs(e[k].m) * rzk + adz * e[k].r + e[k].r * rzk;
       terms += std::fabs(e[k].m) * adz;
       err_mag += m[k] * (adz + rzk + std::fabs(bound));
-      err_cnt += adz + rzk + std::fabs(bound);
     }
-    return Enc{n, (spread + 4 * kU * terms + 8 * kEps * err_mag + 8 * kEta * err_cnt) * kGrow};
+    return Enc{n, (spread + 4 * kU * terms + eval * err_mag) * kGrow};
   };
   // +1: t > bound robustly, -1: t < bound robustly, 0: undecided.
   auto side = [&](double bound) { return sign(depth(bound)) * b.det_sign; };
   // The kernel's t = fl(fl(T) * fl(1 / fl(det))): T within depth(0); det within the
-  // perturbed range plus 2 eps M_k + 2 eta per float edge value and 2 eps for its two
-  // additions; the reciprocal and the product add (1 + eps)^2 < 1 + 3 eps.
+  // perturbed range plus, inside the premise, 2 eps M_k per float edge value and 2 eps for
+  // its two additions; the reciprocal and the product add (1 + eps)^2 < 1 + 3 eps and,
+  // where t itself is subnormal, half an ulp of 2^-149 each.
   {
-    double err_det = 8 * kEta;
-    for (int k = 0; k < 3; ++k) err_det += 2 * kEps * m[k] + 2 * kEps * std::fabs(e[k].m) + 2 * kEps * e[k].r;
+    double err_det = 0.0;
+    if (premise)
+      for (int k = 0; k < 3; ++k) err_det += 2 * kEps * m[k] + 2 * kEps * std::fabs(e[k].m) + 2 * kEps * e[k].r;
     const Enc dk{det.m, (det.r + err_det) * kGrow};
     if (sign(dk) != 0) {
       const Enc T = depth(0.0);
@@ -127,8 +130,8 @@ Band compute_band(const Ray& ray, const Triangle& tri) {
       for (double x : q) lo = std::min(lo, x), hi = std::max(hi, x);
       // Outward: the quotients above round by at most u, the kernel's final steps by 3 eps.
       const double widen = 3 * kEps + 4 * kU;
-      b.t_lo = lo - widen * std::fabs(lo) - 0x1p-149;
-      b.t_hi = hi + widen * std::fabs(hi) + 0x1p-149;
+      b.t_lo = lo - widen * std::fabs(lo) - kEta;
+      b.t_hi = hi + widen * std::fabs(hi) + kEta;
       b.t_bounded = std::isfinite(b.t_lo) && std::isfinite(b.t_hi);
     }
   }

@@ -1,6 +1,6 @@
 // The tolerance band (docs/band.md): which decisions of a ray/triangle pair can flip
 // when every vertex of the paper's sheared triangle moves within Section 3.3's bound.
-// Pure double arithmetic with rigorous enclosures (ball.h); no CGAL.
+// Pure double arithmetic with rigorous midpoint-radius enclosures; no CGAL.
 #pragma once
 
 #include "geometry/ray.h"
@@ -19,12 +19,14 @@ struct Band {
   RangeState range = RangeState::uncertain;
   double box[3][4] = {};  // per vertex: outward x lo, x hi, y lo, y hi of its perturbation box
   // An enclosure of the t a watertight-family kernel computes (Section 3.3's vertex
-  // perturbation plus its float evaluation of T, det and T / det); set when det is
-  // bounded away from 0.
+  // perturbation, plus its float evaluation of T and det inside the paper's premise, plus
+  // the rounding of T / det); set when det is bounded away from 0.
   bool t_bounded = false;
   double t_lo = 0.0, t_hi = 0.0;
 };
 
-Band compute_band(const Ray& ray, const Triangle& tri);
+// `premise`: the pair is inside the paper's premise (oracle/premise.h); only then does
+// the depth decision include the kernel's float evaluation error.
+Band compute_band(const Ray& ray, const Triangle& tri, bool premise);
 
 }  // namespace wtcheck::oracle

@@ -1,4 +1,4 @@
-// The only translation unit that includes CGAL.
+// The exact classification of one pair (CGAL's predicates and exact rationals).
 //
 // Decision path: CGAL's statically filtered orientation predicates on points
 // that are exact in double (float inputs and float-float differences); when a
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "oracle/band.h"
+#include "oracle/premise.h"
 
 namespace wtcheck::oracle {
 namespace {
@@ -184,13 +185,15 @@ std::string_view to_string(Category c) { return kNames[int(c)]; }
 
 PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
   ++stats.pairs;
-  const Band b = compute_band(ray, tri);
+  const Premise premise = paper_premise(ray, tri);
+  const Band b = compute_band(ray, tri, premise.holds());
   Signs s;
   if (!signs_filtered(ray, tri, b, s)) {
     ++stats.exact_path;
     s = signs_exact(ray, tri);
   }
   PairResult r;
+  r.premise = premise;
   for (int k = 0; k < 3; ++k) r.edge_sign[k] = std::int8_t(s.e[k]);
   // U + V + W = -d.n, so the front face is met when d.n < 0.
   r.facing = s.degenerate ? 0 : std::int8_t(-s.dn);

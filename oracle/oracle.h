@@ -1,7 +1,6 @@
 // The exact oracle: classifies one ray against one triangle from the float
 // inputs alone, exactly, and says whether the decision is inside the tolerance
-// band (Section 3.3's vertex perturbation bound). This header has no CGAL in it;
-// CGAL lives in oracle.cpp only.
+// band (Section 3.3's vertex perturbation bound). This header has no CGAL in it.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +10,7 @@
 
 #include "geometry/ray.h"
 #include "geometry/triangle.h"
+#include "oracle/premise.h"
 
 namespace wtcheck::oracle {
 
@@ -44,6 +44,9 @@ struct PairResult {
   // The (tnear, tfar) decision cannot flip inside the band (decided only for pairs that
   // are not robust misses by two opposite edge signs).
   bool range_robust = false;
+  // Whether the paper's float computation of this pair stays in the normal range
+  // (oracle/premise.h). Outside it the band is the vertex perturbation alone.
+  Premise premise;
   bool in_band = false;       // the two-sided decision can flip inside the band
   bool in_band_cull = false;  // the front-face-only decision can flip inside the band
   float t = 0.0f;             // exact t rounded to nearest float; set for hits only

@@ -18,12 +18,14 @@ std::uint64_t u(const json& row, const char* key) { return row.at(key).get<std::
 std::string failures_chart(const ReportDoc& d, std::size_t n, const std::vector<std::string>& kernels) {
   std::vector<svg::BarPanel> panels;
   std::uint64_t max_pairs = 1;
+  const GatePremise premise = gate_premise_of(d.json);
   for (const std::string& g : campaign_generators(d.json)) {
     svg::BarPanel p{g, {}};
     for (std::size_t k = 0; k < kernels.size(); ++k) {
       const json* row = find_result(d.json, kernels[k], g);
       if (!row) continue;
-      const std::uint64_t pairs = u(*row, "pairs"), fn = u(*row, "false_negatives"), cr = u(*row, "cracks");
+      const GatedFailures gf = row_gated_failures(*row, premise);
+      const std::uint64_t pairs = u(*row, "pairs"), fn = gf.false_negatives, cr = gf.cracks;
       max_pairs = std::max(max_pairs, pairs);
       const double rate = per_million(fn + cr, pairs);
       p.bars.push_back({kernels[k], rate, short_number(rate), svg::series_color(k),
@@ -51,8 +53,8 @@ std::string cost_chart(std::size_t n, const std::vector<KernelTotals>& totals) {
     const double rate = per_million(t.failures(), t.pairs);
     points.push_back({t.kernel, t.ns_per_pair(), rate, svg::series_color(k),
                       fmt::format("{}: {} ns per pair; {} false negatives + {} cracks in {} pairs = {} per million",
-                                  t.kernel, short_number(t.ns_per_pair()), group_digits(t.false_negatives),
-                                  group_digits(t.cracks), group_digits(t.pairs), short_number(rate)),
+                                  t.kernel, short_number(t.ns_per_pair()), group_digits(t.gated_counts.false_negatives),
+                                  group_digits(t.gated_counts.cracks), group_digits(t.pairs), short_number(rate)),
                       t.gated});
   }
   svg::ScatterStyle style;
@@ -65,14 +67,15 @@ std::string cost_chart(std::size_t n, const std::vector<KernelTotals>& totals) {
 
 std::string totals_table(const std::vector<KernelTotals>& totals) {
   std::string h = "<table class=\"num\"><thead><tr><th>kernel</th><th>gated</th><th>pairs</th><th>false negatives</th>"
-                  "<th>cracks</th><th>per million</th><th>worst generator</th><th>false positives</th>"
-                  "<th>double hits</th><th>ns / pair</th></tr></thead><tbody>";
+                  "<th>cracks</th><th>of them outside the premise</th><th>per million</th><th>worst generator</th>"
+                  "<th>false positives</th><th>double hits</th><th>ns / pair</th></tr></thead><tbody>";
   for (const KernelTotals& t : totals) {
     const bool bad = t.failures() > 0;
     h += fmt::format("<tr{}><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
-                     "<td>{}</td><td>{}</td></tr>",
+                     "<td>{}</td><td>{}</td><td>{}</td></tr>",
                      bad && t.gated ? " class=\"fail\"" : "", code(t.kernel), t.gated ? "yes" : "",
                      group_digits(t.pairs), group_digits(t.false_negatives), group_digits(t.cracks),
+                     group_digits(t.false_negatives_outside_premise + t.cracks_outside_premise),
                      short_number(per_million(t.failures(), t.pairs)),
                      t.worst_generator.empty() ? "" : xml_escape(t.worst_generator), group_digits(t.false_positives),
                      group_digits(t.double_hits), short_number(t.ns_per_pair()));
@@ -82,13 +85,18 @@ std::string totals_table(const std::vector<KernelTotals>& totals) {
 
 std::string rows_table(const ReportDoc& d) {
   std::string h = "<details><summary>Every kernel x generator row</summary><table class=\"num\"><thead><tr>"
-                  "<th>kernel</th><th>generator</th><th>pairs</th><th>false negatives</th><th>cracks</th>"
+                  "<th>kernel</th><th>generator</th><th>pairs</th><th>pairs outside the premise</th>"
+                  "<th>false negatives</th><th>of them outside</th><th>cracks</th><th>of them outside</th>"
                   "<th>false positives</th><th>double hits</th><th>ns / pair</th></tr></thead><tbody>";
+  const GatePremise premise = gate_premise_of(d.json);
   for (const json& row : d.json.at("results"))
-    h += fmt::format("<tr{}><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
-                     gated_failures(row) > 0 ? " class=\"nonzero\"" : "", code(row.at("kernel").get<std::string>()),
-                     xml_escape(row.at("generator").get<std::string>()), group_digits(u(row, "pairs")),
-                     group_digits(u(row, "false_negatives")), group_digits(u(row, "cracks")),
+    h += fmt::format("<tr{}><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+                     "<td>{}</td><td>{}</td><td>{}</td></tr>",
+                     row_gated_failures(row, premise).total() > 0 ? " class=\"nonzero\"" : "",
+                     code(row.at("kernel").get<std::string>()), xml_escape(row.at("generator").get<std::string>()),
+                     group_digits(u(row, "pairs")), group_digits(u(row, "pairs_outside_premise")),
+                     group_digits(u(row, "false_negatives")), group_digits(u(row, "false_negatives_outside_premise")),
+                     group_digits(u(row, "cracks")), group_digits(u(row, "cracks_outside_premise")),
                      group_digits(u(row, "false_positives")), group_digits(u(row, "double_hits")),
                      short_number(row.at("ns_per_pair").get<double>()));
   h += "</tbody></table></details>";
@@ -122,11 +130,14 @@ std::string campaign_sections(const ReportInputs& in) {
     std::vector<std::string> gated;
     for (const KernelTotals& t : totals)
       if (t.gated) gated.push_back(t.kernel);
+    const std::string note = premise_note(gate_premise_of(d.json));
     const std::string heading = fmt::format(
-        "<h3>Campaign {}</h3><p class=\"meta\">seed {}, {} cases per generator, {} s wall; gate: {}</p>", code(d.source),
+        "<h3>Campaign {}</h3><p class=\"meta\">seed {}, {} cases per generator, {} s wall; gate: {}{}</p>", code(d.source),
         d.json.at("seed").get<std::uint64_t>(), group_digits(d.json.at("cases_per_generator").get<std::uint64_t>()),
         short_number(d.json.at("wall_seconds").get<double>()),
-        gated.empty() ? std::string("none") : xml_escape(fmt::format("{}", fmt::join(gated, ", "))));
+        gated.empty() ? std::string("none") : xml_escape(fmt::format("{}", fmt::join(gated, ", "))),
+        note.empty() ? std::string() : "; <b>the gate counts failures " + xml_escape(note) +
+                                           "</b>, and so do the charts");
     h += heading;
     h += "<p>Each panel is one generator; each bar is one kernel's <b>false negatives + cracks</b> (the counts the "
          "gate uses) per million pairs. False positives and double hits are in the table under the next chart.</p>";

@@ -18,14 +18,19 @@ std::uint64_t u(const json& j, const char* key) { return j.at(key).get<std::uint
 std::string s(const json& j, const char* key) { return j.at(key).get<std::string>(); }
 
 std::string campaign_table(const ReportDoc& d) {
+  const std::string note = premise_note(gate_premise_of(d.json));
   std::string md = fmt::format("### Campaign `{}`\n\nseed {}, {} cases per generator, {} generators. FN + cracks "
-                               "per million pairs over all generators; worst: the generator with the highest rate.\n\n",
+                               "per million pairs over all generators; worst: the generator with the highest rate. "
+                               "Outside the paper's premise (the float computation underflows or overflows): the FN "
+                               "and cracks of column (out).{}\n\n",
                                md_cell(d.source), u(d.json, "seed"), group_digits(u(d.json, "cases_per_generator")),
-                               campaign_generators(d.json).size());
-  md += "| kernel | FN | cracks | per M | worst | FP | ns/pair |\n|---|--:|--:|--:|---|--:|--:|\n";
+                               campaign_generators(d.json).size(),
+                               note.empty() ? "" : " **The gate counts failures " + note + "**; per M and worst count those.");
+  md += "| kernel | FN | cracks | (out) | per M | worst | FP | ns/pair |\n|---|--:|--:|--:|--:|---|--:|--:|\n";
   for (const KernelTotals& t : campaign_totals(d.json))
-    md += fmt::format("| {}{}{} | {} | {} | {} | {} | {} | {} |\n", t.gated ? "**" : "", md_cell(t.kernel),
+    md += fmt::format("| {}{}{} | {} | {} | {} | {} | {} | {} | {} |\n", t.gated ? "**" : "", md_cell(t.kernel),
                       t.gated ? "** (gated)" : "", group_digits(t.false_negatives), group_digits(t.cracks),
+                      group_digits(t.false_negatives_outside_premise + t.cracks_outside_premise),
                       short_number(per_million(t.failures(), t.pairs)),
                       t.worst_generator.empty() ? "-" : md_cell(t.worst_generator),
                       group_digits(t.false_positives), short_number(t.ns_per_pair()));

@@ -20,6 +20,10 @@ json report_to_json(const CampaignResult& r) {
                     {"double_hits", c.double_hits},
                     {"boundary_misses", c.boundary_misses},
                     {"boundary_hits", c.boundary_hits},
+                    {"pairs_outside_premise", c.pairs_outside_premise},
+                    {"false_negatives_outside_premise", c.false_negatives_outside_premise},
+                    {"false_positives_outside_premise", c.false_positives_outside_premise},
+                    {"cracks_outside_premise", c.cracks_outside_premise},
                     {"fallbacks", c.fallbacks},
                     {"nonfinite_results", c.nonfinite_results},
                     {"t_error_ulps_max", c.t_error_ulps_max},
@@ -52,6 +56,7 @@ json report_to_json(const CampaignResult& r) {
                     {"pairs", g.pairs},
                     {"oracle_categories", cats},
                     {"in_band", g.in_band},
+                    {"outside_premise", g.outside_premise},
                     {"generation_fraction", tm.generation_fraction()},
                     {"oracle_ns_per_pair", g.pairs ? 1e9 * tm.oracle_seconds / double(g.pairs) : 0.0},
                     {"seconds", {{"generation", tm.generation_seconds}, {"oracle", tm.oracle_seconds},
@@ -96,8 +101,8 @@ json report_to_json(const CampaignResult& r) {
           {"generators", gens},
           {"results", rows},
           {"failures", failures},
-          {"gate", {{"kernels", r.gate_kernels}, {"passed", r.gate_passed()},
-                    {"failed", r.gate_failed}}}};
+          {"gate", {{"kernels", r.gate_kernels}, {"premise", to_string(r.gate_premise)},
+                    {"passed", r.gate_passed()}, {"failed", r.gate_failed}}}};
 }
 
 }  // namespace wtcheck

@@ -68,15 +68,23 @@ std::vector<std::pair<std::string, std::string>> build_properties(const ReportDo
 
 Suite campaign_suite(const ReportDoc& d) {
   Suite s{"campaign " + d.source, build_properties(d), {}};
+  const GatePremise premise = gate_premise_of(d.json);
+  s.properties.emplace_back("gate.premise", to_string(premise));
+  const std::string note = premise_note(premise);
   const std::filesystem::path dir = std::filesystem::path(d.source).parent_path();
   for (const json& row : d.json.at("results")) {
     Case c;
     const std::string kernel = row.at("kernel").get<std::string>();
     c.classname = "campaign." + kernel;
     c.name = row.at("generator").get<std::string>();
-    const std::uint64_t fn = row.at("false_negatives").get<std::uint64_t>(), cr = row.at("cracks").get<std::uint64_t>();
+    const GatedFailures g = row_gated_failures(row, premise);
+    const std::uint64_t fn = g.false_negatives, cr = g.cracks;
     const std::uint64_t pairs = row.at("pairs").get<std::uint64_t>();
-    const std::string counts = fmt::format("{} false negatives, {} cracks in {} pairs", fn, cr, pairs);
+    const std::uint64_t out = row.at("false_negatives_outside_premise").get<std::uint64_t>() +
+                              row.at("cracks_outside_premise").get<std::uint64_t>();
+    std::string counts = fmt::format("{} false negatives, {} cracks in {} pairs", fn, cr, pairs);
+    counts += note.empty() ? fmt::format(" ({} of them outside the paper's premise)", out)
+                           : fmt::format(", {}; {} more outside it", note, out);
     if (!is_gated(d.json, kernel)) {
       c.kind = Case::Kind::skipped;
       c.message = "not gated: " + counts;

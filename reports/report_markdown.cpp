@@ -7,14 +7,17 @@
 namespace wtcheck {
 namespace {
 
-constexpr const char* kColumns[] = {"pairs",          "FN",          "FP",       "cracks",
-                                    "double",         "bnd_miss",    "bnd_hit",  "fallback",
-                                    "nonfinite",      "t_ulps_max",  "metamorph", "sign_viol", "ns/pair"};
+constexpr const char* kColumns[] = {"pairs",     "FN",         "FP",        "cracks",    "out_prem",
+                                    "FN_out",    "FP_out",     "crack_out", "double",    "bnd_miss",
+                                    "bnd_hit",   "fallback",   "nonfinite", "t_ulps_max", "metamorph",
+                                    "sign_viol", "ns/pair"};
 
 std::vector<std::string> cells(const ResultRow& row) {
   const Counts& c = row.counts;
   return {fmt::format("{}", c.pairs),           fmt::format("{}", c.false_negatives),
           fmt::format("{}", c.false_positives), fmt::format("{}", c.cracks),
+          fmt::format("{}", c.pairs_outside_premise), fmt::format("{}", c.false_negatives_outside_premise),
+          fmt::format("{}", c.false_positives_outside_premise), fmt::format("{}", c.cracks_outside_premise),
           fmt::format("{}", c.double_hits),     fmt::format("{}", c.boundary_misses),
           fmt::format("{}", c.boundary_hits),   fmt::format("{}", c.fallbacks),
           fmt::format("{}", c.nonfinite_results), fmt::format("{}", c.t_error_ulps_max),
@@ -25,8 +28,9 @@ std::vector<std::string> cells(const ResultRow& row) {
 
 std::string gate_line(const CampaignResult& r) {
   if (r.gate_kernels.empty()) return "gate: none";
-  if (r.gate_passed()) return fmt::format("gate: PASSED ({})", fmt::join(r.gate_kernels, ", "));
-  return fmt::format("gate: FAILED, false negatives or cracks in: {}", fmt::join(r.gate_failed, ", "));
+  const char* premise = r.gate_premise == GatePremise::paper ? "; inside the paper's premise only" : "";
+  if (r.gate_passed()) return fmt::format("gate: PASSED ({}{})", fmt::join(r.gate_kernels, ", "), premise);
+  return fmt::format("gate: FAILED, false negatives or cracks{} in: {}", premise, fmt::join(r.gate_failed, ", "));
 }
 
 }  // namespace
@@ -67,17 +71,19 @@ std::string report_markdown(const CampaignResult& r) {
     md += "\n";
   }
   md += "\nFN: false negatives, FP: false positives (outside the tolerance band); bnd_miss / bnd_hit: "
-        "disagreements inside the band (tolerated). Backface-culling kernels are expected to hit "
-        "front faces only.\n\n";
-  md += "## What the oracle saw\n\n| generator | generation share | pairs | in band |";
+        "disagreements inside the band (tolerated). out_prem: pairs outside the paper's premise (their float "
+        "computation underflows or overflows); FN_out, FP_out, crack_out: the failures among FN, FP, cracks that "
+        "lie there (docs/band.md). Backface-culling kernels are expected to hit front faces only.\n\n";
+  md += "## What the oracle saw\n\n| generator | generation share | pairs | in band | outside premise |";
   for (const char* n : kCategoryNames) md += fmt::format(" {} |", n);
-  md += "\n|---|---:|---:|---:|";
+  md += "\n|---|---:|---:|---:|---:|";
   for (std::size_t i = 0; i < std::size(kCategoryNames); ++i) md += "---:|";
   md += "\n";
   for (std::size_t k = 0; k < r.generators.size(); ++k) {
     const GeneratorSummary& g = r.generators[k];
     const double share = k < r.generator_timing.size() ? r.generator_timing[k].generation_fraction() : 0.0;
-    md += fmt::format("| {} | {:.1f}% | {} | {} |", g.generator, 100.0 * share, g.pairs, g.in_band);
+    md += fmt::format("| {} | {:.1f}% | {} | {} | {} |", g.generator, 100.0 * share, g.pairs, g.in_band,
+                      g.outside_premise);
     for (std::uint64_t c : g.categories) md += fmt::format(" {} |", c);
     md += "\n";
   }

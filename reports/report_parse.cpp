@@ -22,6 +22,10 @@ Counts read_counts(const Reader& r, const json& row, const std::string& w) {
   c.double_hits = r.count(row, "double_hits", w);
   c.boundary_misses = r.count(row, "boundary_misses", w);
   c.boundary_hits = r.count(row, "boundary_hits", w);
+  c.pairs_outside_premise = r.count(row, "pairs_outside_premise", w, c.pairs);
+  c.false_negatives_outside_premise = r.count(row, "false_negatives_outside_premise", w, c.false_negatives);
+  c.false_positives_outside_premise = r.count(row, "false_positives_outside_premise", w, c.false_positives);
+  c.cracks_outside_premise = r.count(row, "cracks_outside_premise", w, c.cracks);
   c.fallbacks = r.count(row, "fallbacks", w);
   c.nonfinite_results = r.count(row, "nonfinite_results", w);
   c.t_error_ulps_max = r.count(row, "t_error_ulps_max", w);
@@ -92,6 +96,7 @@ CampaignResult report_from_json(const json& j, const std::string& file) {
     g.cases = r.count(gs[i], "cases", w);
     g.pairs = r.count(gs[i], "pairs", w);
     g.in_band = r.count(gs[i], "in_band", w);
+    g.outside_premise = r.count(gs[i], "outside_premise", w, g.pairs);
     const json& cats = r.field(gs[i], "oracle_categories", w);
     for (int c = 0; c < 7; ++c) g.categories[c] = r.count(cats, kCategoryNames[c], w + ".oracle_categories");
     res.generators.push_back(g);
@@ -113,6 +118,9 @@ CampaignResult report_from_json(const json& j, const std::string& file) {
   }
   const json& gate = r.field(j, "gate", "");
   res.gate_kernels = r.names(gate, "kernels", "gate");
+  const std::optional<GatePremise> premise = gate_premise_from(r.text(gate, "premise", "gate"));
+  if (!premise) throw InputError(file, "gate.premise", "expected \"all\" or \"paper\"");
+  res.gate_premise = *premise;
   res.gate_failed = r.names(gate, "failed", "gate");
   return res;
 }

@@ -25,7 +25,22 @@ std::vector<std::string> first_appearance(const json& report, const char* key) {
 
 }  // namespace
 
-std::uint64_t gated_failures(const json& row) { return u(row, "false_negatives") + u(row, "cracks"); }
+GatePremise gate_premise_of(const json& report) {
+  return gate_premise_from(report.at("gate").at("premise").get<std::string>()).value_or(GatePremise::all);
+}
+
+GatedFailures row_gated_failures(const json& row, GatePremise premise) {
+  Counts c;
+  c.false_negatives = u(row, "false_negatives");
+  c.cracks = u(row, "cracks");
+  c.false_negatives_outside_premise = u(row, "false_negatives_outside_premise");
+  c.cracks_outside_premise = u(row, "cracks_outside_premise");
+  return gated_failures(c, premise);
+}
+
+std::string premise_note(GatePremise premise) {
+  return premise == GatePremise::paper ? "inside the paper's premise only (--premise paper)" : "";
+}
 
 double per_million(std::uint64_t failures, std::uint64_t pairs) {
   return pairs ? 1e6 * double(failures) / double(pairs) : 0.0;
@@ -47,6 +62,7 @@ bool is_gated(const json& report, const std::string& name) {
 
 std::vector<KernelTotals> campaign_totals(const json& report) {
   std::vector<KernelTotals> out;
+  const GatePremise premise = gate_premise_of(report);
   for (const std::string& k : campaign_kernels(report)) {
     KernelTotals t;
     t.kernel = k;
@@ -57,10 +73,15 @@ std::vector<KernelTotals> campaign_totals(const json& report) {
       t.pairs += pairs;
       t.false_negatives += u(row, "false_negatives");
       t.cracks += u(row, "cracks");
+      t.false_negatives_outside_premise += u(row, "false_negatives_outside_premise");
+      t.cracks_outside_premise += u(row, "cracks_outside_premise");
       t.false_positives += u(row, "false_positives");
       t.double_hits += u(row, "double_hits");
       t.ns_sum += row.at("ns_per_pair").get<double>() * double(pairs);
-      const double rate = per_million(gated_failures(row), pairs);
+      const GatedFailures g = row_gated_failures(row, premise);
+      t.gated_counts.false_negatives += g.false_negatives;
+      t.gated_counts.cracks += g.cracks;
+      const double rate = per_million(g.total(), pairs);
       if (rate > t.worst_per_million) {
         t.worst_per_million = rate;
         t.worst_generator = row.at("generator").get<std::string>();
@@ -91,12 +112,14 @@ std::vector<SceneGate> scene_gates(const json& report) {
 Verdict overall_verdict(const ReportInputs& in) {
   Verdict v;
   for (const ReportDoc& d : in.campaigns) {
+    const std::string note = premise_note(gate_premise_of(d.json));
     for (const KernelTotals& t : campaign_totals(d.json)) {
       if (!t.gated) continue;
       v.gated = true;
       if (t.failures() > 0)
-        v.failures.push_back(fmt::format("{} in {}: {} false negatives + {} cracks in {} pairs", t.kernel, d.source,
-                                         group_digits(t.false_negatives), group_digits(t.cracks), group_digits(t.pairs)));
+        v.failures.push_back(fmt::format("{} in {}: {} false negatives + {} cracks in {} pairs{}", t.kernel, d.source,
+                                         group_digits(t.gated_counts.false_negatives), group_digits(t.gated_counts.cracks),
+                                         group_digits(t.pairs), note.empty() ? "" : ", " + note));
     }
   }
   for (const ReportDoc& d : in.scenes) {

@@ -9,12 +9,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "campaign/results.h"
 #include "reports/report_inputs.h"
 
 namespace wtcheck {
 
-// Campaign gate counts of one results row: false negatives + cracks.
-std::uint64_t gated_failures(const nlohmann::json& row);
+// The campaign report's gate premise (`gate.premise`), and what the gate rule
+// (gated_failures in campaign/results.h) counts of one of its results rows.
+GatePremise gate_premise_of(const nlohmann::json& report);
+GatedFailures row_gated_failures(const nlohmann::json& row, GatePremise premise);
+// How a gate's premise reads in a report: "" for all failures.
+std::string premise_note(GatePremise premise);
 // Failures per million pairs (0 when pairs is 0).
 double per_million(std::uint64_t failures, std::uint64_t pairs);
 
@@ -29,10 +34,12 @@ struct KernelTotals {
   std::string kernel;
   bool gated = false;
   std::uint64_t pairs = 0, false_negatives = 0, cracks = 0, false_positives = 0, double_hits = 0;
+  std::uint64_t false_negatives_outside_premise = 0, cracks_outside_premise = 0;
+  GatedFailures gated_counts;  // what the gate counts under the report's premise
   double ns_sum = 0;  // sum of ns_per_pair * pairs
-  std::string worst_generator;  // highest false negatives + cracks per million pairs; empty if none
+  std::string worst_generator;  // highest gated failures per million pairs; empty if none
   double worst_per_million = 0;
-  std::uint64_t failures() const { return false_negatives + cracks; }
+  std::uint64_t failures() const { return gated_counts.total(); }
   double ns_per_pair() const { return pairs ? ns_sum / double(pairs) : 0.0; }
 };
 std::vector<KernelTotals> campaign_totals(const nlohmann::json& report);

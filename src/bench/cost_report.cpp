@@ -82,7 +82,7 @@ Failures campaign_failures(const CampaignResult& c, const std::string& kernel, c
   Failures f;
   for (const ResultRow& r : c.rows)
     if (r.kernel == kernel && (!generator || r.generator == *generator)) {
-      f.count += r.counts.false_negatives + r.counts.cracks;
+      f.count += gated_failures(r.counts, GatePremise::all).total();
       f.pairs += r.counts.pairs;
     }
   return f;

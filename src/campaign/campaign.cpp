@@ -125,6 +125,7 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
           ++gs.pairs;
           ++gs.categories[int(r.category)];
           gs.in_band += r.in_band;
+          gs.outside_premise += !r.premise.holds();
         }
       }
 
@@ -200,6 +201,7 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
       s.cases += a.gen[g].cases;
       s.pairs += a.gen[g].pairs;
       s.in_band += a.gen[g].in_band;
+      s.outside_premise += a.gen[g].outside_premise;
       for (int c = 0; c < oracle::kCategoryCount; ++c) s.categories[c] += a.gen[g].categories[c];
     }
     res.generators.push_back(s);
@@ -254,13 +256,9 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
       }
     }
   }
-  for (const KernelInfo* k : cfg.gate) {
-    res.gate_kernels.emplace_back(k->name);
-    std::uint64_t bad = 0;
-    for (const ResultRow& r : res.rows)
-      if (r.kernel == k->name) bad += r.counts.false_negatives + r.counts.cracks;
-    if (bad > 0) res.gate_failed.emplace_back(k->name);
-  }
+  for (const KernelInfo* k : cfg.gate) res.gate_kernels.emplace_back(k->name);
+  res.gate_premise = cfg.gate_premise;
+  res.gate_failed = failed_gates(res);
   res.wall_seconds = seconds(Clock::now() - start);
   return res;
 }

@@ -28,6 +28,7 @@ struct CampaignConfig {
   unsigned threads = 1;
   unsigned max_failures = 5;  // saved examples per kernel and verdict
   std::vector<const KernelInfo*> gate;
+  GatePremise gate_premise = GatePremise::all;  // which failures the gate counts
   bool shrink = true;                       // shrink the first failure of each kernel and kind
   std::uint64_t shrink_evaluations = 4000;  // budget per shrink
   // Called from worker threads with (cases done, cases total) after each chunk; may be empty.

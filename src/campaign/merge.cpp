@@ -36,6 +36,7 @@ void check_compatible(const CampaignResult& a, const CampaignResult& b, const st
   differs("build", a.build.compiler != b.build.compiler || a.build.flags != b.build.flags ||
                        a.build.version != b.build.version);
   differs("gate.kernels", a.gate_kernels != b.gate_kernels);
+  differs("gate.premise", a.gate_premise != b.gate_premise);
   differs("results", a.rows.size() != b.rows.size());
 }
 
@@ -52,10 +53,11 @@ CampaignResult combine_results(const std::vector<CampaignResult>& parts) {
   m.build = first.build;
   m.kernels = first.kernels;
   m.gate_kernels = first.gate_kernels;
+  m.gate_premise = first.gate_premise;
   m.generators = first.generators;
   m.generator_timing = first.generator_timing;
   m.rows = first.rows;
-  for (GeneratorSummary& g : m.generators) g = {g.generator, 0, 0, {}, 0};
+  for (GeneratorSummary& g : m.generators) g = {g.generator, 0, 0, {}, 0, 0};
   for (GeneratorTiming& t : m.generator_timing) t = {};
   for (ResultRow& r : m.rows) r = {r.kernel, r.generator, {}, 0.0};
   for (const CampaignResult& s : parts) {
@@ -73,6 +75,7 @@ CampaignResult combine_results(const std::vector<CampaignResult>& parts) {
       d.cases += o.cases;
       d.pairs += o.pairs;
       d.in_band += o.in_band;
+      d.outside_premise += o.outside_premise;
       for (std::size_t c = 0; c < d.categories.size(); ++c) d.categories[c] += o.categories[c];
       if (g < s.generator_timing.size()) {
         m.generator_timing[g].generation_seconds += s.generator_timing[g].generation_seconds;
@@ -106,12 +109,7 @@ CampaignResult combine_results(const std::vector<CampaignResult>& parts) {
       for (FailureRecord& f : all) m.failures.push_back(std::move(f));
     }
   }
-  for (const std::string& k : m.gate_kernels) {
-    std::uint64_t bad = 0;
-    for (const ResultRow& r : m.rows)
-      if (r.kernel == k) bad += r.counts.false_negatives + r.counts.cracks;
-    if (bad > 0) m.gate_failed.push_back(k);
-  }
+  m.gate_failed = failed_gates(m);
   return m;
 }
 

@@ -3,7 +3,9 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "verify/sign_checks.h"
@@ -20,6 +22,14 @@ struct Counts {
   std::uint64_t double_hits = 0;
   std::uint64_t boundary_misses = 0;
   std::uint64_t boundary_hits = 0;
+  // Pairs outside the paper's premise (their float computation underflows or overflows,
+  // oracle/premise.h), and of the failures above those that lie there: a false negative
+  // or positive on such a pair, a crack on a case with such a pair among the ones the ray
+  // may hit (docs/verdicts.md).
+  std::uint64_t pairs_outside_premise = 0;
+  std::uint64_t false_negatives_outside_premise = 0;
+  std::uint64_t false_positives_outside_premise = 0;
+  std::uint64_t cracks_outside_premise = 0;
   std::uint64_t fallbacks = 0;
   std::uint64_t nonfinite_results = 0;
   std::uint64_t t_error_ulps_max = 0;
@@ -45,6 +55,10 @@ struct Counts {
     double_hits += o.double_hits;
     boundary_misses += o.boundary_misses;
     boundary_hits += o.boundary_hits;
+    pairs_outside_premise += o.pairs_outside_premise;
+    false_negatives_outside_premise += o.false_negatives_outside_premise;
+    false_positives_outside_premise += o.false_positives_outside_premise;
+    cracks_outside_premise += o.cracks_outside_premise;
     fallbacks += o.fallbacks;
     nonfinite_results += o.nonfinite_results;
     if (o.t_error_ulps_max > t_error_ulps_max) t_error_ulps_max = o.t_error_ulps_max;
@@ -73,6 +87,7 @@ struct GeneratorSummary {
   std::uint64_t pairs = 0;
   std::array<std::uint64_t, 7> categories{};  // indexed by oracle::Category
   std::uint64_t in_band = 0;
+  std::uint64_t outside_premise = 0;  // pairs outside the paper's premise
   bool operator==(const GeneratorSummary&) const = default;
 };
 
@@ -103,6 +118,27 @@ struct KernelMeta {
 struct BuildMeta {
   std::string compiler, flags, fp_flags, build_type, version;
 };
+
+// Which failures the gate counts: all of them (the default), or only those inside the
+// paper's premise (`--premise paper`, for users who accept the paper's domain).
+enum class GatePremise { all, paper };
+
+// The gate rule: a gated kernel fails on any of these. Defined here once; every writer,
+// reader and command that gates calls it.
+struct GatedFailures {
+  std::uint64_t false_negatives = 0, cracks = 0;
+  std::uint64_t total() const { return false_negatives + cracks; }
+};
+inline GatedFailures gated_failures(const Counts& c, GatePremise p) {
+  if (p == GatePremise::all) return {c.false_negatives, c.cracks};
+  return {c.false_negatives - c.false_negatives_outside_premise, c.cracks - c.cracks_outside_premise};
+}
+inline const char* to_string(GatePremise p) { return p == GatePremise::all ? "all" : "paper"; }
+inline std::optional<GatePremise> gate_premise_from(std::string_view text) {
+  if (text == "all") return GatePremise::all;
+  if (text == "paper") return GatePremise::paper;
+  return std::nullopt;
+}
 
 // Which slice of the case indices a campaign ran (`--shard I/N`; 0/1 is all of them).
 struct ShardMeta {
@@ -142,7 +178,8 @@ struct CampaignResult {
   std::vector<GeneratorTiming> generator_timing;  // aligned with `generators`
   std::vector<FailureRecord> failures;
   std::vector<std::string> gate_kernels;
-  std::vector<std::string> gate_failed;  // gated kernels with false_negatives + cracks > 0
+  GatePremise gate_premise = GatePremise::all;
+  std::vector<std::string> gate_failed;  // gated kernels with gated_failures(...).total() > 0
   BuildMeta build;
 
   double oracle_ns_per_pair() const {
@@ -150,5 +187,17 @@ struct CampaignResult {
   }
   bool gate_passed() const { return gate_failed.empty(); }
 };
+
+// The gated kernels of `r` whose rows, summed over its generators, fail the gate rule.
+inline std::vector<std::string> failed_gates(const CampaignResult& r) {
+  std::vector<std::string> out;
+  for (const std::string& k : r.gate_kernels) {
+    std::uint64_t bad = 0;
+    for (const ResultRow& row : r.rows)
+      if (row.kernel == k) bad += gated_failures(row.counts, r.gate_premise).total();
+    if (bad > 0) out.push_back(k);
+  }
+  return out;
+}
 
 }  // namespace wtcheck

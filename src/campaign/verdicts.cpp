@@ -107,6 +107,17 @@ bool double_hit(const CaseContext& ctx, const PatchTopology& topo,
   return false;
 }
 
+// A crack lies outside the paper's premise when some triangle the ray may hit (an exact
+// hit, or a pair in band) has a pair outside it: that triangle's float computation, which
+// the crack is a failure of, underflows or overflows.
+bool crack_outside_premise(const CaseContext& ctx, bool cull) {
+  for (const oracle::PairResult& r : ctx.oracle) {
+    const bool may_hit = (oracle::is_hit(r.category) && (!cull || r.facing > 0)) || (cull ? r.in_band_cull : r.in_band);
+    if (may_hit && !r.premise.holds()) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 void make_case_context(std::span<const Triangle> tris, std::span<const oracle::PairResult> oracle,
@@ -149,9 +160,17 @@ CaseOutcome judge_case(const CaseContext& ctx, bool cull,
     const bool expected = oracle::is_hit(r.category) && (!cull || r.facing > 0);
     const bool in_band = cull ? r.in_band_cull : r.in_band;
     const bool got = hits[i].has_value();
+    const bool outside_premise = !r.premise.holds();
     any_hit |= got;
-    if (got && !expected) ++(in_band ? c.boundary_hits : c.false_positives);
-    if (!got && expected) ++(in_band ? c.boundary_misses : c.false_negatives);
+    c.pairs_outside_premise += outside_premise;
+    if (got && !expected) {
+      ++(in_band ? c.boundary_hits : c.false_positives);
+      c.false_positives_outside_premise += !in_band && outside_premise;
+    }
+    if (!got && expected) {
+      ++(in_band ? c.boundary_misses : c.false_negatives);
+      c.false_negatives_outside_premise += !in_band && outside_premise;
+    }
     if (got) {
       const KernelHit& h = *hits[i];
       if (!std::isfinite(h.t) || !std::isfinite(h.u) || !std::isfinite(h.v) || !std::isfinite(h.w)) {
@@ -164,7 +183,10 @@ CaseOutcome judge_case(const CaseContext& ctx, bool cull,
   }
   const PatchTopology& topo = cull ? ctx.front : ctx.all;
   const auto& open = cull ? ctx.open_front : ctx.open_all;
-  if (!any_hit && must_hit(ctx, open, cull)) c.cracks = 1;
+  if (!any_hit && must_hit(ctx, open, cull)) {
+    c.cracks = 1;
+    c.cracks_outside_premise = crack_outside_premise(ctx, cull);
+  }
   if (double_hit(ctx, topo, open, hits)) c.double_hits = 1;
   out.failed[int(Verdict::false_negative)] = c.false_negatives > 0;
   out.failed[int(Verdict::false_positive)] = c.false_positives > 0;

@@ -1,6 +1,6 @@
 // The judgement of one kernel on one case against the oracle: the single
-// definition of every verdict, shared by campaigns, replay and (later) the
-// shrinker. See docs/verdicts.md.
+// definition of every verdict, shared by campaigns, replay and the shrinker.
+// See docs/verdicts.md.
 #pragma once
 
 #include <array>

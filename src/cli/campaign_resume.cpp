@@ -43,6 +43,7 @@ ResumeState load_resume(const std::filesystem::path& dir) {
                        "kernel " + quote_input(d.gate_kernels[i]) + " is not among the report's kernels");
     cfg.gate.push_back(k);
   }
+  cfg.gate_premise = d.gate_premise;
   cfg.cases = d.cases_per_generator;
   cfg.seed = d.seed;
   cfg.max_failures = d.max_failures;

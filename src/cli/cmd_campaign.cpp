@@ -30,7 +30,7 @@ constexpr const char* kDefaultCases = "250000";
 
 struct CampaignOptions {
   std::string kernels = "all", generators = "all", cases = kDefaultCases, seed = "1";
-  std::string threads, gate, max_failures = "5", out = "wtcheck-out", shard = "0/1", resume;
+  std::string threads, gate, premise = "all", max_failures = "5", out = "wtcheck-out", shard = "0/1", resume;
   // Settings that --resume takes from the partial report instead (set when given).
   std::vector<const CLI::Option*> recorded;
 };
@@ -61,6 +61,7 @@ int run(const CampaignOptions& o) {
       if (std::find(cfg.kernels.begin(), cfg.kernels.end(), g) == cfg.kernels.end())
         throw InputError("--gate", "", "kernel '" + std::string(g->name) + "' is not in --kernels");
   }
+  cfg.gate_premise = parse_gate_premise("--premise", o.premise);
   if (resume) {
     const unsigned threads = cfg.threads;
     cfg = resume->cfg;
@@ -108,8 +109,9 @@ int run(const CampaignOptions& o) {
     return 128 + (interrupt.signal() ? interrupt.signal() : SIGINT);
   }
   if (!res.gate_passed()) {
-    std::cerr << "wtcheck: gate failed: false negatives or cracks in " << fmt::format("{}", fmt::join(res.gate_failed, ", "))
-              << "\n";
+    std::cerr << "wtcheck: gate failed: false negatives or cracks"
+              << (res.gate_premise == GatePremise::paper ? " inside the paper's premise" : "") << " in "
+              << fmt::format("{}", fmt::join(res.gate_failed, ", ")) << "\n";
     return 1;
   }
   return 0;
@@ -133,9 +135,13 @@ void add_campaign_command(CLI::App& app, Action& action) {
                 "continue the interrupted campaign in DIR (its settings come from DIR/report.json)");
   c->add_option("--gate", opts->gate,
                 "kernels (or all) that must have zero false negatives and cracks; exit 1 otherwise");
+  c->add_option("--premise", opts->premise,
+                "which failures the gate counts: all, or paper (only pairs whose float computation neither "
+                "underflows nor overflows, the paper's premise)")
+      ->capture_default_str();
   c->add_option("--max-failures", opts->max_failures, "saved failure cases per kernel and verdict")
       ->capture_default_str();
-  for (const char* name : {"--kernels", "--generators", "--cases", "--seed", "--gate", "--shard", "--max-failures", "--out"})
+  for (const char* name : {"--kernels", "--generators", "--cases", "--seed", "--gate", "--premise", "--shard", "--max-failures", "--out"})
     opts->recorded.push_back(c->get_option(name));
   c->callback([opts, &action] { action = [opts] { return run(*opts); }; });
 }

@@ -152,4 +152,10 @@ Shard parse_shard(const std::string& flag, const std::string& text) {
   return s;
 }
 
+GatePremise parse_gate_premise(const std::string& flag, const std::string& text) {
+  const std::optional<GatePremise> p = gate_premise_from(text);
+  if (!p) throw InputError(flag, "", "expected all or paper, got " + quote_input(text));
+  return *p;
+}
+
 }  // namespace wtcheck::cli

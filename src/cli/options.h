@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign/results.h"
 #include "generators/generator.h"
 #include "kernels/registry.h"
 
@@ -25,6 +26,8 @@ struct Shard {
   std::uint64_t index = 0, count = 1;
 };
 Shard parse_shard(const std::string& flag, const std::string& text);
+// `all` or `paper` (`--premise`): which failures a gate counts.
+GatePremise parse_gate_premise(const std::string& flag, const std::string& text);
 std::vector<const GeneratorInfo*> parse_generators(const std::string& flag, const std::string& text);
 
 // An output folder, checked before any work so that a run cannot fail only when it comes

@@ -58,8 +58,9 @@ GateResult run_gate(const wtcheck_kernel* kernel, const std::string& generator, 
   for (const ResultRow& row : res.rows) {
     r.cases += row.counts.cases;
     r.pairs += row.counts.pairs;
-    r.false_negatives += row.counts.false_negatives;
-    r.cracks += row.counts.cracks;
+    const GatedFailures g = gated_failures(row.counts, GatePremise::all);
+    r.false_negatives += g.false_negatives;
+    r.cracks += g.cracks;
     r.false_positives += row.counts.false_positives;
     r.double_hits += row.counts.double_hits;
   }

@@ -10,9 +10,10 @@
 
 namespace wtcheck {
 
-using WatertightTwoSided = Watertight<float, false, true>;
-using WatertightCull = Watertight<float, true, true>;
-using WatertightNoFallback = Watertight<float, false, false>;
+using WatertightTwoSided = Watertight<float, false, FallbackMode::cast>;
+using WatertightCull = Watertight<float, true, FallbackMode::cast>;
+using WatertightNoFallback = Watertight<float, false, FallbackMode::none>;
+using WatertightWideFallback = Watertight<float, false, FallbackMode::wide>;
 using MollerTrumboreFloat = MollerTrumbore<float>;
 using MollerTrumboreDouble = MollerTrumbore<double>;
 using PluckerFloat = Plucker<float>;
@@ -24,6 +25,7 @@ using PluckerFloat = Plucker<float>;
   X(watertight, WatertightTwoSided, false, &watertight_probe<true>)           \
   X(watertight_cull, WatertightCull, true, &watertight_probe<true>)           \
   X(watertight_nofallback, WatertightNoFallback, false, &watertight_probe<false>) \
+  X(watertight_widefallback, WatertightWideFallback, false, nullptr)           \
   X(moller_trumbore, MollerTrumboreFloat, false, nullptr)                     \
   X(moller_trumbore_double, MollerTrumboreDouble, false, nullptr)             \
   X(plucker, PluckerFloat, false, nullptr)

@@ -35,6 +35,9 @@ constexpr Text kText[] = {
     {"two-sided watertight test with double fallback on zero edges (Appendix A)", kWoop2013},
     {"watertight test with backface culling and double fallback", kWoop2013},
     {"two-sided watertight test without the double fallback (Sec. 3.2)", kWoop2013},
+    {"two-sided watertight test whose double fallback keeps double through det, depth test and t "
+     "(Appendix A casts back to float)",
+     kWoop2013},
     {"Moller-Trumbore as published: float, |det| < 1e-6 rejected, u+v <= 1", kMoller1997},
     {"Moller-Trumbore as published, in double precision", kMoller1997},
     {"Plucker-coordinate world-space edge tests in float (Kin and Choi)", kKinChoi1995},

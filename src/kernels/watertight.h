@@ -30,6 +30,7 @@ struct WatertightRay {
   Vec3<Real> org;
   int kx = 0, ky = 1, kz = 2;
   Real Sx = 0, Sy = 0, Sz = 1;
+  typename WiderThan<Real>::type Sz_wide = 1;  // 1 / Dz in the wider type (FallbackMode::wide)
   Real tnear = 0, tfar = 0;
 };
 
@@ -49,6 +50,7 @@ WatertightRay<Real> watertight_prepare(const Ray& ray) {
   r.Sx = dir[r.kx] / dir[r.kz];
   r.Sy = dir[r.ky] / dir[r.kz];
   r.Sz = Real(1) / dir[r.kz];
+  r.Sz_wide = 1 / typename WiderThan<Real>::type(dir[r.kz]);
   return r;
 }
 
@@ -102,44 +104,62 @@ WatertightEdges<Real> watertight_edges(const WatertightRay<Real>& r, const Trian
   return e;
 }
 
-// The per-triangle test. `Cull` rejects back faces (U, V, W must all be >= 0);
-// `Fallback` recomputes all three edge functions in the wider type when any is 0.
-template <class Real, bool Cull, bool Fallback>
-std::optional<KernelHit> watertight_intersect(const WatertightRay<Real>& r, const Triangle& tri,
-                                              KernelStats& stats) {
-  const WatertightEdges<Real> e = watertight_edges<Real, Fallback>(r, tri, stats);
-  const Real U = e.U, V = e.V, W = e.W;
-  const Vec3<Real>&A = e.A, &B = e.B, &C = e.C;
+// The decision after the 2D stage, in the type `S` of the edge values: the edge tests,
+// the determinant, the depth test and the normalisation. `Az`, `Bz`, `Cz` are the
+// vertices' z relative to the origin, `Sz` the scale 1 / Dz in `S`.
+template <class S, bool Cull, class Real>
+std::optional<KernelHit> watertight_decide(S U, S V, S W, Real Az, Real Bz, Real Cz, S Sz, S tnear, S tfar) {
   // Edge tests: a zero edge value counts as inside, on both sides of the triangle.
   if constexpr (Cull) {
-    if (U < Real(0) || V < Real(0) || W < Real(0)) return std::nullopt;
+    if (U < S(0) || V < S(0) || W < S(0)) return std::nullopt;
   } else {
-    if ((U < Real(0) || V < Real(0) || W < Real(0)) && (U > Real(0) || V > Real(0) || W > Real(0)))
-      return std::nullopt;
+    if ((U < S(0) || V < S(0) || W < S(0)) && (U > S(0) || V > S(0) || W > S(0))) return std::nullopt;
   }
   // Determinant; zero when the ray is in the triangle's plane or the triangle is degenerate.
-  const Real det = U + V + W;
-  if (det == Real(0)) return std::nullopt;
+  const S det = U + V + W;
+  if (det == S(0)) return std::nullopt;
   // Scaled z-coordinates of the vertices and the scaled hit distance.
-  const Real Az = r.Sz * A[r.kz];
-  const Real Bz = r.Sz * B[r.kz];
-  const Real Cz = r.Sz * C[r.kz];
-  const Real T = U * Az + V * Bz + W * Cz;
+  const S z0 = Sz * S(Az), z1 = Sz * S(Bz), z2 = Sz * S(Cz);
+  const S T = U * z0 + V * z1 + W * z2;
   // Depth test on the open range (tnear, tfar) without dividing: sign-correct T and det.
-  const Real sT = det < Real(0) ? -T : T;
-  const Real sdet = det < Real(0) ? -det : det;
-  if (sT <= r.tnear * sdet || sT >= r.tfar * sdet) return std::nullopt;
+  const S sT = det < S(0) ? -T : T;
+  const S sdet = det < S(0) ? -det : det;
+  if (sT <= tnear * sdet || sT >= tfar * sdet) return std::nullopt;
   // Normalise; u, v and w weight b, c and a.
-  const Real rcpDet = Real(1) / det;
+  const S rcpDet = S(1) / det;
   return KernelHit{float(T * rcpDet), float(V * rcpDet), float(W * rcpDet), float(U * rcpDet)};
 }
 
-template <class Real, bool Cull, bool Fallback>
+// What the fallback hands to the decision (Appendix A casts its values back to `Real`).
+enum class FallbackMode {
+  none,  // no fallback: exact-zero edge values stay zero
+  cast,  // Appendix A: recompute in the wider type, cast back to `Real`
+  wide,  // recompute in the wider type and keep it through det, the depth test and t
+};
+
+// The per-triangle test. `Cull` rejects back faces (U, V, W must all be >= 0);
+// `Mode` says what happens when an edge function is exactly 0 in `Real`.
+template <class Real, bool Cull, FallbackMode Mode>
+std::optional<KernelHit> watertight_intersect(const WatertightRay<Real>& r, const Triangle& tri,
+                                              KernelStats& stats) {
+  using Wide = typename WiderThan<Real>::type;
+  const WatertightEdges<Real> e = watertight_edges<Real, Mode != FallbackMode::none>(r, tri, stats);
+  const Real Az = e.A[r.kz], Bz = e.B[r.kz], Cz = e.C[r.kz];
+  // After a fallback, the wider type all the way, with its own 1 / Dz (the float one
+  // overflows for |Dz| below 2^-128).
+  if constexpr (Mode == FallbackMode::wide) {
+    if (e.fell_back)
+      return watertight_decide<Wide, Cull>(e.Uw, e.Vw, e.Ww, Az, Bz, Cz, r.Sz_wide, Wide(r.tnear), Wide(r.tfar));
+  }
+  return watertight_decide<Real, Cull>(e.U, e.V, e.W, Az, Bz, Cz, r.Sz, r.tnear, r.tfar);
+}
+
+template <class Real, bool Cull, FallbackMode Mode>
 struct Watertight {
   static WatertightRay<Real> prepare(const Ray& ray) { return watertight_prepare<Real>(ray); }
   static std::optional<KernelHit> intersect(const WatertightRay<Real>& r, const Triangle& tri,
                                             KernelStats& stats) {
-    return watertight_intersect<Real, Cull, Fallback>(r, tri, stats);
+    return watertight_intersect<Real, Cull, Mode>(r, tri, stats);
   }
 };
 

@@ -809,7 +809,8 @@ struct Runner {
       const bool implied = decide<R, kStrict>(wr, t);
       if constexpr (kKernel) {
         KernelStats st2;
-        w.hit[f] = watertight_intersect<R, false, kFallback>(wr, tris[f], st2).has_value();
+        w.hit[f] = watertight_intersect<R, false, kFallback ? FallbackMode::cast : FallbackMode::none>(wr, tris[f], st2)
+                       .has_value();
         if (w.hit[f] != implied || st2.fallbacks != st.fallbacks || (st.fallbacks != 0) != t.fallback) {
           ++res.decision_mismatches;
           note(acc, kDecision, p, tris, rc, wr, w, "the kernel's hit disagrees with its own edge values");

@@ -30,8 +30,9 @@ Claim check_user_kernel(const KernelInfo& kernel, std::uint64_t cases, std::uint
   c.method = fmt::format("campaign on every generator, {} cases each (seed {}), judged by the exact oracle", cases, seed);
   std::uint64_t fn = 0, cracks = 0, pairs = 0;
   for (const ResultRow& row : res.rows) {
-    fn += row.counts.false_negatives;
-    cracks += row.counts.cracks;
+    const GatedFailures g = gated_failures(row.counts, GatePremise::all);
+    fn += g.false_negatives;
+    cracks += g.cracks;
     pairs += row.counts.pairs;
     c.data[row.generator] = {{"pairs", row.counts.pairs},
                              {"false_negatives", row.counts.false_negatives},
