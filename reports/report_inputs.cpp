@@ -132,12 +132,25 @@ void check_campaign_report(const json& j, const std::string& source) {
     c.string(row, "kernel", p);
     c.string(row, "generator", p);
     for (const char* k : {"pairs", "false_negatives", "false_positives", "cracks", "double_hits"}) c.count(row, k, p);
+    // Of each count, the part outside the paper's premise: a count, and no larger than it.
+    for (const auto& [part, whole] : {std::pair{"pairs_outside_premise", "pairs"},
+                                      {"false_negatives_outside_premise", "false_negatives"},
+                                      {"false_positives_outside_premise", "false_positives"},
+                                      {"cracks_outside_premise", "cracks"}}) {
+      c.count(row, part, p);
+      if (row.at(part).get<std::uint64_t>() > row.at(whole).get<std::uint64_t>())
+        c.fail(Checker::join(p, part), std::string("is larger than ") + whole);
+    }
     c.number(row, "ns_per_pair", p);
   });
   c.rows(j, "failures", "", [&](const json& f, const std::string& p) {
     for (const char* k : {"kernel", "verdict", "generator", "file"}) c.string(f, k, p);
   });
-  c.strings(c.object(j, "gate", ""), "kernels", "gate");
+  const json& gate = c.object(j, "gate", "");
+  c.strings(gate, "kernels", "gate");
+  c.string(gate, "premise", "gate");
+  if (!gate_premise_from(gate.at("premise").get<std::string>()))
+    c.fail("gate.premise", "expected \"all\" or \"paper\", got " + json_brief(gate.at("premise")));
 }
 
 void check_scene_report(const json& j, const std::string& source) {

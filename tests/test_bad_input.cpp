@@ -209,6 +209,12 @@ std::vector<Row> rows() {
        {"--threads", "at most 256"}, Out::folder, true},
       {"CampaignMaxFailuresHuge", {"campaign", "--max-failures", "1000000000", "--out", "@out"}, no_setup,
        {"--max-failures", "at most 100000"}, Out::folder, true},
+      {"CampaignPremiseUnknown", {"campaign", "--premise", "float", "--out", "@out"}, no_setup,
+       {"--premise", "expected all or paper", "'float'"}},
+      {"CampaignResumePremiseUnknown",
+       {"campaign", "--resume", "@in/p"},
+       edited_report("p", "part", [](json& j) { j["gate"]["premise"] = "none"; }),
+       {"p/report.json", "'gate.premise'"}, Out::none},
       {"CampaignSeedOverflow", {"campaign", "--seed", "18446744073709551616", "--out", "@out"}, no_setup,
        {"--seed", "too large"}},
       {"CampaignEmptyKernelName", {"campaign", "--kernels", "watertight,", "--out", "@out"}, no_setup,
@@ -527,6 +533,24 @@ std::vector<Row> rows() {
          return j.dump();
        }()),
        {"r/report.json", "'results[0].false_negatives'", "too large"}, Out::none},
+      {"ReportPremiseUnknown", {"report", "@in/r"},
+       report_dir("report.json", [] {
+         json j = campaign_doc({"watertight"}, {"fans"}, {"watertight"}, [](const std::string&, const std::string&) {
+           return RowCounts{};
+         });
+         j["gate"]["premise"] = "float";
+         return j.dump();
+       }()),
+       {"r/report.json", "'gate.premise'", "\"paper\""}, Out::none},
+      {"ReportOutsidePremiseAboveTotal", {"report", "@in/r"},
+       report_dir("report.json", [] {
+         json j = campaign_doc({"watertight"}, {"fans"}, {"watertight"}, [](const std::string&, const std::string&) {
+           return RowCounts{};
+         });
+         j["results"][0]["false_negatives_outside_premise"] = 1;  // of 0 false negatives
+         return j.dump();
+       }()),
+       {"r/report.json", "'results[0].false_negatives_outside_premise'", "larger than false_negatives"}, Out::none},
       {"ReportJsonIsAFolder", {"report", "@in/r"},
        [](const fs::path& in) { fs::create_directories(in / "r" / "report.json"); },
        {"r/report.json", "is a folder, not a file"}, Out::none},

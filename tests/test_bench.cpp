@@ -174,15 +174,24 @@ TEST_F(Bench, MeasuresEverythingAndPricesEachGuaranteeWithTheCampaignsFailures) 
   }
   EXPECT_EQ(rows["moller_trumbore"][ratio_col], "1.00x");
   // Accuracy has a price only where it buys something: moller_trumbore fails on some hard
-  // generator, watertight on none.
+  // generator, watertight only outside the paper's premise (the table says how many of its
+  // failures lie there), watertight_widefallback nowhere.
+  const std::size_t outside_col = column(header, "of them outside the premise");
+  ASSERT_LT(outside_col, header.size()) << md;
   EXPECT_GT(failures.at("moller_trumbore"), 0u);
   EXPECT_NE(rows["moller_trumbore"][fail_col], "0");
-  EXPECT_EQ(rows["watertight"][fail_col], "0");
-  for (const json& row : report.at("results"))
+  EXPECT_EQ(rows["watertight"][fail_col], rows["watertight"][outside_col]);
+  EXPECT_EQ(rows["watertight_widefallback"][fail_col], "0");
+  for (const json& row : report.at("results")) {
     if (row.at("kernel") == "watertight") {
+      EXPECT_EQ(row.at("false_negatives"), row.at("false_negatives_outside_premise")) << row.dump();
+      EXPECT_EQ(row.at("cracks"), row.at("cracks_outside_premise")) << row.dump();
+    }
+    if (row.at("kernel") == "watertight_widefallback") {
       EXPECT_EQ(row.at("false_negatives"), 0) << row.dump();
       EXPECT_EQ(row.at("cracks"), 0) << row.dump();
     }
+  }
 
   // The targets are stated with a verdict, whatever the numbers are.
   EXPECT_NE(md.find("## Targets"), std::string::npos) << md;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.h"
+#include "kernels/registry.h"
 
 namespace wtcheck::testing {
 namespace {
@@ -164,7 +165,7 @@ TEST_F(Plugin, KernelListExpansions) {
   RunResult r = run({"campaign", "--kernels", "all@fastmath", "--generators", "random", "--cases", "50", "--out", "f"});
   ASSERT_EQ(r.code, 0) << r.err;
   const json rep = report("f");
-  EXPECT_EQ(rep["kernels"].size(), 6u);
+  EXPECT_EQ(rep["kernels"].size(), wtcheck::all_kernels().size());
   for (const json& k : rep["kernels"]) EXPECT_NE(k["name"].get<std::string>().find("@fastmath"), std::string::npos);
   r = run({"campaign", "--kernels", "all@nosuch", "--out", "n"});
   EXPECT_EQ(r.code, 2);

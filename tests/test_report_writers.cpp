@@ -126,6 +126,40 @@ TEST(Junit, NamesAreEscapedAndTheXmlIsWellFormed) {
   expect_totals_consistent(root);
 }
 
+// A gated kernel whose only failures lie outside the paper's premise fails the default gate
+// and passes `--premise paper`, and every file the gate is read from says which it was.
+TEST(Junit, PaperPremiseGateIgnoresFailuresOutsideThePremiseAndSaysSo) {
+  const auto counts = [](const std::string&, const std::string& g) {
+    RowCounts c;
+    if (g == "subnormal") {
+      c.pairs_outside_premise = c.pairs;
+      c.false_negatives = c.false_negatives_outside_premise = 5;
+      c.cracks = c.cracks_outside_premise = 2;
+    }
+    return c;
+  };
+  for (const char* premise : {"all", "paper"}) {
+    SCOPED_TRACE(premise);
+    const bool paper = std::string(premise) == "paper";
+    const json doc = campaign_doc({"watertight"}, {"random", "subnormal"}, {"watertight"}, counts, premise);
+    const ReportInputs in = campaign_inputs(doc);
+    const XmlNode root = wtcheck::testing::parse_xml(wtcheck::report_junit(in));
+    const XmlNode* sub = find_case(root, "campaign.watertight", "subnormal");
+    ASSERT_NE(sub, nullptr);
+    EXPECT_EQ(sub->child("failure") == nullptr, paper);
+    EXPECT_EQ(root.attrs.at("failures"), paper ? "0" : "1");
+    const std::string xml = wtcheck::report_junit(in);
+    EXPECT_TRUE(contains(xml, std::string("name=\"gate.premise\" value=\"") + premise + "\"")) << xml;
+    const std::string md = wtcheck::report_brief_markdown(in, "`report.html`");
+    EXPECT_EQ(md.rfind(paper ? "## wtcheck: gate PASSED" : "## wtcheck: gate FAILED", 0), 0u) << md;
+    EXPECT_EQ(contains(md, "inside the paper's premise only"), paper) << md;
+    EXPECT_EQ(contains(wtcheck::report_html(in), "inside the paper&#39;s premise only") ||
+                  contains(wtcheck::report_html(in), "inside the paper's premise only"),
+              paper);
+    expect_totals_consistent(root);
+  }
+}
+
 TEST(Junit, SceneReportsGiveOneCasePerGatedPairAndFailOnLeaks) {
   ReportInputs in;
   wtcheck::add_report_json(in,

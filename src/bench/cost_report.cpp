@@ -75,6 +75,7 @@ class Lookup {
 
 struct Failures {
   std::uint64_t count = 0, pairs = 0;
+  std::uint64_t outside = 0;  // of `count`, on pairs outside the paper's premise
   double per_million() const { return pairs ? 1e6 * double(count) / double(pairs) : 0.0; }
 };
 
@@ -82,7 +83,9 @@ Failures campaign_failures(const CampaignResult& c, const std::string& kernel, c
   Failures f;
   for (const ResultRow& r : c.rows)
     if (r.kernel == kernel && (!generator || r.generator == *generator)) {
-      f.count += gated_failures(r.counts, GatePremise::all).total();
+      const std::uint64_t all = gated_failures(r.counts, GatePremise::all).total();
+      f.count += all;
+      f.outside += all - gated_failures(r.counts, GatePremise::paper).total();
       f.pairs += r.counts.pairs;
     }
   return f;
@@ -252,8 +255,8 @@ std::string cost_markdown(const CostInputs& in) {
       "\n## Price of each guarantee\n\nTime per pair relative to `{}` (geometric mean over generators of the "
       "medians, the same from the fastest repetitions, and the median on `random`) beside the failures the campaign "
       "finds on the same cases.\n\n"
-      "| kernel | time per pair vs {} | fastest repetitions | on random | false negatives + cracks | per M pairs | "
-      "fallbacks per M tests |\n|---|---:|---:|---:|---:|---:|---:|\n",
+      "| kernel | time per pair vs {} | fastest repetitions | on random | false negatives + cracks | "
+      "of them outside the premise | per M pairs | fallbacks per M tests |\n|---|---:|---:|---:|---:|---:|---:|---:|\n",
       ref, ref);
   const auto random_it = std::find(in.generators.begin(), in.generators.end(), std::string("random"));
   for (const std::string& k : in.kernels) {
@@ -262,8 +265,8 @@ std::string cost_markdown(const CostInputs& in) {
     const std::uint64_t fb = campaign_fallbacks(*in.campaign, k, pairs);
     const std::optional<double> on_random =
         random_it == in.generators.end() ? std::nullopt : ratios[k][std::size_t(random_it - in.generators.begin())];
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", k, ratio(gm[k]), ratio(gm_fast[k]), ratio(on_random), f.count,
-                      per_million_text(f.per_million()), per_million_text(pairs ? 1e6 * double(fb) / double(pairs) : 0.0));
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", k, ratio(gm[k]), ratio(gm_fast[k]), ratio(on_random),
+                      f.count, f.outside, per_million_text(f.per_million()), per_million_text(pairs ? 1e6 * double(fb) / double(pairs) : 0.0));
   }
 
   md += fmt::format("\n## Time per pair relative to `{}`, per generator\n\n", ref);

@@ -41,6 +41,10 @@ struct Stats {
   double shear_max_ratio_normal = 0, shear_max_ratio_underflow = 0;
   std::uint64_t rays = 0, sx_below_half = 0, sx_above_one = 0;
   std::uint64_t products = 0, products_inexact = 0;
+  // The paper's premise (oracle/premise.h): pairs outside it, and the robust hits (outside
+  // the band) the watertight kernel misses outside it and inside it. Campaigns count the
+  // same misses as false_negatives_outside_premise.
+  std::uint64_t outside_premise = 0, misses_outside_premise = 0, misses_inside_premise = 0;
   std::array<std::optional<std::uint64_t>, kSlots> first;  // lowest failing case index
 };
 
@@ -105,6 +109,10 @@ void check_case(const Case& c, std::uint64_t index, const KernelInfo& wt, std::v
     sv += one;
     // Claim 4: det == 0 exactly for parallel rays and degenerate triangles.
     const oracle::PairResult r = oracle::classify(c.ray, c.triangles[t], os);
+    const bool robust_miss = oracle::is_hit(r.category) && !r.in_band && !hits[t];
+    s.outside_premise += !r.premise.holds();
+    s.misses_outside_premise += robust_miss && !r.premise.holds();
+    s.misses_inside_premise += robust_miss && r.premise.holds();
     const bool degenerate = r.category == oracle::Category::degenerate;
     const bool parallel = r.category == oracle::Category::parallel;
     s.degenerate_pairs += degenerate;
@@ -206,6 +214,8 @@ std::vector<Claim> check_pair_claims(const PairClaimsConfig& cfg) {
     tot.shear_max_ratio_underflow = std::max(tot.shear_max_ratio_underflow, s.shear_max_ratio_underflow);
     tot.rays += s.rays, tot.sx_below_half += s.sx_below_half, tot.sx_above_one += s.sx_above_one;
     tot.products += s.products, tot.products_inexact += s.products_inexact;
+    tot.outside_premise += s.outside_premise, tot.misses_outside_premise += s.misses_outside_premise;
+    tot.misses_inside_premise += s.misses_inside_premise;
     for (int k = 0; k < kSlots; ++k)
       if (s.first[k] && !first[k]) first[k] = std::pair{g, *s.first[k]};
     by_gen[std::string(gens[g].name)] = {
@@ -219,7 +229,9 @@ std::vector<Claim> check_pair_claims(const PairClaimsConfig& cfg) {
         {"shear_coords", s.shear_coords}, {"shear_normal_violations", s.shear_normal_violations},
         {"shear_underflow_violations", s.shear_underflow_violations},
         {"shear_max_ratio_normal", s.shear_max_ratio_normal}, {"shear_max_ratio_underflow", s.shear_max_ratio_underflow},
-        {"rays_with_shear_below_half", s.sx_below_half}};
+        {"rays_with_shear_below_half", s.sx_below_half}, {"pairs_outside_premise", s.outside_premise},
+        {"false_negatives_outside_premise", s.misses_outside_premise},
+        {"false_negatives_inside_premise", s.misses_inside_premise}};
   }
   const std::filesystem::path evidence = "pair_claims.json";
   write_file_atomic(cfg.out / evidence, nlohmann::json{{"cases_per_generator", cfg.cases}, {"seed", cfg.seed},
@@ -275,6 +287,16 @@ std::vector<Claim> check_pair_claims(const PairClaimsConfig& cfg) {
           fmt::format("{} edge values whose exact sign is lost by the cast (a double below 2^-150 becomes 0: "
                       "the edge then counts as inside, conservatively)",
                       tot.sign.fallback_cast));
+  const std::string premise_cost = fmt::format(
+      "; what underflow costs: {} of these pairs lie outside the paper's premise (oracle/premise.h), where the "
+      "watertight kernel misses {} robust hits ({} inside it); campaigns count them as "
+      "false_negatives_outside_premise (docs/band.md)",
+      tot.outside_premise, tot.misses_outside_premise, tot.misses_inside_premise);
+  const nlohmann::json premise_data = {{"pairs_outside_premise", tot.outside_premise},
+                                       {"false_negatives_outside_premise", tot.misses_outside_premise},
+                                       {"false_negatives_inside_premise", tot.misses_inside_premise}};
+  c3b.result += premise_cost;
+  c3b.data = premise_data;
   c3b.counterexample = counterexample(kFallbackCast, "fallback_cast");
   out.push_back(c3b);
 
@@ -318,6 +340,8 @@ std::vector<Claim> check_pair_claims(const PairClaimsConfig& cfg) {
                       tot.shear_underflow_violations, tot.shear_underflow_coords,
                       std::isinf(tot.shear_max_ratio_underflow) ? std::string("inf (bound 0, error > 0)")
                                                                 : fmt::format("{:.4g}", tot.shear_max_ratio_underflow)));
+  c5u.result += premise_cost;
+  c5u.data = premise_data;
   c5u.counterexample = counterexample(kShearUnderflow, "shear_bound_underflow");
   out.push_back(c5u);
 
