@@ -8,7 +8,9 @@
 //    |vertex - origin| coordinate and D the largest |direction| coordinate, the sheared
 //    coordinates are below 4M, the edge functions below 32 M^2, the scaled depth T below
 //    192 M^3 / D and 1/D is the shear's scale; each must stay below 2^120.
-// Underflow is inside the contract: the band accounts for it (its absolute floor).
+// Underflow is inside the contract: the case is judged, and a failure on a pair whose float
+// computation underflows lies outside the paper's premise (oracle/premise.h), which the
+// target does not hold the kernels to.
 #pragma once
 
 #include "geometry/case.h"

@@ -2,8 +2,10 @@
 // when outside the kernels' contract (fuzz_contract.h), else judged for every gated kernel
 // (fuzz_kernels.h) against the exact oracle by `find_failures`, the function campaigns,
 // `replay` and the shrinker use, and checked by the sign checks of `wtcheck verify`
-// (claims 1-3). A crack, a false negative outside the band or a sign violation of a gated
-// kernel (but for the known effect of the fallback's cast to float) is a finding: the case is printed as a wtcheck-case/1 file and the process traps.
+// (claims 1-3). A crack or a false negative outside the band and inside the paper's premise
+// (no underflow, no overflow: oracle/premise.h), or a sign violation of a gated kernel (but
+// for the known effect of the fallback's cast to float), is a finding: the case is printed
+// as a wtcheck-case/1 file and the process traps.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -63,11 +65,13 @@ void judge(const KernelInfo& kernel, const Case& c, const CaseContext& ctx) {
   KernelStats stats;
   kernel.impl->intersect(c.ray, c.triangles, hits, stats);
   const KernelOutcome o = find_failures(kernel, c, ctx, hits, checker);
-  constexpr FailureMask gated = (1u << int(Verdict::crack)) | (1u << int(Verdict::false_negative));
-  if (o.failures & gated) {
+  // The paper's guarantee: the gate rule restricted to the paper's premise (a failure that
+  // an underflow causes is counted by campaigns, but it is not a bug of these kernels).
+  const GatedFailures g = gated_failures(o.verdicts.counts, GatePremise::paper);
+  if (g.total() > 0) {
     std::string kinds;
-    for (int k = 0; k < kVerdictCount; ++k)
-      if ((o.failures & gated) >> k & 1u) kinds.append(kinds.empty() ? "" : ", ").append(failure_kind_name(k));
+    if (g.false_negatives) kinds = failure_kind_name(int(Verdict::false_negative));
+    if (g.cracks) kinds.append(kinds.empty() ? "" : ", ").append(failure_kind_name(int(Verdict::crack)));
     fuzz::report_case_finding(kTarget, std::string(kernel.name) + ": " + kinds, c);
   }
   if (!kernel.edges) return;
