@@ -288,10 +288,10 @@ std::vector<Claim> check_pair_claims(const PairClaimsConfig& cfg) {
                       "the edge then counts as inside, conservatively)",
                       tot.sign.fallback_cast));
   const std::string premise_cost = fmt::format(
-      "; what underflow costs: {} of these pairs lie outside the paper's premise (oracle/premise.h), where the "
-      "watertight kernel misses {} robust hits ({} inside it); campaigns count them as "
+      "; what underflow costs: {} of the {} pairs checked lie outside the paper's premise (oracle/premise.h), where "
+      "the watertight kernel misses {} robust hits ({} inside it); campaigns count them as "
       "false_negatives_outside_premise (docs/band.md)",
-      tot.outside_premise, tot.misses_outside_premise, tot.misses_inside_premise);
+      tot.outside_premise, tot.pairs, tot.misses_outside_premise, tot.misses_inside_premise);
   const nlohmann::json premise_data = {{"pairs_outside_premise", tot.outside_premise},
                                        {"false_negatives_outside_premise", tot.misses_outside_premise},
                                        {"false_negatives_inside_premise", tot.misses_inside_premise}};
