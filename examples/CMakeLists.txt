@@ -9,3 +9,10 @@ endfunction()
 wtcheck_example_plugin(moller_trumbore_plugin plugin_moller_trumbore/moller_trumbore_plugin.c)
 wtcheck_example_plugin(watertight_plugin plugin_watertight/watertight_plugin.c)
 target_link_libraries(watertight_plugin PRIVATE m)
+
+# Example tracers (include/wtcheck/tracer.h), run by tests/test_tracer.cpp:
+# `wtcheck scene --tracer $<TARGET_FILE:...> --kernels tracer:NAME`.
+wtcheck_example_plugin(bruteforce_tracer tracer_bruteforce/tracer_bruteforce.c)
+target_link_libraries(bruteforce_tracer PRIVATE m)
+wtcheck_example_plugin(embree_tracer tracer_embree/tracer_embree.c)
+target_link_libraries(embree_tracer PRIVATE embree)

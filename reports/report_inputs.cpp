@@ -167,6 +167,7 @@ void check_scene_report(const json& j, const std::string& source) {
     c.count(row, "leaks", p);
     c.count_or_null(row, "wrong_closest", p);
     c.count_or_null(row, "false_hits", p);
+    c.count(row, "invalid_hits", p);
     c.number(row, "rays_per_second", p);
   });
   c.strings(c.object(j, "gate", ""), "kernels", "gate");

@@ -35,6 +35,8 @@ json scene_report_to_json(const SceneResult& r) {
                     {"must_hit", row.judged_grazing ? json(row.must_hit) : json(nullptr)},
                     {"must_miss", row.judged_grazing ? json(row.must_miss) : json(nullptr)},
                     {"false_hits", row.judged_grazing ? json(row.false_hits) : json(nullptr)},
+                    {"invalid_hits", row.invalid_hits},
+                    {"library", row.library},
                     {"saved_cases", row.saved_cases},
                     {"max_saved", row.max_saved},
                     {"saved", saved_json(row.saved)},
@@ -88,6 +90,7 @@ std::string scene_summary(const SceneResult& r) {
     std::string extra;
     if (row.judged_closest) extra = fmt::format("{:>13} {:>16}", row.wrong_closest, row.t_error_max_ulps);
     if (row.judged_grazing) extra = fmt::format("{:>8} {:>9} {:>10}", row.must_hit, row.must_miss, row.false_hits);
+    if (row.invalid_hits) extra += fmt::format(" invalid_hits {}", row.invalid_hits);
     out += fmt::format("{:<24} {:<13} {:>12} {:>10} {:>12.0f} {:>10} {:>10} {}\n", row.kernel, row.traversal, row.rays,
                        row.leaks, row.rays_per_second(), boxes, trist, extra);
   }

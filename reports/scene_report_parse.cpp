@@ -67,6 +67,8 @@ SceneResult scene_report_from_json(const json& j, const std::string& file) {
     row.must_hit = r.count_or_null(x, "must_hit", w);
     row.must_miss = r.count_or_null(x, "must_miss", w);
     row.false_hits = r.count_or_null(x, "false_hits", w);
+    row.invalid_hits = r.count(x, "invalid_hits", w);
+    row.library = r.text(x, "library", w);
     row.saved_cases = r.count(x, "saved_cases", w);
     row.max_saved = r.count(x, "max_saved", w);
     row.fallbacks = r.count(x, "fallbacks", w);

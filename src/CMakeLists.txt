@@ -39,10 +39,10 @@ target_link_libraries(wtcheck_bvh PUBLIC wtcheck::geometry wtcheck::kernels)
 
 # Scenes: procedural meshes and the effects they declare.
 add_library(wtcheck_scene STATIC scene/meshes.cpp scene/effects.cpp scene/ray_oracle.cpp scene/scene_cases.cpp scene/scene_file.cpp scene/bvh_tracer.cpp
-  scene/embree_tracer.cpp scene/scene_merge.cpp)
+  scene/embree_tracer.cpp scene/abi_tracer.cpp scene/scene_merge.cpp)
 add_library(wtcheck::scene ALIAS wtcheck_scene)
 target_link_libraries(wtcheck_scene PUBLIC wtcheck::bvh wtcheck::results wtcheck::generators wtcheck::oracle wtcheck::io fmt::fmt Threads::Threads
-  PRIVATE embree)
+  PRIVATE embree ${CMAKE_DL_LIBS})
 
 # Case files and atomic writes.
 add_library(wtcheck_io STATIC io/case_io.cpp io/atomic_file.cpp io/json_file.cpp)

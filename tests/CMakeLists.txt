@@ -59,6 +59,23 @@ foreach(kind 1 2 3 4 5)
   target_compile_definitions(bad_plugin_${kind} PRIVATE WTCHECK_BAD_KIND=${kind})
   set_target_properties(bad_plugin_${kind} PROPERTIES PREFIX "")
 endforeach()
+# Users' ray casters: the example tracers (examples/) and misbehaving ones (tests/plugins/).
+set(WTCHECK_TEST_TRACERS)
+foreach(kind 1 2 3 4 5 6 7 8)
+  add_library(test_tracer_${kind} MODULE plugins/test_tracers.c)
+  target_include_directories(test_tracer_${kind} PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  target_compile_definitions(test_tracer_${kind} PRIVATE WTCHECK_TRACER_KIND=${kind} WTCHECK_TRACER_KIND_NAME="${kind}")
+  target_link_libraries(test_tracer_${kind} PRIVATE m)
+  set_target_properties(test_tracer_${kind} PROPERTIES PREFIX "")
+  list(APPEND WTCHECK_TEST_TRACERS test_tracer_${kind})
+endforeach()
+wtcheck_test(test_tracer test_tracer.cpp)
+add_dependencies(test_tracer bruteforce_tracer embree_tracer ${WTCHECK_TEST_TRACERS})
+target_compile_definitions(test_tracer PRIVATE
+  WTCHECK_BRUTEFORCE_TRACER="$<TARGET_FILE:bruteforce_tracer>"
+  WTCHECK_EMBREE_TRACER="$<TARGET_FILE:embree_tracer>"
+  WTCHECK_TEST_TRACER_DIR="$<TARGET_FILE_DIR:test_tracer_1>")
+
 wtcheck_test(test_plugin test_plugin.cpp)
 wtcheck_test(test_merge test_merge.cpp)
 wtcheck_test(test_resume test_resume.cpp)

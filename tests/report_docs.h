@@ -55,6 +55,7 @@ inline nlohmann::json scene_doc(const std::string& scene, const std::vector<Scen
   for (const SceneRowSpec& r : rows)
     out.push_back({{"kernel", r.kernel}, {"traversal", r.traversal}, {"scene", scene}, {"effect", r.effect},
                    {"rays", r.rays}, {"leaks", r.leaks}, {"wrong_closest", nullptr}, {"false_hits", nullptr},
+                   {"invalid_hits", 0},
                    {"rays_per_second", 1e6}});
   return {{"format", "wtcheck-scene-report/1"}, {"version", "0.1.0"}, {"seed", 1}, {"build", build_json()},
           {"scene", scene}, {"triangles", 40000}, {"results", out}, {"gate", {{"kernels", gate}}}};

@@ -7,14 +7,13 @@
 #ifndef WTCHECK_PLUGIN_H
 #define WTCHECK_PLUGIN_H
 
+#include "wtcheck/ray.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 #define WTCHECK_PLUGIN_ABI_VERSION 1
-
-/* The ray org + t dir, for t in the open range (tnear, tfar). */
-typedef struct { float org[3]; float dir[3]; float tnear; float tfar; } wtcheck_ray;
 
 /* A hit at distance t; the hit point is (1-u-v) a + u b + v c. */
 typedef struct { float t; float u; float v; } wtcheck_hit;

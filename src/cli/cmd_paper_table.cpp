@@ -74,6 +74,7 @@ int run(const Options& o) {
     vc.tracers.clear();
     for (const auto& t : tracers) vc.tracers.push_back(t.get());
     vc.origin = Vec3f(float(cell.shift), 0.0f, 0.0f);
+    vc.triangles = soup.size();
     const auto result = run_interior_visibility(vc);
     nlohmann::json cj = {{"cell", cell.name}, {"triangles", soup.size()}, {"shift", cell.shift}, {"rows", nlohmann::json::array()}};
     for (std::size_t i = 0; i < nconf; ++i) {

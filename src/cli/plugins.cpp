@@ -7,12 +7,14 @@
 
 #include "io/input_error.h"
 #include "kernels/registry.h"
+#include "scene/abi_tracer.h"
 #include "wtcheck/plugin.h"
 
 namespace wtcheck::cli {
 namespace {
 
 constexpr const char* kPluginCommands[] = {"campaign", "scene", "verify", "bench", "replay", "shrink", "kernels"};
+constexpr const char* kTracerCommands[] = {"scene"};
 
 std::string last_dl_error() {
   const char* e = dlerror();
@@ -32,6 +34,18 @@ void add_plugin_options(CLI::App& app, std::vector<std::string>& paths) {
     sub->add_option("--plugin", paths, "a shared object exporting wtcheck_kernel_v1 (repeatable); its kernel is plugin:NAME")
         ->take_all();
   }
+}
+
+void add_tracer_options(CLI::App& app, std::vector<std::string>& paths) {
+  for (const char* name : kTracerCommands)
+    app.get_subcommand(name)
+        ->add_option("--tracer", paths,
+                     "a shared object exporting wtcheck_tracer_v1 (repeatable); its ray caster is tracer:NAME")
+        ->take_all();
+}
+
+void load_tracers(const std::vector<std::string>& paths) {
+  for (const std::string& path : paths) load_tracer_plugin(path);
 }
 
 void load_plugins(const std::vector<std::string>& paths) {

@@ -16,4 +16,9 @@ void add_plugin_options(CLI::App& app, std::vector<std::string>& paths);
 // InputError naming the file (exit 2).
 void load_plugins(const std::vector<std::string>& paths);
 
+// `--tracer PATH.so` on `scene`: users' ray casters through include/wtcheck/tracer.h,
+// registered as tracer:NAME (src/scene/abi_tracer.h; its errors are InputErrors too).
+void add_tracer_options(CLI::App& app, std::vector<std::string>& paths);
+void load_tracers(const std::vector<std::string>& paths);
+
 }  // namespace wtcheck::cli

@@ -78,7 +78,21 @@ Ray grazing_ray(const Bvh& bvh, std::uint64_t seed, std::uint64_t i) {
   return Ray{to_float(p - back * dir), to_float(dir), 0.0f, INFINITY};
 }
 
-bool needs_oracle(EffectKind k) { return k != EffectKind::interior_visibility; }
+// interior_visibility needs the oracle only for tracers that cull back faces: from inside
+// a closed outward-facing mesh every face is seen from the back, so such a tracer must hit
+// only where a robust front-face hit exists.
+bool needs_oracle(const EffectConfig& cfg) {
+  if (cfg.kind != EffectKind::interior_visibility) return true;
+  for (const SceneTracer* t : cfg.tracers)
+    if (t->culls_backfaces()) return true;
+  return false;
+}
+
+// A reported hit that cannot be one: an index out of range, a NaN t or a t outside the
+// ray's open range.
+bool invalid_hit(const TraceResult& h, const Ray& ray, std::size_t triangles) {
+  return h.triangle >= triangles || !(h.t > ray.tnear && h.t < ray.tfar);
+}
 
 // Per thread and tracer: counts, and the first failing ray indices (a thread takes chunks
 // in increasing order, so its first `max_saved` failures are its lowest).
@@ -114,11 +128,14 @@ Ray effect_ray(const EffectConfig& cfg, std::uint64_t i) {
 
 EffectResult run_effect(const EffectConfig& cfg) {
   using Clock = std::chrono::steady_clock;
-  if ((needs_oracle(cfg.kind) || cfg.max_saved > 0) && (!cfg.bvh || cfg.bvh->triangles.empty()))
+  const bool oracle_needed = needs_oracle(cfg);
+  if ((oracle_needed || cfg.max_saved > 0) && (!cfg.bvh || cfg.bvh->triangles.empty()))
     throw std::invalid_argument("run_effect: this effect needs the scene's BVH");
   if (cfg.kind != EffectKind::grazing_visibility && cfg.origins.empty())
     throw std::invalid_argument("run_effect: interior effects need at least one origin");
   const std::size_t nt = cfg.tracers.size();
+  // Tracers report indices into the input triangles.
+  const std::size_t triangles = cfg.bvh ? cfg.bvh->order.size() : cfg.triangles;
   const unsigned threads = std::max(1u, cfg.threads);
   // Bvh::triangles index of each input triangle (tracers report input indices).
   std::vector<std::uint32_t> bvh_index;
@@ -143,7 +160,7 @@ EffectResult run_effect(const EffectConfig& cfg) {
         const std::uint64_t n = std::min(kChunk, ray_end - first);
         rays.resize(n);
         for (std::uint64_t i = 0; i < n; ++i) rays[i] = effect_ray(cfg, first + i);
-        if (needs_oracle(cfg.kind)) {
+        if (oracle_needed) {
           analyses.resize(n);
           for (std::uint64_t i = 0; i < n; ++i) analyze_ray(*cfg.bvh, rays[i], ostats[tid], analyses[i]);
         }
@@ -158,8 +175,13 @@ EffectResult run_effect(const EffectConfig& cfg) {
           KernelStats ks;
           TraversalStats ts;
           const auto t0 = Clock::now();
-          for (std::uint64_t i = 0; i < n; ++i) hits[i] = cfg.tracers[c]->trace(rays[i], ts, ks);
+          cfg.tracers[c]->trace_many(std::span(rays.data(), n), std::span(hits.data(), n), ts, ks);
           row.seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+          for (std::uint64_t i = 0; i < n; ++i)
+            if (hits[i] && invalid_hit(*hits[i], rays[i], triangles)) {
+              ++row.invalid_hits;
+              hits[i].reset();
+            }
           row.rays += n;
           row.box_tests += ts.box_tests;
           row.triangle_tests += ts.triangle_tests;
@@ -169,12 +191,12 @@ EffectResult run_effect(const EffectConfig& cfg) {
             const auto& h = hits[i];
             switch (cfg.kind) {
               case EffectKind::interior_visibility:
-                if (!h) finding = "leak";
+                if (!h && (!cull || obligation(analyses[i], cull).must_hit)) finding = "leak";
                 break;
               case EffectKind::exact_closest_hit: {
                 const RayAnalysis& a = analyses[i];
                 if (!h) {
-                  finding = "leak";
+                  if (!cull || obligation(a, cull).must_hit) finding = "leak";
                 } else if (!acceptable_closest(a, bvh_index[h->triangle], cull)) {
                   finding = "wrong_closest";
                 } else if (a.closest_t) {
@@ -224,6 +246,7 @@ EffectResult run_effect(const EffectConfig& cfg) {
     r.kernel = cfg.tracers[c]->kernel();
     r.traversal = cfg.tracers[c]->traversal();
     r.counted = cfg.tracers[c]->counts_tests();
+    r.library = cfg.tracers[c]->library();
     r.effect = std::string(to_string(cfg.kind));
     r.judged_closest = cfg.kind == EffectKind::exact_closest_hit;
     r.judged_grazing = cfg.kind == EffectKind::grazing_visibility;
@@ -243,7 +266,8 @@ EffectResult run_effect(const EffectConfig& cfg) {
       analyze_ray(*cfg.bvh, ray, again, a);
       KernelStats ks;
       TraversalStats ts;
-      const auto h = cfg.tracers[c]->trace(ray, ts, ks);
+      auto h = cfg.tracers[c]->trace(ray, ts, ks);
+      if (h && invalid_hit(*h, ray, triangles)) h.reset();
       SceneRecord rec;
       rec.scene = cfg.scene;
       rec.effect = r.effect;
@@ -268,6 +292,7 @@ std::vector<SceneRow> run_interior_visibility(const VisibilityConfig& cfg) {
   e.seed = cfg.seed;
   e.threads = cfg.threads;
   e.tracers = cfg.tracers;
+  e.triangles = cfg.triangles;
   return run_effect(e).rows;
 }
 

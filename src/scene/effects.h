@@ -1,13 +1,16 @@
 // The effects a scene declares (docs/scenes.md). Only these are simulated: no shading,
 // no image, just rays and what they must hit.
 //  - interior_visibility: rays from interior points in uniform random directions; a
-//    miss is a leak (the paper's Table 2 false negatives).
+//    miss is a leak (the paper's Table 2 false negatives). For a tracer that culls back
+//    faces, only a ray with a robust front-face hit must hit (the oracle decides).
 //  - exact_closest_hit: the same rays, and each reported closest hit judged against the
 //    exact oracle over every triangle the ray may meet: wrong_closest and the t error.
 //  - grazing_visibility: rays nearly tangent to the surface at sampled points (interior,
 //    edge or vertex of a face; tilted into or out of it by 0 to 1e-2 radians); a ray
 //    with a robust hit must hit, a ray whose every candidate is a robust miss must miss.
-// Ray i comes from its own RNG, so counts do not depend on the thread count.
+// Every effect counts invalid hits (an index out of range, a NaN t, a t outside the
+// ray's range) and judges them as misses. Ray i comes from its own RNG, so counts do not
+// depend on the thread count.
 #pragma once
 
 #include <cstdint>
@@ -34,6 +37,7 @@ struct EffectConfig {
   // The scene as our BVH sees it: the exact side prunes with it and saved cases record
   // its leaves. Required for exact_closest_hit, grazing_visibility and saving cases.
   const Bvh* bvh = nullptr;
+  std::size_t triangles = 0;   // input triangles, when there is no `bvh` (valid hit indices)
   std::vector<Vec3f> origins;  // interior effects: ray i starts at origins[i % size]
   std::uint64_t rays = 0;
   // Shoot only rays [ray_begin, min(ray_end, rays)) (a shard of the effect's rays).
@@ -63,6 +67,7 @@ struct VisibilityConfig {
   std::uint64_t seed = 1;
   unsigned threads = 1;
   std::vector<const SceneTracer*> tracers;
+  std::size_t triangles = 0;  // input triangles (valid hit indices)
 };
 std::vector<SceneRow> run_interior_visibility(const VisibilityConfig& cfg);
 

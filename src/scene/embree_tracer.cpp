@@ -40,6 +40,10 @@ class EmbreeTracer final : public SceneTracer {
   std::string kernel() const override { return name_; }
   std::string traversal() const override { return name_; }
   bool counts_tests() const override { return false; }
+  std::string library() const override {
+    return "Embree " + std::to_string(RTC_VERSION_MAJOR) + "." + std::to_string(RTC_VERSION_MINOR) + "." +
+           std::to_string(RTC_VERSION_PATCH);
+  }
   std::optional<TraceResult> trace(const Ray& ray, TraversalStats&, KernelStats&) const override {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);

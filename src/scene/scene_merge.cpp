@@ -55,6 +55,7 @@ SceneResult merge_scene_shards(const std::vector<SceneResult>& shards, const std
     blank.kernel = r.kernel, blank.traversal = r.traversal, blank.scene = r.scene, blank.effect = r.effect;
     blank.judged_closest = r.judged_closest, blank.judged_grazing = r.judged_grazing, blank.counted = r.counted;
     blank.max_saved = r.max_saved;
+    blank.library = r.library;
     r = blank;
   }
   for (const SceneResult& s : shards) {

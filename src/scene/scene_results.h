@@ -33,6 +33,10 @@ struct SceneRow {
   // and hits on rays that must miss.
   bool judged_grazing = false;
   std::uint64_t must_hit = 0, must_miss = 0, false_hits = 0;
+  // Answers that cannot be a hit (a triangle index out of range, a NaN t, a t outside
+  // (tnear, tfar)): counted here and judged as misses, never trusted.
+  std::uint64_t invalid_hits = 0;
+  std::string library;  // what a tracer wraps and its version ("" for our own)
   std::uint64_t saved_cases = 0;
   std::vector<SavedRay> saved;
   std::uint64_t max_saved = 0;
@@ -52,6 +56,7 @@ struct SceneRow {
     must_hit += o.must_hit;
     must_miss += o.must_miss;
     false_hits += o.false_hits;
+    invalid_hits += o.invalid_hits;
     box_tests += o.box_tests;
     triangle_tests += o.triangle_tests;
     fallbacks += o.fallbacks;

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,13 @@ class SceneTracer {
   virtual std::string kernel() const = 0;
   virtual std::string traversal() const = 0;
   virtual std::optional<TraceResult> trace(const Ray& ray, TraversalStats& ts, KernelStats& ks) const = 0;
+  // A batch of rays (a tracer behind an ABI or a process answers a batch in one call).
+  virtual void trace_many(std::span<const Ray> rays, std::span<std::optional<TraceResult>> out, TraversalStats& ts,
+                          KernelStats& ks) const {
+    for (std::size_t i = 0; i < rays.size(); ++i) out[i] = trace(rays[i], ts, ks);
+  }
+  // The library behind the tracer and its version, for the reports ("" for our own).
+  virtual std::string library() const { return ""; }
   // Whether `trace` counts box and triangle tests (Embree does not expose them).
   virtual bool counts_tests() const { return true; }
   // Whether the kernel reports front faces only (the oracle's cull-mode obligations apply).

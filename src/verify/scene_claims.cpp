@@ -178,6 +178,7 @@ std::vector<Claim> check_scene_claims(const SceneClaimsConfig& cfg) {
     auto conservative = make_bvh_tracer(bvh, wt, TraversalKind::conservative);
     VisibilityConfig vc;
     vc.origin = Vec3f(float(shift), 0, 0);
+    vc.triangles = soup.size();
     vc.rays = cfg.leak_rays;
     vc.seed = cfg.seed;
     vc.threads = cfg.threads;
