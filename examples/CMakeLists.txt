@@ -16,3 +16,8 @@ wtcheck_example_plugin(bruteforce_tracer tracer_bruteforce/tracer_bruteforce.c)
 target_link_libraries(bruteforce_tracer PRIVATE m)
 wtcheck_example_plugin(embree_tracer tracer_embree/tracer_embree.c)
 target_link_libraries(embree_tracer PRIVATE embree)
+
+# An example peer program (docs/tracer_protocol.md), in C: `--tracer-cmd` and `--kernel-cmd`.
+add_executable(peer_watertight peer_watertight/peer_watertight.c)
+target_include_directories(peer_watertight PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(peer_watertight PRIVATE m)

@@ -24,10 +24,10 @@ foreach(variant fma fastmath)
 endforeach()
 
 # Reference kernels and their registry (built-ins, flag variants, plugins).
-add_library(wtcheck_kernels STATIC kernels/registry.cpp kernels/plugin_kernel.cpp
+add_library(wtcheck_kernels STATIC kernels/registry.cpp kernels/plugin_kernel.cpp kernels/command_kernel.cpp
   $<TARGET_OBJECTS:wtcheck_kernels_fma> $<TARGET_OBJECTS:wtcheck_kernels_fastmath>)
 add_library(wtcheck::kernels ALIAS wtcheck_kernels)
-target_link_libraries(wtcheck_kernels PUBLIC wtcheck::geometry)
+target_link_libraries(wtcheck_kernels PUBLIC wtcheck::geometry PRIVATE wtcheck_io)
 target_include_directories(wtcheck_kernels PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_compile_definitions(wtcheck_kernels PRIVATE WTCHECK_FMA_FLAGS="${WTCHECK_FMA_FLAGS_STR}"
   WTCHECK_FASTMATH_FLAGS="${WTCHECK_FASTMATH_FLAGS_STR}")
@@ -39,13 +39,13 @@ target_link_libraries(wtcheck_bvh PUBLIC wtcheck::geometry wtcheck::kernels)
 
 # Scenes: procedural meshes and the effects they declare.
 add_library(wtcheck_scene STATIC scene/meshes.cpp scene/effects.cpp scene/ray_oracle.cpp scene/scene_cases.cpp scene/scene_file.cpp scene/bvh_tracer.cpp
-  scene/embree_tracer.cpp scene/abi_tracer.cpp scene/scene_merge.cpp)
+  scene/embree_tracer.cpp scene/abi_tracer.cpp scene/command_tracer.cpp scene/scene_merge.cpp)
 add_library(wtcheck::scene ALIAS wtcheck_scene)
 target_link_libraries(wtcheck_scene PUBLIC wtcheck::bvh wtcheck::results wtcheck::generators wtcheck::oracle wtcheck::io fmt::fmt Threads::Threads
   PRIVATE embree ${CMAKE_DL_LIBS})
 
 # Case files and atomic writes.
-add_library(wtcheck_io STATIC io/case_io.cpp io/atomic_file.cpp io/json_file.cpp)
+add_library(wtcheck_io STATIC io/case_io.cpp io/atomic_file.cpp io/json_file.cpp io/peer_process.cpp)
 add_library(wtcheck::io ALIAS wtcheck_io)
 target_link_libraries(wtcheck_io PUBLIC wtcheck::geometry nlohmann_json::nlohmann_json)
 

@@ -76,6 +76,13 @@ target_compile_definitions(test_tracer PRIVATE
   WTCHECK_EMBREE_TRACER="$<TARGET_FILE:embree_tracer>"
   WTCHECK_TEST_TRACER_DIR="$<TARGET_FILE_DIR:test_tracer_1>")
 
+wtcheck_test(test_peer test_peer.cpp)
+add_dependencies(test_peer peer_watertight bruteforce_tracer watertight_plugin)
+target_compile_definitions(test_peer PRIVATE
+  WTCHECK_PEER="$<TARGET_FILE:peer_watertight>"
+  WTCHECK_BRUTEFORCE_TRACER="$<TARGET_FILE:bruteforce_tracer>"
+  WTCHECK_WT_PLUGIN="$<TARGET_FILE:watertight_plugin>")
+
 wtcheck_test(test_plugin test_plugin.cpp)
 wtcheck_test(test_merge test_merge.cpp)
 wtcheck_test(test_resume test_resume.cpp)

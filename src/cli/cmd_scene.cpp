@@ -196,7 +196,7 @@ int run(const SceneOptions& o) {
   for (const KernelInfo* k : kernels)
     for (TraversalKind t : travs) tracers.push_back(make_bvh_tracer(bvh, *k, t));
   for (const std::string& k : scene_kernels) tracers.push_back(make_scene_kernel(k, soup));
-  for (const TracerPlugin* p : abi_tracers) tracers.push_back(make_abi_tracer(*p, mesh));
+  for (const TracerPlugin* p : abi_tracers) tracers.push_back(make_user_tracer(*p, mesh));
 
   std::vector<std::pair<std::string, Case>> cases;  // path under --out, case
   for (std::size_t ei = 0; ei < spec.effects.size(); ++ei) {

@@ -23,8 +23,8 @@ int main(int argc, char** argv) {
   wtcheck::cli::add_merge_command(app, action);
   std::vector<std::string> plugins;
   wtcheck::cli::add_plugin_options(app, plugins);
-  std::vector<std::string> tracers;
-  wtcheck::cli::add_tracer_options(app, tracers);
+  wtcheck::cli::PeerOptions peers;
+  wtcheck::cli::add_tracer_options(app, peers);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   }
   try {
     wtcheck::cli::load_plugins(plugins);
-    wtcheck::cli::load_tracers(tracers);
+    wtcheck::cli::load_tracers(peers);
     return action ? action() : 2;
   } catch (const wtcheck::InputError& e) {
     std::cerr << "wtcheck: " << e.what() << "\n";

@@ -2,10 +2,12 @@
 
 #include <dlfcn.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
 #include "io/input_error.h"
+#include "kernels/command_kernel.h"
 #include "kernels/registry.h"
 #include "scene/abi_tracer.h"
 #include "wtcheck/plugin.h"
@@ -15,6 +17,7 @@ namespace {
 
 constexpr const char* kPluginCommands[] = {"campaign", "scene", "verify", "bench", "replay", "shrink", "kernels"};
 constexpr const char* kTracerCommands[] = {"scene"};
+constexpr const char* kKernelCmdCommands[] = {"campaign", "replay", "shrink", "scene"};
 
 std::string last_dl_error() {
   const char* e = dlerror();
@@ -36,16 +39,36 @@ void add_plugin_options(CLI::App& app, std::vector<std::string>& paths) {
   }
 }
 
-void add_tracer_options(CLI::App& app, std::vector<std::string>& paths) {
-  for (const char* name : kTracerCommands)
-    app.get_subcommand(name)
-        ->add_option("--tracer", paths,
-                     "a shared object exporting wtcheck_tracer_v1 (repeatable); its ray caster is tracer:NAME")
+void add_tracer_options(CLI::App& app, PeerOptions& o) {
+  for (const char* name : kTracerCommands) {
+    CLI::App* sub = app.get_subcommand(name);
+    sub->add_option("--tracer", o.tracers,
+                    "a shared object exporting wtcheck_tracer_v1 (repeatable); its ray caster is tracer:NAME")
         ->take_all();
+    sub->add_option("--tracer-cmd", o.tracer_cmds,
+                    "NAME=COMMAND: a program speaking the process protocol (docs/tracer_protocol.md), as tracer:NAME")
+        ->take_all();
+  }
+  for (const char* name : kKernelCmdCommands) {
+    CLI::App* sub = app.get_subcommand(name);
+    sub->add_option("--kernel-cmd", o.kernel_cmds,
+                    "NAME=COMMAND: a kernel program speaking the process protocol in pairs mode, as cmd:NAME")
+        ->take_all();
+    sub->add_option("--peer-timeout", o.timeout, "seconds a program may take for one answer (default 30)");
+  }
 }
 
-void load_tracers(const std::vector<std::string>& paths) {
-  for (const std::string& path : paths) load_tracer_plugin(path);
+void load_tracers(const PeerOptions& o) {
+  double timeout = 30;
+  if (!o.timeout.empty()) {
+    char* end = nullptr;
+    timeout = std::strtod(o.timeout.c_str(), &end);
+    if (o.timeout.empty() || *end != '\0' || !(timeout > 0 && timeout <= 86400))
+      throw InputError("--peer-timeout", "", "expected seconds in (0, 86400], got " + quote_input(o.timeout));
+  }
+  for (const std::string& path : o.tracers) load_tracer_plugin(path);
+  for (const std::string& spec : o.tracer_cmds) register_command_tracer(spec, timeout);
+  for (const std::string& spec : o.kernel_cmds) register_command_kernel(spec, timeout);
 }
 
 void load_plugins(const std::vector<std::string>& paths) {

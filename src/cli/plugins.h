@@ -16,9 +16,15 @@ void add_plugin_options(CLI::App& app, std::vector<std::string>& paths);
 // InputError naming the file (exit 2).
 void load_plugins(const std::vector<std::string>& paths);
 
-// `--tracer PATH.so` on `scene`: users' ray casters through include/wtcheck/tracer.h,
-// registered as tracer:NAME (src/scene/abi_tracer.h; its errors are InputErrors too).
-void add_tracer_options(CLI::App& app, std::vector<std::string>& paths);
-void load_tracers(const std::vector<std::string>& paths);
+// Users' ray casters and programs: `--tracer PATH.so` (include/wtcheck/tracer.h) and
+// `--tracer-cmd NAME=COMMAND` on `scene`, registered as tracer:NAME; `--kernel-cmd
+// NAME=COMMAND` on the commands that run kernels, registered as cmd:NAME; `--peer-timeout`
+// for the programs (docs/tracer_protocol.md). Their errors are InputErrors too.
+struct PeerOptions {
+  std::vector<std::string> tracers, tracer_cmds, kernel_cmds;
+  std::string timeout;
+};
+void add_tracer_options(CLI::App& app, PeerOptions& options);
+void load_tracers(const PeerOptions& options);
 
 }  // namespace wtcheck::cli

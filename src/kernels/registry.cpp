@@ -196,6 +196,22 @@ const KernelInfo& register_plugin_kernel(const wtcheck_kernel& k, std::string_vi
   return e.info;
 }
 
+const KernelInfo& register_external_kernel(std::string name, std::string description, std::string source,
+                                           std::unique_ptr<Kernel> impl) {
+  Registry& r = registry();
+  if (r.find(name)) throw std::invalid_argument("kernel '" + name + "' is already registered");
+  Entry& e = r.entries.emplace_back();
+  e.name = std::move(name);
+  e.description = std::move(description);
+  e.source = std::move(source);
+  e.flags = "(the program's own)";
+  e.impl = std::move(impl);
+  e.info = {e.name, e.description, e.citation, false, e.impl.get(), EdgeProbe(), e.flags, e.source};
+  r.order.push_back(&e.info);
+  r.plugins.push_back(&e.info);
+  return e.info;
+}
+
 const KernelInfo& find_or_register_plugin_kernel(const wtcheck_kernel& k, std::string_view source) {
   if (k.name && k.intersect)
     for (const Entry& e : registry().entries)

@@ -3,6 +3,8 @@
 // (NAME@fma, NAME@fastmath) and users' kernels loaded as plugins (plugin:NAME).
 #pragma once
 
+#include <memory>
+
 #include <span>
 #include <string>
 #include <string_view>
@@ -53,5 +55,9 @@ const KernelInfo& register_plugin_kernel(const wtcheck_kernel& k, std::string_vi
 // The same, except that a kernel registered before with the same name and intersect
 // function is returned instead of being refused (run_gate registers on every call).
 const KernelInfo& find_or_register_plugin_kernel(const wtcheck_kernel& k, std::string_view source);
+// Registers a kernel the harness does not own the code of (cmd:NAME, a program): it is
+// listed with the plugins (`--kernels all` includes it) and is two-sided.
+const KernelInfo& register_external_kernel(std::string name, std::string description, std::string source,
+                                           std::unique_ptr<Kernel> impl);
 
 }  // namespace wtcheck

@@ -22,6 +22,14 @@ Registry& registry() {
   return r;
 }
 
+const TracerPlugin& add(TracerPlugin p) {
+  Registry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mutex);
+  r.plugins.push_back(std::move(p));
+  r.order.push_back(&r.plugins.back());
+  return r.plugins.back();
+}
+
 std::string last_dl_error() {
   const char* e = dlerror();
   return e ? e : "unknown dynamic loader error";
@@ -127,14 +135,36 @@ const TracerPlugin& load_tracer_plugin(const std::string& path) {
   if (!t->destroy) refuse("destroy", "is NULL");
   if (t->flags & ~(WTCHECK_TRACER_CULLS_BACKFACES | WTCHECK_TRACER_DOUBLE))
     refuse("flags", "has bits this ABI version does not define");
-  Registry& r = registry();
-  std::lock_guard<std::mutex> lock(r.mutex);
   const std::string name = std::string(kTracerPrefix) + t->name;
-  for (const TracerPlugin* p : r.order)
-    if (p->name == name) refuse("name", quote_input(name) + " is already registered (by " + p->path + ")");
-  r.plugins.push_back({name, path, t->library ? t->library : "", t});
-  r.order.push_back(&r.plugins.back());
-  return r.plugins.back();  // the handle stays open for the process's lifetime
+  if (const TracerPlugin* p = find_tracer_plugin(name))
+    refuse("name", quote_input(name) + " is already registered (by " + p->path + ")");
+  TracerPlugin p;
+  p.name = name;
+  p.path = path;
+  p.library = t->library ? t->library : "";
+  p.table = t;
+  return add(std::move(p));  // the handle stays open for the process's lifetime
+}
+
+const TracerPlugin& register_command_tracer(const std::string& spec, double timeout_seconds) {
+  const auto eq = spec.find('=');
+  const std::string name = eq == std::string::npos ? "" : spec.substr(0, eq);
+  if (eq == std::string::npos || !valid_name(name.c_str()) || eq + 1 == spec.size())
+    throw InputError("--tracer-cmd", "", "expected NAME=COMMAND with NAME of 1 to 64 letters, digits, '_', '-' or '.', got " +
+                                             quote_input(spec));
+  const std::string full = std::string(kTracerPrefix) + name;
+  if (const TracerPlugin* p = find_tracer_plugin(full))
+    throw InputError("--tracer-cmd", "", quote_input(full) + " is already registered (by " + p->path + ")");
+  TracerPlugin p;
+  p.name = full;
+  p.path = "--tracer-cmd " + name;
+  p.command = spec.substr(eq + 1);
+  p.timeout_seconds = timeout_seconds;
+  return add(std::move(p));
+}
+
+std::unique_ptr<SceneTracer> make_user_tracer(const TracerPlugin& plugin, const IndexedMesh& mesh) {
+  return plugin.table ? make_abi_tracer(plugin, mesh) : make_command_tracer(plugin, mesh);
 }
 
 const std::vector<const TracerPlugin*>& tracer_plugins() { return registry().order; }

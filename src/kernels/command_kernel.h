@@ -1,0 +1,16 @@
+// A kernel in another language: a program speaking the process protocol in pairs mode
+// (docs/tracer_protocol.md), registered as cmd:NAME with `--kernel-cmd NAME=COMMAND`. It
+// gets every pair of a case in one batch.
+#pragma once
+
+#include <string>
+
+#include "kernels/registry.h"
+
+namespace wtcheck {
+
+// Starts the program, exchanges the hello frames and registers cmd:NAME. A malformed
+// spec, a taken name or a peer that does not answer is an InputError (exit 2).
+const KernelInfo& register_command_kernel(const std::string& spec, double timeout_seconds);
+
+}  // namespace wtcheck

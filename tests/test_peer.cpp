@@ -1,0 +1,113 @@
+// Programs in other languages through the process protocol (docs/tracer_protocol.md): the
+// example peer in both modes against the same kernel loaded in-process, and every way a
+// peer can fail (crash, hang, garbage, early exit, not a peer) reported by name, exit 2.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_fixture.h"
+
+namespace wtcheck::testing {
+namespace {
+
+using nlohmann::json;
+
+class Peer : public CliFixture {
+ protected:
+  json report(const std::string& folder) { return json::parse(read_file(dir() / folder / "report.json")); }
+  static std::string peer(const std::string& args = "") {
+    return std::string(WTCHECK_PEER) + (args.empty() ? "" : " " + args);
+  }
+  void write_scene() {
+    std::ofstream(dir() / "s.json") << R"({"format": "wtcheck-scene/1",
+      "geometry": {"mesh": "icosphere", "triangles": 320, "shift": [3, -2, 1]},
+      "kernels": "all", "traversals": ["standard"], "effects": [
+      {"effect": "interior_visibility", "rays": 3000, "origin": "center"},
+      {"effect": "exact_closest_hit", "rays": 3000, "origin": "center"},
+      {"effect": "grazing_visibility", "rays": 3000}]})";
+  }
+};
+
+// Scene mode: the peer (the example watertight kernel over every triangle, in another
+// process) gives exactly the in-process brute-force tracer's counts on the same rays.
+TEST_F(Peer, SceneModeMatchesTheSameTracerInProcess) {
+  write_scene();
+  const RunResult r = run({"scene", "s.json", "--tracer", WTCHECK_BRUTEFORCE_TRACER, "--tracer-cmd", "pw=" + peer(),
+                           "--kernels", "tracer:bruteforce_watertight,tracer:pw", "--out", "o"});
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  const json rep = report("o");
+  std::size_t compared = 0;
+  for (const json& a : rep.at("results")) {
+    if (a.at("kernel") != "tracer:pw") continue;
+    EXPECT_NE(a.at("library").get<std::string>().find("examples/peer_watertight"), std::string::npos);
+    for (const json& b : rep.at("results")) {
+      if (b.at("kernel") != "tracer:bruteforce_watertight" || b.at("effect") != a.at("effect")) continue;
+      for (const char* k : {"rays", "leaks", "wrong_closest", "t_error_max_ulps", "must_hit", "must_miss", "false_hits",
+                            "invalid_hits"})
+        EXPECT_EQ(a.at(k), b.at(k)) << a.at("effect") << " " << k;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 3u);
+}
+
+// Pairs mode: cmd:pw in a campaign gives the counts of the same kernel as a plugin.
+TEST_F(Peer, PairsModeMatchesThePluginKernelInACampaign) {
+  const RunResult r = run({"campaign", "--kernel-cmd", "pw=" + peer(), "--plugin", WTCHECK_WT_PLUGIN, "--kernels",
+                           "cmd:pw,plugin:my_watertight", "--cases", "600", "--out", "c"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json rep = report("c");
+  std::size_t compared = 0, subnormal_misses = 0;
+  for (const json& a : rep.at("results")) {
+    if (a.at("kernel") != "cmd:pw") continue;
+    for (const json& b : rep.at("results")) {
+      if (b.at("kernel") != "plugin:my_watertight" || b.at("generator") != a.at("generator")) continue;
+      for (const char* k : {"pairs", "false_negatives", "false_positives", "cracks", "double_hits", "boundary_misses",
+                            "boundary_hits", "t_error_ulps_max", "metamorphic_violations"})
+        EXPECT_EQ(a.at(k), b.at(k)) << a.at("generator") << " " << k;
+      ++compared;
+    }
+    if (a.at("generator") == "subnormal") subnormal_misses = a.at("false_negatives").get<std::size_t>();
+  }
+  EXPECT_EQ(compared, 13u);
+  // The path counts failures: outside the paper's premise the kernel misses hits.
+  EXPECT_GT(subnormal_misses, 0u);
+}
+
+struct Misbehaviour {
+  const char* args;
+  const char* message;
+};
+
+TEST_F(Peer, FailingPeersAreNamedWithHowFarTheyGotAndExitTwo) {
+  const Misbehaviour bad[] = {{"--crash-after 4096", "crashed (signal 6)"},
+                              {"--hang-after 4096", "within 1 s (hung?)"},
+                              {"--garbage-after 4096", "(garbage?)"},
+                              {"--exit-after 4096", "exited"}};
+  for (const Misbehaviour& b : bad) {
+    const RunResult r = run({"scene", "--mesh", "sphere:200", "--rays", "20000", "--tracer-cmd", "pw=" + peer(b.args),
+                             "--kernels", "tracer:pw", "--peer-timeout", "1", "--threads", "1", "--out", "o"});
+    EXPECT_EQ(r.code, 2) << b.args << r.err;
+    EXPECT_NE(r.err.find("--tracer-cmd pw"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(b.message), std::string::npos) << b.args << ": " << r.err;
+    EXPECT_NE(r.err.find("after 4096 answered"), std::string::npos) << b.args << ": " << r.err;
+  }
+  // Not a peer at all; a malformed spec; a bad timeout; a crash in pairs mode.
+  RunResult r = run({"scene", "--mesh", "sphere:200", "--tracer-cmd", "x=echo hello", "--kernels", "tracer:x", "--out", "o"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("hello frame"), std::string::npos) << r.err;
+  r = run({"scene", "--mesh", "sphere:200", "--tracer-cmd", "no-equals-sign", "--out", "o"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("NAME=COMMAND"), std::string::npos) << r.err;
+  r = run({"campaign", "--kernel-cmd", "pw=" + peer(), "--peer-timeout", "0", "--out", "o"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--peer-timeout"), std::string::npos) << r.err;
+  r = run({"campaign", "--kernel-cmd", "pw=" + peer("--crash-after 10"), "--kernels", "cmd:pw", "--cases", "100",
+           "--threads", "1", "--out", "o"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--kernel-cmd pw"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("crashed"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace wtcheck::testing
