@@ -112,6 +112,7 @@ TEST(Meshes, UvSphereIsClosedAndOutward) {
 SceneRow visibility(const Bvh& bvh, const Vec3f& origin, const char* kernel, TraversalKind kind, std::uint64_t rays) {
   VisibilityConfig cfg;
   cfg.origin = origin;
+  cfg.triangles = bvh.order.size();
   cfg.rays = rays;
   cfg.seed = 1;
   cfg.threads = 2;
@@ -142,6 +143,7 @@ TEST(InteriorVisibility, SameCountsWhateverTheThreadCount) {
   const Bvh bvh = build_bvh(m.triangles());
   VisibilityConfig cfg;
   cfg.origin = Vec3f(1000, 0, 0);
+  cfg.triangles = bvh.order.size();
   cfg.rays = 100000;
   const auto a = make_bvh_tracer(bvh, *find_kernel("plucker"), TraversalKind::standard);
   const auto b = make_bvh_tracer(bvh, *find_kernel("watertight"), TraversalKind::ize);
@@ -170,6 +172,7 @@ TEST(EmbreePeer, RobustDoesNotLeakOnTheShiftedSphere) {
   const auto plain = make_scene_kernel("embree", tris);
   VisibilityConfig cfg;
   cfg.origin = Vec3f(1000, 0, 0);
+  cfg.triangles = tris.size();
   cfg.rays = 300000;
   cfg.threads = 2;
   cfg.tracers = {robust.get(), plain.get()};

@@ -286,6 +286,7 @@ EffectResult run_effect(const EffectConfig& cfg) {
 }
 
 std::vector<SceneRow> run_interior_visibility(const VisibilityConfig& cfg) {
+  if (cfg.triangles == 0) throw std::invalid_argument("run_interior_visibility: the scene's triangle count is needed");
   EffectConfig e;
   e.origins = {cfg.origin};
   e.rays = cfg.rays;
