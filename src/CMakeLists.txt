@@ -42,12 +42,12 @@ add_library(wtcheck_scene STATIC scene/meshes.cpp scene/effects.cpp scene/ray_or
   scene/embree_tracer.cpp scene/abi_tracer.cpp scene/command_tracer.cpp scene/scene_merge.cpp)
 add_library(wtcheck::scene ALIAS wtcheck_scene)
 target_link_libraries(wtcheck_scene PUBLIC wtcheck::bvh wtcheck::results wtcheck::generators wtcheck::oracle wtcheck::io fmt::fmt Threads::Threads
-  PRIVATE embree ${CMAKE_DL_LIBS})
+  PRIVATE embree)
 
 # Case files and atomic writes.
-add_library(wtcheck_io STATIC io/case_io.cpp io/atomic_file.cpp io/json_file.cpp io/peer_process.cpp)
+add_library(wtcheck_io STATIC io/case_io.cpp io/atomic_file.cpp io/json_file.cpp io/peer_process.cpp io/shared_object.cpp)
 add_library(wtcheck::io ALIAS wtcheck_io)
-target_link_libraries(wtcheck_io PUBLIC wtcheck::geometry nlohmann_json::nlohmann_json)
+target_link_libraries(wtcheck_io PUBLIC wtcheck::geometry nlohmann_json::nlohmann_json PRIVATE ${CMAKE_DL_LIBS})
 
 # Campaign results: plain data, the only thing report writers see.
 add_library(wtcheck_results INTERFACE)

@@ -21,9 +21,18 @@ static void *build(const wtcheck_mesh *mesh, const char **error) {
   return s;
 }
 
-static void vertex(const wtcheck_mesh *m, uint32_t tri, int k, float out[3]) {
-  const float *p = m->vertices + 3 * (size_t)m->indices[3 * (size_t)tri + k];
-  out[0] = p[0], out[1] = p[1], out[2] = p[2];
+/* The example kernel on triangle `tri` of the mesh; fills `out` on a hit. */
+static int test(const wtcheck_mesh *m, const wtcheck_ray *r, uint32_t tri, wtcheck_trace_hit *out) {
+  const uint32_t *ix = m->indices + 3 * (size_t)tri;
+  wtcheck_hit h;
+  if (!watertight_intersect(r, m->vertices + 3 * (size_t)ix[0], m->vertices + 3 * (size_t)ix[1],
+                            m->vertices + 3 * (size_t)ix[2], &h))
+    return 0;
+  out->triangle = tri;
+  out->t = h.t;
+  out->u = h.u;
+  out->v = h.v;
+  return 1;
 }
 
 static void closest(const void *opaque, const wtcheck_ray *rays, size_t count, wtcheck_trace_hit *hits) {
@@ -31,41 +40,20 @@ static void closest(const void *opaque, const wtcheck_ray *rays, size_t count, w
   for (size_t i = 0; i < count; ++i) {
     wtcheck_ray r = rays[i];
     hits[i].triangle = WTCHECK_TRACE_MISS;
-    for (uint32_t t = 0; t < m->triangle_count; ++t) {
-      float a[3], b[3], c[3];
-      vertex(m, t, 0, a);
-      vertex(m, t, 1, b);
-      vertex(m, t, 2, c);
-      wtcheck_hit h;
-      if (!watertight_intersect(&r, a, b, c, &h)) continue;
-      /* Nearer hits only from now on. */
-      r.tfar = h.t;
-      hits[i].triangle = t;
-      hits[i].t = h.t;
-      hits[i].u = h.u;
-      hits[i].v = h.v;
-    }
+    for (uint32_t t = 0; t < m->triangle_count; ++t)
+      if (test(m, &r, t, &hits[i])) r.tfar = hits[i].t; /* nearer hits only from now on */
   }
 }
 
 static size_t all_hits(const void *opaque, const wtcheck_ray *ray, wtcheck_trace_hit *hits, size_t capacity) {
   const wtcheck_mesh *m = ((const scene *)opaque)->mesh;
   size_t n = 0;
-  for (uint32_t t = 0; t < m->triangle_count; ++t) {
-    float a[3], b[3], c[3];
-    vertex(m, t, 0, a);
-    vertex(m, t, 1, b);
-    vertex(m, t, 2, c);
-    wtcheck_hit h;
-    if (!watertight_intersect(ray, a, b, c, &h)) continue;
-    if (n < capacity) {
-      hits[n].triangle = t;
-      hits[n].t = h.t;
-      hits[n].u = h.u;
-      hits[n].v = h.v;
+  wtcheck_trace_hit h;
+  for (uint32_t t = 0; t < m->triangle_count; ++t)
+    if (test(m, ray, t, &h)) {
+      if (n < capacity) hits[n] = h;
+      ++n;
     }
-    ++n;
-  }
   return n;
 }
 

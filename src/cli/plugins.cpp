@@ -1,12 +1,11 @@
 #include "cli/plugins.h"
 
-#include <dlfcn.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
 #include "io/input_error.h"
+#include "io/shared_object.h"
 #include "kernels/command_kernel.h"
 #include "kernels/registry.h"
 #include "scene/abi_tracer.h"
@@ -18,11 +17,6 @@ namespace {
 constexpr const char* kPluginCommands[] = {"campaign", "scene", "verify", "bench", "replay", "shrink", "kernels"};
 constexpr const char* kTracerCommands[] = {"scene"};
 constexpr const char* kKernelCmdCommands[] = {"campaign", "replay", "shrink", "scene"};
-
-std::string last_dl_error() {
-  const char* e = dlerror();
-  return e ? e : "unknown dynamic loader error";
-}
 
 }  // namespace
 
@@ -73,31 +67,18 @@ void load_tracers(const PeerOptions& o) {
 
 void load_plugins(const std::vector<std::string>& paths) {
   for (const std::string& path : paths) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a folder, not a plugin (a shared object)");
-    if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "no such plugin file");
-    if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "", "is not a regular file (a plugin is a shared object)");
-    // dlopen searches the library path for a bare name; a plugin is always a file path.
-    const std::string file = path.find('/') == std::string::npos ? "./" + path : path;
-    void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!handle) throw InputError(path, "", "cannot load the plugin: " + last_dl_error());
-    dlerror();
-    void* sym = dlsym(handle, "wtcheck_kernel_v1");
-    if (!sym) {
-      const std::string why = last_dl_error();
-      dlclose(handle);
-      throw InputError(path, "wtcheck_kernel_v1", "symbol not exported (" + why + ")");
-    }
+    void* handle = nullptr;
+    void* sym = open_shared_object(path, "wtcheck_kernel_v1", "plugin", handle);
     using Entry = const wtcheck_kernel* (*)(void);
     const wtcheck_kernel* k = reinterpret_cast<Entry>(sym)();
     if (!k) {
-      dlclose(handle);
+      close_shared_object(handle);
       throw InputError(path, "wtcheck_kernel_v1", "returned a null kernel");
     }
     try {
       register_plugin_kernel(*k, path);
     } catch (const std::invalid_argument& e) {
-      dlclose(handle);
+      close_shared_object(handle);
       const std::string what = e.what();
       const std::string field = what.starts_with("abi_version") ? "abi_version"
                                 : what.starts_with("intersect") ? "intersect"

@@ -5,17 +5,10 @@
 
 #include "io/input_error.h"
 #include "io/peer_process.h"
+#include "io/shared_object.h"
 
 namespace wtcheck {
 namespace {
-
-bool valid_name(const std::string& n) {
-  if (n.empty() || n.size() > 64) return false;
-  for (char c : n)
-    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.'))
-      return false;
-  return true;
-}
 
 PeerPair pair_of(const Ray& r, const Triangle& t) {
   PeerPair p{{r.org[0], r.org[1], r.org[2], r.dir[0], r.dir[1], r.dir[2], r.tnear, r.tfar}};
@@ -63,8 +56,8 @@ class CommandKernel final : public Kernel {
 const KernelInfo& register_command_kernel(const std::string& spec, double timeout_seconds) {
   const auto eq = spec.find('=');
   const std::string name = eq == std::string::npos ? "" : spec.substr(0, eq);
-  if (eq == std::string::npos || !valid_name(name) || eq + 1 == spec.size())
-    throw InputError("--kernel-cmd", "", "expected NAME=COMMAND with NAME of 1 to 64 letters, digits, '_', '-' or '.', got " +
+  if (eq == std::string::npos || !valid_user_name(name) || eq + 1 == spec.size())
+    throw InputError("--kernel-cmd", "", std::string("expected NAME=COMMAND with NAME of ") + kUserNameRule + ", got " +
                                              quote_input(spec));
   const std::string label = "--kernel-cmd " + name;
   if (find_kernel("cmd:" + name)) throw InputError(label, "", "kernel 'cmd:" + name + "' is already registered");

@@ -3,8 +3,6 @@
 #include <new>
 
 namespace wtcheck {
-namespace {
-
 wtcheck_ray to_plugin_ray(const Ray& r) {
   wtcheck_ray p;
   for (int i = 0; i < 3; ++i) p.org[i] = r.org[i], p.dir[i] = r.dir[i];
@@ -12,6 +10,8 @@ wtcheck_ray to_plugin_ray(const Ray& r) {
   p.tfar = r.tfar;
   return p;
 }
+
+namespace {
 
 const wtcheck_ray& prepared(const PreparedRay& p) { return *std::launder(reinterpret_cast<const wtcheck_ray*>(p.bytes)); }
 

@@ -6,6 +6,9 @@
 
 namespace wtcheck {
 
+// The ABIs' ray (include/wtcheck/ray.h) of a harness ray.
+wtcheck_ray to_plugin_ray(const Ray& r);
+
 class PluginKernel final : public Kernel {
  public:
   explicit PluginKernel(wtcheck_intersect_fn fn) : fn_(fn) {}

@@ -1,12 +1,12 @@
 #include "scene/abi_tracer.h"
 
-#include <dlfcn.h>
-
 #include <deque>
 #include <filesystem>
 #include <mutex>
 
 #include "io/input_error.h"
+#include "io/shared_object.h"
+#include "kernels/plugin_kernel.h"
 #include "wtcheck/tracer.h"
 
 namespace wtcheck {
@@ -30,31 +30,7 @@ const TracerPlugin& add(TracerPlugin p) {
   return r.plugins.back();
 }
 
-std::string last_dl_error() {
-  const char* e = dlerror();
-  return e ? e : "unknown dynamic loader error";
-}
-
-bool valid_name(const char* name) {
-  if (!name || !*name) return false;
-  std::size_t n = 0;
-  for (const char* c = name; *c; ++c, ++n) {
-    const bool ok = (*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') || *c == '_' ||
-                    *c == '-' || *c == '.';
-    if (!ok || n >= 64) return false;
-  }
-  return true;
-}
-
-wtcheck_ray to_abi(const Ray& r) {
-  wtcheck_ray a;
-  for (int k = 0; k < 3; ++k) a.org[k] = r.org[k], a.dir[k] = r.dir[k];
-  a.tnear = r.tnear;
-  a.tfar = r.tfar;
-  return a;
-}
-
-class AbiTracer final : public SceneTracer {
+class AbiTracer final : public BatchSceneTracer {
  public:
   AbiTracer(const TracerPlugin& p, const IndexedMesh& mesh) : p_(p) {
     vertices_.reserve(3 * mesh.vertices.size());
@@ -71,15 +47,8 @@ class AbiTracer final : public SceneTracer {
   }
   ~AbiTracer() override { p_.table->destroy(scene_); }
   std::string kernel() const override { return p_.name; }
-  std::string traversal() const override { return kNativeTraversal; }
-  bool counts_tests() const override { return false; }
   bool culls_backfaces() const override { return (p_.table->flags & WTCHECK_TRACER_CULLS_BACKFACES) != 0; }
   std::string library() const override { return p_.library; }
-  std::optional<TraceResult> trace(const Ray& ray, TraversalStats& ts, KernelStats& ks) const override {
-    std::optional<TraceResult> out;
-    trace_many(std::span(&ray, 1), std::span(&out, 1), ts, ks);
-    return out;
-  }
   // One call per batch; what comes back is checked by the effects (an index out of range,
   // a NaN t or a t outside the ray's range is an invalid hit, never trusted).
   void trace_many(std::span<const Ray> rays, std::span<std::optional<TraceResult>> out, TraversalStats&,
@@ -88,7 +57,7 @@ class AbiTracer final : public SceneTracer {
     thread_local std::vector<wtcheck_trace_hit> hits;
     in.resize(rays.size());
     hits.assign(rays.size(), wtcheck_trace_hit{WTCHECK_TRACE_MISS, 0.0f, 0.0f, 0.0f});
-    for (std::size_t i = 0; i < rays.size(); ++i) in[i] = to_abi(rays[i]);
+    for (std::size_t i = 0; i < rays.size(); ++i) in[i] = to_plugin_ray(rays[i]);
     p_.table->closest(scene_, in.data(), in.size(), hits.data());
     for (std::size_t i = 0; i < rays.size(); ++i) {
       if (hits[i].triangle == WTCHECK_TRACE_MISS)
@@ -109,27 +78,19 @@ class AbiTracer final : public SceneTracer {
 }  // namespace
 
 const TracerPlugin& load_tracer_plugin(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a folder, not a tracer (a shared object)");
-  if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "no such tracer file");
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "", "is not a regular file (a tracer is a shared object)");
-  const std::string file = path.find('/') == std::string::npos ? "./" + path : path;
-  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) throw InputError(path, "", "cannot load the tracer: " + last_dl_error());
-  dlerror();
-  void* sym = dlsym(handle, "wtcheck_tracer_v1");
+  void* handle = nullptr;
+  void* sym = open_shared_object(path, "wtcheck_tracer_v1", "tracer", handle);
   auto refuse = [&](const std::string& field, const std::string& why) {
-    dlclose(handle);
+    close_shared_object(handle);
     throw InputError(path, field, why);
   };
-  if (!sym) refuse("wtcheck_tracer_v1", "symbol not exported (" + last_dl_error() + ")");
   using Entry = const wtcheck_tracer* (*)(void);
   const wtcheck_tracer* t = reinterpret_cast<Entry>(sym)();
   if (!t) refuse("wtcheck_tracer_v1", "returned a null tracer");
   if (t->abi_version != WTCHECK_TRACER_ABI_VERSION)
     refuse("abi_version", "is " + std::to_string(t->abi_version) + ", this wtcheck reads version " +
                               std::to_string(WTCHECK_TRACER_ABI_VERSION));
-  if (!valid_name(t->name)) refuse("name", "must be 1 to 64 letters, digits, '_', '-' or '.'");
+  if (!t->name || !valid_user_name(t->name)) refuse("name", std::string("must be ") + kUserNameRule);
   if (!t->build) refuse("build", "is NULL");
   if (!t->closest) refuse("closest", "is NULL");
   if (!t->destroy) refuse("destroy", "is NULL");
@@ -149,8 +110,8 @@ const TracerPlugin& load_tracer_plugin(const std::string& path) {
 const TracerPlugin& register_command_tracer(const std::string& spec, double timeout_seconds) {
   const auto eq = spec.find('=');
   const std::string name = eq == std::string::npos ? "" : spec.substr(0, eq);
-  if (eq == std::string::npos || !valid_name(name.c_str()) || eq + 1 == spec.size())
-    throw InputError("--tracer-cmd", "", "expected NAME=COMMAND with NAME of 1 to 64 letters, digits, '_', '-' or '.', got " +
+  if (eq == std::string::npos || !valid_user_name(name) || eq + 1 == spec.size())
+    throw InputError("--tracer-cmd", "", std::string("expected NAME=COMMAND with NAME of ") + kUserNameRule + ", got " +
                                              quote_input(spec));
   const std::string full = std::string(kTracerPrefix) + name;
   if (const TracerPlugin* p = find_tracer_plugin(full))

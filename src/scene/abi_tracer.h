@@ -16,7 +16,6 @@ struct wtcheck_tracer;
 namespace wtcheck {
 
 inline constexpr const char* kTracerPrefix = "tracer:";
-inline constexpr const char* kNativeTraversal = "native";
 
 struct TracerPlugin {
   std::string name;     // tracer:NAME

@@ -11,7 +11,7 @@
 namespace wtcheck {
 namespace {
 
-class CommandTracer final : public SceneTracer {
+class CommandTracer final : public BatchSceneTracer {
  public:
   CommandTracer(const TracerPlugin& p, const IndexedMesh& mesh)
       : p_(p), peer_(p.path, p.command, PeerMode::scene, p.timeout_seconds) {
@@ -29,15 +29,8 @@ class CommandTracer final : public SceneTracer {
     library_ = peer_.library();
   }
   std::string kernel() const override { return p_.name; }
-  std::string traversal() const override { return kNativeTraversal; }
-  bool counts_tests() const override { return false; }
   bool culls_backfaces() const override { return (peer_.flags() & WTCHECK_TRACER_CULLS_BACKFACES) != 0; }
   std::string library() const override { return library_; }
-  std::optional<TraceResult> trace(const Ray& ray, TraversalStats& ts, KernelStats& ks) const override {
-    std::optional<TraceResult> out;
-    trace_many(std::span(&ray, 1), std::span(&out, 1), ts, ks);
-    return out;
-  }
   void trace_many(std::span<const Ray> rays, std::span<std::optional<TraceResult>> out, TraversalStats&,
                   KernelStats&) const override {
     thread_local std::vector<PeerRay> in;

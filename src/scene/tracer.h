@@ -39,6 +39,23 @@ class SceneTracer {
   virtual bool culls_backfaces() const { return false; }
 };
 
+// The traversal name of tracers that bring their own (users' ray casters).
+inline constexpr const char* kNativeTraversal = "native";
+
+// A tracer that answers batches only (behind an ABI or a process): one ray is a batch of one.
+class BatchSceneTracer : public SceneTracer {
+ public:
+  std::optional<TraceResult> trace(const Ray& ray, TraversalStats& ts, KernelStats& ks) const final {
+    std::optional<TraceResult> out;
+    trace_many(std::span(&ray, 1), std::span(&out, 1), ts, ks);
+    return out;
+  }
+  void trace_many(std::span<const Ray> rays, std::span<std::optional<TraceResult>> out, TraversalStats& ts,
+                  KernelStats& ks) const override = 0;
+  bool counts_tests() const override { return false; }
+  std::string traversal() const override { return kNativeTraversal; }
+};
+
 // One of our kernels through one of our traversals of `bvh` (which must outlive it).
 std::unique_ptr<SceneTracer> make_bvh_tracer(const Bvh& bvh, const KernelInfo& kernel, TraversalKind kind);
 
