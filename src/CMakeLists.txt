@@ -44,6 +44,12 @@ add_library(wtcheck::scene ALIAS wtcheck_scene)
 target_link_libraries(wtcheck_scene PUBLIC wtcheck::bvh wtcheck::results wtcheck::generators wtcheck::oracle wtcheck::io fmt::fmt Threads::Threads
   PRIVATE embree)
 
+# Adapters for ray casters people ship (docs/peers.md): each a scene tracer, compiled when its
+# package is found. CGAL is always there (the oracle needs it).
+add_library(wtcheck_adapters STATIC adapters/adapters.cpp adapters/cgal_aabb.cpp)
+add_library(wtcheck::adapters ALIAS wtcheck_adapters)
+target_link_libraries(wtcheck_adapters PUBLIC wtcheck::scene PRIVATE CGAL::CGAL)
+
 # Case files and atomic writes.
 add_library(wtcheck_io STATIC io/case_io.cpp io/atomic_file.cpp io/json_file.cpp io/peer_process.cpp io/shared_object.cpp)
 add_library(wtcheck::io ALIAS wtcheck_io)

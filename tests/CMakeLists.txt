@@ -83,6 +83,14 @@ target_compile_definitions(test_peer PRIVATE
   WTCHECK_BRUTEFORCE_TRACER="$<TARGET_FILE:bruteforce_tracer>"
   WTCHECK_WT_PLUGIN="$<TARGET_FILE:watertight_plugin>")
 
+wtcheck_test(test_adapters test_adapters.cpp)
+target_link_libraries(test_adapters PRIVATE wtcheck::adapters)
+add_dependencies(test_adapters peer_watertight bruteforce_tracer embree_tracer)
+target_compile_definitions(test_adapters PRIVATE
+  WTCHECK_PEER="$<TARGET_FILE:peer_watertight>"
+  WTCHECK_BRUTEFORCE_TRACER="$<TARGET_FILE:bruteforce_tracer>"
+  WTCHECK_EMBREE_TRACER="$<TARGET_FILE:embree_tracer>")
+
 wtcheck_test(test_plugin test_plugin.cpp)
 wtcheck_test(test_merge test_merge.cpp)
 wtcheck_test(test_resume test_resume.cpp)

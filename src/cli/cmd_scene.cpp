@@ -17,6 +17,7 @@
 #include "reports/report_files.h"
 #include "reports/scene_report.h"
 #include "generators/rng.h"
+#include "adapters/adapters.h"
 #include "scene/abi_tracer.h"
 #include "scene/effects.h"
 #include "scene/ray_oracle.h"
@@ -140,13 +141,18 @@ int run(const SceneOptions& o) {
   std::vector<const KernelInfo*> kernels;
   std::vector<std::string> scene_kernels;
   std::vector<const TracerPlugin*> abi_tracers;  // --tracer: users' ray casters
+  std::vector<const AdapterInfo*> adapted;        // libraries people ship (src/adapters/)
   for (const std::string& name : spec.kernels) {
     if (name == "all") {
       for (const KernelInfo* k : parse_kernels(kflag, "all")) kernels.push_back(k);
       scene_kernels.assign(std::begin(kSceneKernels), std::end(kSceneKernels));
       abi_tracers = tracer_plugins();
+      adapted.clear();
+      for (const AdapterInfo& a : adapters()) adapted.push_back(&a);
     } else if (is_scene_kernel(name)) {
       scene_kernels.push_back(name);
+    } else if (const AdapterInfo* a = find_adapter(name)) {
+      adapted.push_back(a);
     } else if (name.rfind(kTracerPrefix, 0) == 0) {
       const TracerPlugin* p = find_tracer_plugin(name);
       if (!p) throw InputError(kflag, "", quote_input(name) + " is not a loaded tracer (load it with --tracer PATH.so)");
@@ -170,6 +176,7 @@ int run(const SceneOptions& o) {
     for (TraversalKind t : travs) names.push_back(std::string(k->name) + "+" + std::string(to_string(t)));
   for (const std::string& k : scene_kernels) names.push_back(k + "+" + k);
   for (const TracerPlugin* p : abi_tracers) names.push_back(p->name + "+" + kNativeTraversal);
+  for (const AdapterInfo* a : adapted) names.push_back(std::string(a->name) + "+" + kNativeTraversal);
   for (const std::string& g : spec.gate)
     if (std::find(names.begin(), names.end(), g) == names.end())
       throw InputError(o.gate.empty() ? source : "--gate", o.gate.empty() ? "gate" : "",
@@ -197,6 +204,7 @@ int run(const SceneOptions& o) {
     for (TraversalKind t : travs) tracers.push_back(make_bvh_tracer(bvh, *k, t));
   for (const std::string& k : scene_kernels) tracers.push_back(make_scene_kernel(k, soup));
   for (const TracerPlugin* p : abi_tracers) tracers.push_back(make_user_tracer(*p, mesh));
+  for (const AdapterInfo* a : adapted) tracers.push_back(a->make(mesh));
 
   std::vector<std::pair<std::string, Case>> cases;  // path under --out, case
   for (std::size_t ei = 0; ei < spec.effects.size(); ++ei) {
@@ -275,7 +283,7 @@ void add_scene_command(CLI::App& app, Action& action) {
                 "shorthand ray origin X,Y,Z before the shift (default: the sphere's center; required for files)");
   s->add_option("--rays", opts->rays, "rays per effect, kernel and traversal (default: the file's, or 1000000)");
   s->add_option("--kernels", opts->kernels,
-                "comma-separated kernel names (also embree, embree_robust, tracer:NAME of a --tracer), or all");
+                "comma-separated kernel names (also embree, embree_robust, cgal_aabb, tracer:NAME of a --tracer), or all");
   s->add_option("--traversals", opts->traversals, "standard, conservative, ize, or all");
   s->add_option("--threads", opts->threads, "worker threads (default: all cores)");
   s->add_option("--seed", opts->seed, "ray seed (default: the file's, or 1)");

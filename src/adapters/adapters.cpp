@@ -1,0 +1,22 @@
+#include "adapters/adapters.h"
+
+#include "adapters/cgal_aabb.h"
+
+namespace wtcheck {
+namespace {
+
+constexpr AdapterInfo kAdapters[] = {
+    {"cgal_aabb", "CGAL AABB_tree (Epick), first_intersection", &make_cgal_aabb_tracer},
+};
+
+}  // namespace
+
+std::span<const AdapterInfo> adapters() { return kAdapters; }
+
+const AdapterInfo* find_adapter(std::string_view name) {
+  for (const AdapterInfo& a : kAdapters)
+    if (name == a.name) return &a;
+  return nullptr;
+}
+
+}  // namespace wtcheck

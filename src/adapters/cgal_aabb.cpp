@@ -1,0 +1,74 @@
+// CGAL's AABB tree as a geometry-processing user would write it: Epick triangles built from
+// the float vertices (exact in double), a Ray_3 from the float origin and direction (exact
+// in double), `first_intersection` for the closest hit. CGAL returns the intersection as a
+// constructed double point (or a segment when the ray lies in a triangle's plane); t is
+// recovered from it as ((p - o) . d) / (d . d) in double and rounded to float. The ray's
+// range is applied to that t: a hit counts when tnear < t < tfar (CGAL's ray starts at its
+// origin and has no far end).
+#include "adapters/cgal_aabb.h"
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/version.h>
+
+#include <vector>
+
+namespace wtcheck {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Tri3 = K::Triangle_3;
+using Iterator = std::vector<Tri3>::const_iterator;
+using Primitive = CGAL::AABB_triangle_primitive<K, Iterator>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+
+K::Point_3 point(const Vec3f& v) { return K::Point_3(v[0], v[1], v[2]); }
+
+class CgalAabbTracer final : public SceneTracer {
+ public:
+  explicit CgalAabbTracer(const IndexedMesh& mesh) {
+    tris_.reserve(mesh.faces.size());
+    for (const auto& f : mesh.faces)
+      tris_.emplace_back(point(mesh.vertices[f[0]]), point(mesh.vertices[f[1]]), point(mesh.vertices[f[2]]));
+    tree_.insert(tris_.begin(), tris_.end());
+    tree_.build();
+    tree_.accelerate_distance_queries();
+  }
+  std::string kernel() const override { return "cgal_aabb"; }
+  std::string traversal() const override { return kNativeTraversal; }
+  bool counts_tests() const override { return false; }
+  std::string library() const override { return std::string("CGAL ") + CGAL_VERSION_STR + " AABB_tree (Epick)"; }
+  std::optional<TraceResult> trace(const Ray& ray, TraversalStats&, KernelStats&) const override {
+    const K::Point_3 o = point(ray.org);
+    const K::Vector_3 d(ray.dir[0], ray.dir[1], ray.dir[2]);
+    const auto hit = tree_.first_intersection(K::Ray_3(o, d));
+    if (!hit) return std::nullopt;
+    // The intersection: a point, or the segment of a ray in the triangle's plane (its
+    // nearer end).
+    K::Point_3 p;
+    if (const K::Point_3* q = boost::get<K::Point_3>(&hit->first)) {
+      p = *q;
+    } else if (const K::Segment_3* s = boost::get<K::Segment_3>(&hit->first)) {
+      p = (s->source() - o) * d < (s->target() - o) * d ? s->source() : s->target();
+    } else {
+      return std::nullopt;
+    }
+    const float t = float(((p - o) * d) / (d * d));
+    if (!(t > ray.tnear && t < ray.tfar)) return std::nullopt;
+    return TraceResult{t, std::uint32_t(hit->second - tris_.begin())};
+  }
+
+ private:
+  std::vector<Tri3> tris_;
+  Tree tree_;
+};
+
+}  // namespace
+
+std::unique_ptr<SceneTracer> make_cgal_aabb_tracer(const IndexedMesh& mesh) {
+  return std::make_unique<CgalAabbTracer>(mesh);
+}
+
+}  // namespace wtcheck

@@ -1,0 +1,119 @@
+// The positive control every ray caster under test gets before its counts mean anything:
+// on rays the oracle says must hit one triangle robustly (from the centre of a closed sphere
+// through each triangle's centroid) it reports that triangle at the right t, on rays that
+// must miss robustly (pointing away from the sphere) it reports nothing, and on the same
+// sphere with one triangle removed (the closed-mesh premise bypassed for this control only)
+// it reports the leaks through the hole. That proves the plumbing (indices, t, units) of the
+// adapters, the built-in Embree peers and the example tracers alike.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "adapters/adapters.h"
+#include "bvh/bvh.h"
+#include "geometry/float_bits.h"
+#include "oracle/oracle.h"
+#include "scene/abi_tracer.h"
+#include "scene/effects.h"
+#include "scene/meshes.h"
+
+namespace wtcheck {
+namespace {
+
+using MakeTracer = std::function<std::unique_ptr<SceneTracer>(const IndexedMesh&)>;
+
+struct Subject {
+  std::string name;
+  MakeTracer make;
+};
+
+// The adapters, the scene kernels, two example tracers and the example peer.
+std::size_t subject_count() { return adapters().size() + std::size(kSceneKernels) + 3; }
+
+std::vector<Subject> subjects() {
+  std::vector<Subject> s;
+  for (const AdapterInfo& a : adapters()) s.push_back({a.name, a.make});
+  for (const char* k : kSceneKernels)
+    s.push_back({k, [k](const IndexedMesh& m) { return make_scene_kernel(k, m.triangles()); }});
+  for (const char* path : {WTCHECK_EMBREE_TRACER, WTCHECK_BRUTEFORCE_TRACER}) {
+    const TracerPlugin* p = nullptr;
+    for (const TracerPlugin* q : tracer_plugins())
+      if (q->path == path) p = q;
+    if (!p) p = &load_tracer_plugin(path);
+    s.push_back({p->name, [p](const IndexedMesh& m) { return make_user_tracer(*p, m); }});
+  }
+  static const TracerPlugin& peer = register_command_tracer(std::string("control_peer=") + WTCHECK_PEER, 30);
+  s.push_back({peer.name, [](const IndexedMesh& m) { return make_user_tracer(peer, m); }});
+  return s;
+}
+
+Vec3f centroid(const Triangle& t) {
+  Vec3f c;
+  for (int k = 0; k < 3; ++k) c[k] = float((double(t[0][k]) + double(t[1][k]) + double(t[2][k])) / 3.0);
+  return c;
+}
+
+class AdapterControl : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(AdapterControl, HitsWhatMustBeHitMissesWhatMustBeMissedAndLeaksThroughAHole) {
+  static const std::vector<Subject> all = subjects();
+  ASSERT_EQ(all.size(), subject_count());
+  const Subject& subject = all.at(GetParam());
+  SCOPED_TRACE(subject.name);
+  const Vec3d centre(3, -2, 1);
+  const IndexedMesh mesh = uv_sphere(200, 1.0, centre);
+  const std::vector<Triangle> tris = mesh.triangles();
+  const auto tracer = subject.make(mesh);
+  const Vec3f o{float(centre[0]), float(centre[1]), float(centre[2])};
+  oracle::Stats st;
+  TraversalStats ts;
+  KernelStats ks;
+  std::size_t robust = 0;
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    const Vec3f c = centroid(tris[i]);
+    const Ray ray{o, Vec3f(c[0] - o[0], c[1] - o[1], c[2] - o[2]), 0.0f, INFINITY};
+    // The oracle: triangle i is hit robustly, and no other triangle is hit at all.
+    const oracle::PairResult r = oracle::classify(ray, tris[i], st);
+    ASSERT_EQ(r.category, oracle::Category::interior);
+    ASSERT_FALSE(r.in_band);
+    for (std::size_t j = 0; j < tris.size(); ++j) {
+      if (j == i) continue;
+      ASSERT_FALSE(oracle::is_hit(oracle::classify(ray, tris[j], st).category)) << i << " " << j;
+    }
+    ++robust;
+    const auto h = tracer->trace(ray, ts, ks);
+    ASSERT_TRUE(h.has_value()) << "ray " << i;
+    EXPECT_EQ(h->triangle, i);
+    EXPECT_LE(ulps_between(h->t, r.t), 64u) << h->t << " vs " << r.t;
+    // Pointing away from the sphere from outside it: must miss.
+    const Ray away{Vec3f(c[0] + 2 * (c[0] - o[0]), c[1] + 2 * (c[1] - o[1]), c[2] + 2 * (c[2] - o[2])), ray.dir, 0.0f,
+                   INFINITY};
+    for (const Triangle& t : tris) ASSERT_FALSE(oracle::is_hit(oracle::classify(away, t, st).category));
+    EXPECT_FALSE(tracer->trace(away, ts, ks).has_value()) << "ray " << i;
+  }
+  EXPECT_EQ(robust, tris.size());
+
+  // One triangle removed: the ray through its centroid leaks, and so do random interior rays.
+  IndexedMesh holed = mesh;
+  const std::size_t gone = tris.size() / 3;
+  holed.faces.erase(holed.faces.begin() + std::ptrdiff_t(gone));
+  const auto leaky = subject.make(holed);
+  const Vec3f c = centroid(tris[gone]);
+  EXPECT_FALSE(leaky->trace(Ray{o, Vec3f(c[0] - o[0], c[1] - o[1], c[2] - o[2]), 0.0f, INFINITY}, ts, ks).has_value());
+  const Bvh bvh = build_bvh(holed.triangles());
+  EffectConfig cfg;
+  cfg.kind = EffectKind::interior_visibility;
+  cfg.bvh = &bvh;
+  cfg.origins = {o};
+  cfg.rays = 20000;
+  cfg.tracers = {leaky.get()};
+  const EffectResult res = run_effect(cfg);
+  EXPECT_GT(res.rows[0].leaks, 0u);
+  EXPECT_EQ(res.rows[0].invalid_hits, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(All, AdapterControl, ::testing::Range<std::size_t>(0, subject_count()));
+
+}  // namespace
+}  // namespace wtcheck
