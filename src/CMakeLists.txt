@@ -49,6 +49,16 @@ target_link_libraries(wtcheck_scene PUBLIC wtcheck::bvh wtcheck::results wtcheck
 add_library(wtcheck_adapters STATIC adapters/adapters.cpp adapters/cgal_aabb.cpp)
 add_library(wtcheck::adapters ALIAS wtcheck_adapters)
 target_link_libraries(wtcheck_adapters PUBLIC wtcheck::scene PRIVATE CGAL::CGAL)
+# Bullet Physics (libbullet-dev, single precision; scripts/setup.sh installs it).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(WTCHECK_BULLET IMPORTED_TARGET bullet)
+if(WTCHECK_BULLET_FOUND)
+  target_sources(wtcheck_adapters PRIVATE adapters/bullet.cpp)
+  target_link_libraries(wtcheck_adapters PRIVATE PkgConfig::WTCHECK_BULLET)
+  target_compile_definitions(wtcheck_adapters PRIVATE WTCHECK_HAVE_BULLET=1)
+else()
+  message(STATUS "wtcheck: Bullet not found (libbullet-dev): the bullet adapter is left out")
+endif()
 
 # Case files and atomic writes.
 add_library(wtcheck_io STATIC io/case_io.cpp io/atomic_file.cpp io/json_file.cpp io/peer_process.cpp io/shared_object.cpp)

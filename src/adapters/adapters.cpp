@@ -1,12 +1,18 @@
 #include "adapters/adapters.h"
 
 #include "adapters/cgal_aabb.h"
+#ifdef WTCHECK_HAVE_BULLET
+#include "adapters/bullet.h"
+#endif
 
 namespace wtcheck {
 namespace {
 
 constexpr AdapterInfo kAdapters[] = {
     {"cgal_aabb", "CGAL AABB_tree (Epick), first_intersection", &make_cgal_aabb_tracer},
+#ifdef WTCHECK_HAVE_BULLET
+    {"bullet", "Bullet btBvhTriangleMeshShape through btCollisionWorld::rayTest", &make_bullet_tracer},
+#endif
 };
 
 }  // namespace
