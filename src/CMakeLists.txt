@@ -83,7 +83,7 @@ target_link_libraries(wtcheck_campaign PUBLIC
 find_package(benchmark REQUIRED)
 add_library(wtcheck_bench STATIC bench/bench_setup.cpp bench/bench_run.cpp bench/tee_reporter.cpp bench/cost_report.cpp)
 add_library(wtcheck::bench ALIAS wtcheck_bench)
-target_link_libraries(wtcheck_bench PUBLIC wtcheck::campaign wtcheck::scene wtcheck::oracle nlohmann_json::nlohmann_json
+target_link_libraries(wtcheck_bench PUBLIC wtcheck::campaign wtcheck::scene wtcheck::adapters wtcheck::oracle nlohmann_json::nlohmann_json
   PRIVATE benchmark::benchmark fmt::fmt)
 
 # The verifier's exact checks of the paper's claims (no CGAL: integer arithmetic).

@@ -33,6 +33,7 @@ wtcheck_test(test_bvh test_bvh.cpp)
 wtcheck_test(test_scene test_scene.cpp)
 wtcheck_test(test_verify test_verify.cpp)
 wtcheck_test(test_bench test_bench.cpp)
+target_link_libraries(test_bench PRIVATE wtcheck::adapters)
 wtcheck_test(test_exhaustive test_exhaustive.cpp)
 target_link_libraries(test_exhaustive PRIVATE wtcheck::verify_exhaustive)
 

@@ -18,6 +18,7 @@
 
 #include "bvh/traversal.h"
 #include "cli_fixture.h"
+#include "adapters/adapters.h"
 #include "generators/generator.h"
 #include "kernels/registry.h"
 #include "scene/tracer.h"
@@ -128,6 +129,8 @@ TEST_F(Bench, MeasuresEverythingAndPricesEachGuaranteeWithTheCampaignsFailures) 
       for (wtcheck::TraversalKind t : wtcheck::kTraversals)
         expected.push_back("trace/" + std::string(k.name) + "+" + std::string(wtcheck::to_string(t)) + "/" + s);
     for (const char* e : wtcheck::kSceneKernels) expected.push_back("trace/" + std::string(e) + "+" + e + "/" + s);
+    for (const wtcheck::AdapterInfo& a : wtcheck::adapters())
+      expected.push_back("trace/" + std::string(a.name) + "+native/" + s);
   }
   for (const std::string& n : expected) {
     EXPECT_TRUE(names.count(n)) << n << " missing from bench.json";
@@ -200,7 +203,9 @@ TEST_F(Bench, MeasuresEverythingAndPricesEachGuaranteeWithTheCampaignsFailures) 
   // The rays/s table has every tracer relative to embree_robust, and the build is recorded.
   const auto rays = table_after(md, "## Rays per second relative to `embree_robust`");
   ASSERT_FALSE(rays.empty()) << md;
-  EXPECT_EQ(rays.size(), 1 + wtcheck::all_kernels().size() * std::size(wtcheck::kTraversals) + 2) << md;
+  EXPECT_EQ(rays.size(), 1 + wtcheck::all_kernels().size() * std::size(wtcheck::kTraversals) + 2 +
+                             wtcheck::adapters().size())
+      << md;
   EXPECT_NE(md.find("-ffp-contract=off"), std::string::npos);
   EXPECT_NE(md.find("hardware threads"), std::string::npos);
 }

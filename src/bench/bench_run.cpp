@@ -75,11 +75,16 @@ void trace_rays(benchmark::State& state, const SceneTracer& tracer, const Sphere
   TraversalStats ts;
   KernelStats ks;
   std::uint64_t misses = 0;
+  // In batches, as the scene effects trace (a tracer behind an ABI or a process answers a
+  // batch in one call; ours loop over it).
+  constexpr std::size_t kBatch = 4096;
+  std::vector<std::optional<TraceResult>> hits(kBatch);
   for (auto _ : state)
-    for (const Ray& r : s.rays) {
-      const std::optional<TraceResult> h = tracer.trace(r, ts, ks);
-      misses += !h;
-      benchmark::DoNotOptimize(h);
+    for (std::size_t first = 0; first < s.rays.size(); first += kBatch) {
+      const std::size_t n = std::min(kBatch, s.rays.size() - first);
+      tracer.trace_many(std::span(s.rays).subspan(first, n), std::span(hits).first(n), ts, ks);
+      for (std::size_t i = 0; i < n; ++i) misses += !hits[i];
+      benchmark::DoNotOptimize(hits.data());
     }
   const double rays = double(state.iterations()) * double(s.rays.size());
   state.SetItemsProcessed(std::int64_t(rays));

@@ -1,7 +1,9 @@
 #include "bench/bench_setup.h"
 
+#include "adapters/adapters.h"
 #include "oracle/cgal_baseline.h"
 #include "oracle/oracle.h"
+#include "scene/abi_tracer.h"
 #include "scene/effects.h"
 #include "scene/meshes.h"
 
@@ -38,12 +40,15 @@ std::unique_ptr<SphereScene> make_sphere(const SphereSpec& spec, std::span<const
                                          std::uint64_t rays, std::uint64_t seed) {
   auto s = std::make_unique<SphereScene>();
   s->spec = spec;
-  const std::vector<Triangle> soup = uv_sphere(spec.triangles, 1.0, Vec3d(spec.shift, 0, 0)).triangles();
+  s->mesh = uv_sphere(spec.triangles, 1.0, Vec3d(spec.shift, 0, 0));
+  const std::vector<Triangle> soup = s->mesh.triangles();
   s->triangles = soup.size();
   s->bvh = build_bvh(soup);
   for (const KernelInfo* k : kernels)
     for (TraversalKind t : kTraversals) s->tracers.push_back(make_bvh_tracer(s->bvh, *k, t));
   for (const char* name : kSceneKernels) s->tracers.push_back(make_scene_kernel(name, soup));
+  for (const AdapterInfo& a : adapters()) s->tracers.push_back(a.make(s->mesh));
+  for (const TracerPlugin* p : tracer_plugins()) s->tracers.push_back(make_user_tracer(*p, s->mesh));
   EffectConfig e;
   e.kind = EffectKind::interior_visibility;
   e.origins = {Vec3f(float(spec.shift), 0.0f, 0.0f)};

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bvh/bvh.h"
+#include "geometry/indexed_mesh.h"
 #include "generators/generator.h"
 #include "geometry/case.h"
 #include "kernels/registry.h"
@@ -44,8 +45,10 @@ std::span<const SphereSpec> sphere_specs(bool all);
 struct SphereScene {
   SphereSpec spec{};
   std::uint64_t triangles = 0;
+  IndexedMesh mesh;
   Bvh bvh;
-  // Every kernel through every traversal (kernel-major), then embree and embree_robust.
+  // Every kernel through every traversal (kernel-major), then embree and embree_robust, the
+  // adapters and the users' tracers (--tracer, --tracer-cmd).
   std::vector<std::unique_ptr<SceneTracer>> tracers;
   std::vector<Ray> rays;  // interior_visibility's rays from the centre (scene/effects.h)
 };

@@ -117,7 +117,8 @@ int run(const SceneOptions& o) {
       if (!value.empty()) throw InputError(flag, "", "applies to the --mesh shorthand only; set it in the scene file");
   const std::string source = o.file.empty() ? "--mesh" : o.file;
   const std::filesystem::path out = check_out_folder("--out", o.out);
-  SceneSpec spec = o.file.empty() ? shorthand_scene(o) : load_scene_file(o.file);
+  SceneSpec spec = o.file.empty() ? shorthand_scene(o)
+                                   : load_scene_file(o.file, [](const std::string& n) { return find_adapter(n) != nullptr; });
   // Flags override the file.
   if (!o.rays.empty()) {
     const std::uint64_t rays = parse_count("--rays", o.rays, 10'000'000'000ull);

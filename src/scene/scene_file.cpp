@@ -143,7 +143,8 @@ EffectSpec read_effect(const Reader& r, const json& j, const std::string& f) {
 
 }  // namespace
 
-SceneSpec scene_from_json(const json& j, const std::string& source, const std::filesystem::path& base) {
+SceneSpec scene_from_json(const json& j, const std::string& source, const std::filesystem::path& base,
+                          const KernelNameCheck& also) {
   const Reader r{source};
   r.only_keys(j, "", {"format", "name", "geometry", "kernels", "traversals", "seed", "effects", "gate"});
   if (!j.contains("format") || !j["format"].is_string() || j["format"].get<std::string>() != kSceneFormat)
@@ -154,7 +155,11 @@ SceneSpec scene_from_json(const json& j, const std::string& source, const std::f
   s.geometry = read_geometry(r, j["geometry"], base);
   if (j.contains("kernels"))
     s.kernels = r.names(j["kernels"], "kernels",
-                        [](const std::string& n) { return find_kernel(n) != nullptr || is_scene_kernel(n); }, "kernel");
+                        [&](const std::string& n) {
+                          return find_kernel(n) != nullptr || is_scene_kernel(n) || n.rfind("tracer:", 0) == 0 ||
+                                 (also && also(n));
+                        },
+                        "kernel");
   if (j.contains("traversals"))
     s.traversals = r.names(j["traversals"], "traversals",
                            [](const std::string& n) { return traversal_from_string(n).has_value(); }, "traversal");
@@ -170,8 +175,8 @@ SceneSpec scene_from_json(const json& j, const std::string& source, const std::f
   return s;
 }
 
-SceneSpec load_scene_file(const std::filesystem::path& path) {
-  return scene_from_json(read_json_file(path), path.string(), path.parent_path());
+SceneSpec load_scene_file(const std::filesystem::path& path, const KernelNameCheck& also) {
+  return scene_from_json(read_json_file(path), path.string(), path.parent_path(), also);
 }
 
 Vec3d place_point(const GeometrySpec& g, const Vec3d& p) {

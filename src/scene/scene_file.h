@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -54,8 +55,12 @@ struct SceneSpec {
   std::vector<std::string> gate;  // kernel+traversal pairs that must not leak
 };
 
-SceneSpec load_scene_file(const std::filesystem::path& path);
-SceneSpec scene_from_json(const nlohmann::json& j, const std::string& source, const std::filesystem::path& base);
+// Which kernel names a scene may list: registered kernels, the scene kernels (Embree),
+// tracer:NAME and anything `also` accepts (the adapters, which live above this module).
+using KernelNameCheck = std::function<bool(const std::string&)>;
+SceneSpec load_scene_file(const std::filesystem::path& path, const KernelNameCheck& also = {});
+SceneSpec scene_from_json(const nlohmann::json& j, const std::string& source, const std::filesystem::path& base,
+                          const KernelNameCheck& also = {});
 
 // The transformed mesh, premise-checked when it comes from a file (a file mesh must be
 // closed for a leak count to mean anything). `source` names the scene file in errors.
