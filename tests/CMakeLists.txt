@@ -92,6 +92,11 @@ target_compile_definitions(test_adapters PRIVATE
   WTCHECK_BRUTEFORCE_TRACER="$<TARGET_FILE:bruteforce_tracer>"
   WTCHECK_EMBREE_TRACER="$<TARGET_FILE:embree_tracer>")
 
+wtcheck_test(test_peers_cli test_peers_cli.cpp)
+target_link_libraries(test_peers_cli PRIVATE wtcheck::adapters)
+add_dependencies(test_peers_cli embree_tracer)
+target_compile_definitions(test_peers_cli PRIVATE WTCHECK_EMBREE_TRACER="$<TARGET_FILE:embree_tracer>")
+
 wtcheck_test(test_plugin test_plugin.cpp)
 wtcheck_test(test_merge test_merge.cpp)
 wtcheck_test(test_resume test_resume.cpp)

@@ -19,5 +19,6 @@ void add_paper_table_command(CLI::App& app, Action& action);
 void add_merge_command(CLI::App& app, Action& action);
 void add_report_command(CLI::App& app, Action& action);
 void add_bench_command(CLI::App& app, Action& action);
+void add_peers_command(CLI::App& app, Action& action);
 
 }  // namespace wtcheck::cli

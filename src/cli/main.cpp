@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   wtcheck::cli::add_report_command(app, action);
   wtcheck::cli::add_bench_command(app, action);
   wtcheck::cli::add_merge_command(app, action);
+  wtcheck::cli::add_peers_command(app, action);
   std::vector<std::string> plugins;
   wtcheck::cli::add_plugin_options(app, plugins);
   wtcheck::cli::PeerOptions peers;

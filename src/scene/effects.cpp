@@ -154,6 +154,7 @@ EffectResult run_effect(const EffectConfig& cfg) {
       std::vector<Ray> rays;
       std::vector<RayAnalysis> analyses;
       std::vector<std::optional<TraceResult>> hits;
+      std::vector<char> invalid;
       for (;;) {
         const std::uint64_t first = next.fetch_add(kChunk);
         if (first >= ray_end) break;
@@ -177,9 +178,11 @@ EffectResult run_effect(const EffectConfig& cfg) {
           const auto t0 = Clock::now();
           cfg.tracers[c]->trace_many(std::span(rays.data(), n), std::span(hits.data(), n), ts, ks);
           row.seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+          invalid.assign(n, 0);
           for (std::uint64_t i = 0; i < n; ++i)
             if (hits[i] && invalid_hit(*hits[i], rays[i], triangles)) {
               ++row.invalid_hits;
+              invalid[i] = 1;
               hits[i].reset();
             }
           row.rays += n;
@@ -216,6 +219,8 @@ EffectResult run_effect(const EffectConfig& cfg) {
                 break;
               }
             }
+            // An invalid answer that is not also a leak is saved as what it is.
+            if (!finding && invalid[i]) finding = "invalid_hit";
             if (!finding) continue;
             const std::string f = finding;
             if (f == "leak") ++row.leaks;

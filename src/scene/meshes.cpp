@@ -8,10 +8,10 @@
 
 namespace wtcheck {
 
-Mesh uv_sphere(std::uint64_t approx_triangles, double radius, const Vec3d& center) {
-  // 2 S (R - 1) = N with S = 2 (R - 1): R - 1 = sqrt(N / 4).
-  const std::uint32_t rings = std::max<std::uint32_t>(3, std::uint32_t(std::lround(std::sqrt(double(approx_triangles) / 4.0))) + 1);
-  const std::uint32_t slices = 2 * (rings - 1);
+namespace {
+
+// R rings (poles included as rings 0 and R) and S slices: 2 S (R - 1) triangles.
+Mesh uv_grid(std::uint32_t rings, std::uint32_t slices, double radius, const Vec3d& center) {
   Mesh m;
   auto put = [&](double x, double y, double z) {
     m.vertices.push_back(Vec3f(float(center[0] + radius * x), float(center[1] + radius * y), float(center[2] + radius * z)));
@@ -39,6 +39,21 @@ Mesh uv_sphere(std::uint64_t approx_triangles, double radius, const Vec3d& cente
   for (std::uint32_t s = 0; s < slices; ++s)
     m.faces.push_back({south, ring_vertex(rings - 1, s + 1), ring_vertex(rings - 1, s)});
   return m;
+}
+
+}  // namespace
+
+Mesh uv_sphere(std::uint64_t approx_triangles, double radius, const Vec3d& center) {
+  // 2 S (R - 1) = N with S = 2 (R - 1): R - 1 = sqrt(N / 4).
+  const std::uint32_t rings = std::max<std::uint32_t>(3, std::uint32_t(std::lround(std::sqrt(double(approx_triangles) / 4.0))) + 1);
+  return uv_grid(rings, 2 * (rings - 1), radius, center);
+}
+
+Mesh needle_sphere(std::uint64_t approx_triangles, double radius, const Vec3d& center) {
+  constexpr std::uint32_t kRings = 8;
+  const std::uint32_t slices =
+      std::max<std::uint32_t>(3, std::uint32_t(std::lround(double(approx_triangles) / (2.0 * (kRings - 1)))));
+  return uv_grid(kRings, slices, radius, center);
 }
 
 Mesh icosphere(std::uint64_t approx_triangles, double radius, const Vec3d& center) {

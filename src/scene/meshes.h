@@ -15,6 +15,11 @@ using Mesh = IndexedMesh;
 // at least R = 3 (16 triangles: with R = 2 the two fans coincide).
 Mesh uv_sphere(std::uint64_t approx_triangles, double radius, const Vec3d& center);
 
+// A vertex-rich closed sphere of needles: 8 rings and S = N / 14 slices, so the two poles
+// are fans of S triangles and every triangle is a needle (for N = 40,000: 2,857 slices,
+// triangles about 180 times longer than wide).
+Mesh needle_sphere(std::uint64_t approx_triangles, double radius, const Vec3d& center);
+
 // An icosphere: the icosahedron subdivided L times (20 * 4^L triangles, L chosen so the
 // count is nearest to `approx_triangles` in ratio), vertices projected onto the sphere.
 Mesh icosphere(std::uint64_t approx_triangles, double radius, const Vec3d& center);

@@ -1,0 +1,82 @@
+#include "reports/peers_report.h"
+
+#include <cctype>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "reports/text_format.h"
+
+namespace wtcheck {
+
+using nlohmann::json;
+
+void split_library(const std::string& text, std::string& library, std::string& version) {
+  std::istringstream in(text);
+  std::string word, before;
+  library = text;
+  version.clear();
+  while (in >> word) {
+    if (std::isdigit(static_cast<unsigned char>(word[0]))) {
+      library = before;
+      version = word;
+      return;
+    }
+    before += (before.empty() ? "" : " ") + word;
+  }
+}
+
+json peers_to_json(const PeersResult& r) {
+  json rows = json::array();
+  for (const SceneRow& row : r.rows) {
+    std::string library, version;
+    split_library(row.library.empty() ? "wtcheck " + r.build.version : row.library, library, version);
+    rows.push_back({{"kernel", row.kernel},
+                    {"traversal", row.traversal},
+                    {"scene", row.scene},
+                    {"effect", row.effect},
+                    {"rays", row.rays},
+                    {"leaks", row.leaks},
+                    {"false_hits", row.judged_grazing ? json(row.false_hits) : json(nullptr)},
+                    {"wrong_closest", row.judged_closest ? json(row.wrong_closest) : json(nullptr)},
+                    {"invalid_hits", row.invalid_hits},
+                    {"rays_per_second", row.rays_per_second()},
+                    {"library", library},
+                    {"version", version},
+                    {"saved", [&] {
+                       json s = json::array();
+                       for (const SavedRay& x : row.saved) s.push_back({{"ray_index", x.ray_index}, {"finding", x.finding}, {"file", x.file}});
+                       return s;
+                     }()}});
+  }
+  return {{"format", kPeersFormat},
+          {"version", r.build.version},
+          {"seed", r.seed},
+          {"rays", r.rays},
+          {"threads", r.threads},
+          {"wall_seconds", r.wall_seconds},
+          {"build", {{"compiler", r.build.compiler}, {"flags", r.build.flags}, {"fp_flags", r.build.fp_flags},
+                     {"build_type", r.build.build_type}}},
+          {"scenes", r.scenes},
+          {"results", rows}};
+}
+
+std::string peers_markdown(const PeersResult& r) {
+  std::string md = fmt::format("# wtcheck peers\n\nseed {}, {} rays per effect (interior_visibility; half as many for "
+                               "exact_closest_hit and grazing_visibility), {} threads, {:.1f} s; build: {} `{}`\n\n",
+                               r.seed, group_digits(r.rays), r.threads, r.wall_seconds, r.build.compiler, r.build.flags);
+  for (const std::string& s : r.scenes) md += "- " + s + "\n";
+  md += "\n| tracer | scene | effect | rays | leaks | wrong closest | false hits | invalid hits | Mrays/s | library |\n"
+        "|---|---|---|--:|--:|--:|--:|--:|--:|---|\n";
+  for (const SceneRow& row : r.rows)
+    md += fmt::format("| {}+{} | {} | {} | {} | {} | {} | {} | {} | {:.2f} | {} |\n", md_cell(row.kernel),
+                      md_cell(row.traversal), md_cell(row.scene), row.effect, group_digits(row.rays), group_digits(row.leaks),
+                      row.judged_closest ? group_digits(row.wrong_closest) : "-",
+                      row.judged_grazing ? group_digits(row.false_hits) : "-", group_digits(row.invalid_hits),
+                      row.rays_per_second() / 1e6, md_cell(row.library.empty() ? "wtcheck" : row.library));
+  md += "\nEvery ray caster here passed the positive control of tests/test_adapters.cpp (right triangle and t on "
+        "robust hits, no hit on robust misses, leaks through a hole). Saved failing rays: peers.json, `saved`.\n";
+  return md;
+}
+
+}  // namespace wtcheck
