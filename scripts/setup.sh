@@ -9,7 +9,7 @@ packages=(
   libcgal-dev libboost-dev libgmp-dev libmpfr-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libtbb-dev libembree-dev gappa
-  libbullet-dev
+  libbullet-dev libopenscenegraph-dev
   chromium
 )
 # Opt-in, not in CI's set-up: `setup.sh --fuzz` adds clang with libFuzzer and the

@@ -59,6 +59,15 @@ if(WTCHECK_BULLET_FOUND)
 else()
   message(STATUS "wtcheck: Bullet not found (libbullet-dev): the bullet adapter is left out")
 endif()
+# OpenSceneGraph (libopenscenegraph-dev; scripts/setup.sh installs it).
+pkg_check_modules(WTCHECK_OSG IMPORTED_TARGET openscenegraph-osg openscenegraph-osgUtil)
+if(WTCHECK_OSG_FOUND)
+  target_sources(wtcheck_adapters PRIVATE adapters/osg.cpp)
+  target_link_libraries(wtcheck_adapters PRIVATE PkgConfig::WTCHECK_OSG)
+  target_compile_definitions(wtcheck_adapters PRIVATE WTCHECK_HAVE_OSG=1)
+else()
+  message(STATUS "wtcheck: OpenSceneGraph not found (libopenscenegraph-dev): the osg adapters are left out")
+endif()
 
 # Case files and atomic writes.
 add_library(wtcheck_io STATIC io/case_io.cpp io/atomic_file.cpp io/json_file.cpp io/peer_process.cpp io/shared_object.cpp)

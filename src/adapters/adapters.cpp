@@ -4,6 +4,9 @@
 #ifdef WTCHECK_HAVE_BULLET
 #include "adapters/bullet.h"
 #endif
+#ifdef WTCHECK_HAVE_OSG
+#include "adapters/osg.h"
+#endif
 
 namespace wtcheck {
 namespace {
@@ -12,6 +15,10 @@ constexpr AdapterInfo kAdapters[] = {
     {"cgal_aabb", "CGAL AABB_tree (Epick), first_intersection", &make_cgal_aabb_tracer},
 #ifdef WTCHECK_HAVE_BULLET
     {"bullet", "Bullet btBvhTriangleMeshShape through btCollisionWorld::rayTest", &make_bullet_tracer},
+#endif
+#ifdef WTCHECK_HAVE_OSG
+    {"osg", "OpenSceneGraph LineSegmentIntersector over a kd-tree, float precision hint", &make_osg_tracer},
+    {"osg_double", "OpenSceneGraph LineSegmentIntersector over a kd-tree, double precision hint", &make_osg_double_tracer},
 #endif
 };
 

@@ -1,7 +1,8 @@
 // Adapters for ray casters that real products use, each a SceneTracer over a scene's
 // indexed mesh, named as a scene kernel (its rows are NAME+native) and compiled in when its
 // package is found: `cgal_aabb` (CGAL's AABB_tree with the Epick kernel, as a
-// geometry-processing user writes it) and `bullet` (Bullet Physics, libbullet-dev). docs/peers.md says what each library promises and how
+// geometry-processing user writes it), `bullet` (Bullet Physics, libbullet-dev), `osg` and
+// `osg_double` (OpenSceneGraph's LineSegmentIntersector, libopenscenegraph-dev). docs/peers.md says what each library promises and how
 // our float ray is mapped to its API.
 #pragma once
 
