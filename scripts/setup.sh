@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs wtcheck's build and test dependencies from Debian packages.
+# Installs wtcheck's build and test dependencies from Debian packages, and the three.js
+# peer's npm packages from its lockfile (peers/threejs).
 # Idempotent: when every package is already present it installs nothing.
 # Must run as root (or through sudo) on Debian 12.
 set -euo pipefail
@@ -18,6 +19,10 @@ if [ "${1:-}" = "--fuzz" ]; then
   packages+=(clang libclang-rt-14-dev afl++)
 fi
 
+# Node.js and npm for the three.js peer (peers/threejs): Debian's, unless the machine has them.
+if ! command -v node >/dev/null 2>&1; then packages+=(nodejs); fi
+if ! command -v npm >/dev/null 2>&1; then packages+=(npm); fi
+
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
@@ -25,7 +30,20 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# The three.js peer's npm packages, pinned by its lockfile (npm ci: exactly the locked
+# versions); only when they are missing or the lockfile changed since.
+install_threejs() {
+  local dir
+  dir="$(cd "$(dirname "$0")/.." && pwd)/peers/threejs"
+  if [ -f "$dir/node_modules/.package-lock.json" ] && cmp -s "$dir/package-lock.json" "$dir/node_modules/.wtcheck-lock"; then
+    return 0
+  fi
+  echo "setup: npm ci in $dir" >&2
+  (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error && cp package-lock.json node_modules/.wtcheck-lock)
+}
+
 if [ ${#missing[@]} -eq 0 ]; then
+  install_threejs
   exit 0
 fi
 
@@ -37,3 +55,4 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 "${as_root[@]}" apt-get update -qq
 "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+install_threejs

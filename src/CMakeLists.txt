@@ -68,6 +68,18 @@ if(WTCHECK_OSG_FOUND)
 else()
   message(STATUS "wtcheck: OpenSceneGraph not found (libopenscenegraph-dev): the osg adapters are left out")
 endif()
+# three.js through the process protocol: Node.js and peers/threejs/node_modules (npm ci from
+# the lockfile, run by scripts/setup.sh; nothing is downloaded at build time).
+find_program(WTCHECK_NODE node)
+if(WTCHECK_NODE AND EXISTS ${PROJECT_SOURCE_DIR}/peers/threejs/node_modules/three/package.json AND
+   EXISTS ${PROJECT_SOURCE_DIR}/peers/threejs/node_modules/three-mesh-bvh/package.json)
+  target_sources(wtcheck_adapters PRIVATE adapters/threejs.cpp)
+  target_compile_definitions(wtcheck_adapters PRIVATE WTCHECK_HAVE_THREEJS=1
+    WTCHECK_THREEJS_COMMAND="'${WTCHECK_NODE}' '${PROJECT_SOURCE_DIR}/peers/threejs/peer.mjs'")
+  target_compile_definitions(wtcheck_adapters PUBLIC WTCHECK_HAVE_THREEJS_ADAPTER=1)
+else()
+  message(STATUS "wtcheck: Node.js or peers/threejs/node_modules not found (scripts/setup.sh): the threejs adapters are left out")
+endif()
 
 # Case files and atomic writes.
 add_library(wtcheck_io STATIC io/case_io.cpp io/atomic_file.cpp io/json_file.cpp io/peer_process.cpp io/shared_object.cpp)

@@ -12,6 +12,11 @@
 
 #include "adapters/adapters.h"
 #include "bvh/bvh.h"
+#include "campaign/campaign.h"
+#include "kernels/command_kernel.h"
+#ifdef WTCHECK_HAVE_THREEJS_ADAPTER
+#include "adapters/threejs.h"
+#endif
 #include "geometry/float_bits.h"
 #include "oracle/oracle.h"
 #include "scene/abi_tracer.h"
@@ -117,3 +122,29 @@ INSTANTIATE_TEST_SUITE_P(All, AdapterControl, ::testing::Range<std::size_t>(0, s
 
 }  // namespace
 }  // namespace wtcheck
+
+#ifdef WTCHECK_HAVE_THREEJS_ADAPTER
+namespace wtcheck {
+namespace {
+
+// three.js pair by pair (Ray.intersectTriangle, in double): on `random`, where almost every
+// pair is robust, it answers every robust hit and every robust miss as the oracle does.
+TEST(ThreejsRay, AnswersRobustPairsAsTheOracleDoes) {
+  CampaignConfig cfg;
+  cfg.kernels = {&register_named_command_kernel(kThreejsRayKernel, *threejs_command(), 30)};
+  cfg.generators = {find_generator("random")};
+  cfg.cases = 3000;
+  cfg.threads = 2;
+  const CampaignResult r = run_campaign(cfg, {});
+  const Counts& c = r.rows.at(0).counts;
+  EXPECT_EQ(c.pairs, 3000u);
+  EXPECT_EQ(c.false_negatives, 0u);
+  EXPECT_EQ(c.false_positives, 0u);
+  EXPECT_EQ(c.nonfinite_results, 0u);
+  // Hits were reported (the oracle's interior pairs), not only misses.
+  EXPECT_GT(r.generators.at(0).categories[int(oracle::Category::interior)], 100u);
+}
+
+}  // namespace
+}  // namespace wtcheck
+#endif

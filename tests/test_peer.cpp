@@ -102,8 +102,9 @@ TEST_F(Peer, FailingPeersAreNamedWithHowFarTheyGotAndExitTwo) {
   r = run({"campaign", "--kernel-cmd", "pw=" + peer(), "--peer-timeout", "0", "--out", "o"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--peer-timeout"), std::string::npos) << r.err;
+  // Two worker threads: the error of the one that meets the crash reaches the command.
   r = run({"campaign", "--kernel-cmd", "pw=" + peer("--crash-after 10"), "--kernels", "cmd:pw", "--cases", "100",
-           "--threads", "1", "--out", "o"});
+           "--threads", "2", "--out", "o"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--kernel-cmd pw"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("crashed"), std::string::npos) << r.err;

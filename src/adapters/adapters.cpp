@@ -7,6 +7,9 @@
 #ifdef WTCHECK_HAVE_OSG
 #include "adapters/osg.h"
 #endif
+#ifdef WTCHECK_HAVE_THREEJS
+#include "adapters/threejs.h"
+#endif
 
 namespace wtcheck {
 namespace {
@@ -19,6 +22,9 @@ constexpr AdapterInfo kAdapters[] = {
 #ifdef WTCHECK_HAVE_OSG
     {"osg", "OpenSceneGraph LineSegmentIntersector over a kd-tree, float precision hint", &make_osg_tracer},
     {"osg_double", "OpenSceneGraph LineSegmentIntersector over a kd-tree, double precision hint", &make_osg_double_tracer},
+#endif
+#ifdef WTCHECK_HAVE_THREEJS
+    {"threejs", "three.js Mesh raycast over three-mesh-bvh, through the process protocol", &make_threejs_tracer},
 #endif
 };
 

@@ -83,7 +83,12 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
   }
 
   const auto start = Clock::now();
-  auto worker = [&](unsigned tid) {
+  // A kernel behind a process (cmd:NAME) can fail with an InputError in any worker: the first
+  // error stops every worker and is rethrown on the calling thread.
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  std::atomic<bool> failed{false};
+  auto work = [&](unsigned tid) {
     Accum& a = acc[tid];
     std::vector<Case> cases;
     std::vector<std::vector<oracle::PairResult>> verdicts;
@@ -92,7 +97,7 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
     MetamorphicChecker metamorphic;
     std::vector<EdgeSample> samples;
     for (;;) {
-      if (cfg.stop && cfg.stop->load()) break;
+      if ((cfg.stop && cfg.stop->load()) || failed.load()) break;
       const std::uint64_t chunk = next_chunk.fetch_add(1);
       if (chunk >= total_chunks) break;
       const std::size_t g = std::size_t(chunk / chunks_per_gen);
@@ -178,10 +183,20 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
       if (cfg.progress) cfg.progress(d, slice * G);
     }
   };
+  auto worker = [&](unsigned tid) {
+    try {
+      work(tid);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      failed = true;
+    }
+  };
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, t);
   worker(0);
   for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
 
   // Merge the per-thread accumulators; sums and maxima do not depend on the order.
   CampaignResult res;

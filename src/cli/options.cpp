@@ -7,7 +7,9 @@
 
 #include <unistd.h>
 
+#include "adapters/threejs.h"
 #include "io/input_error.h"
+#include "kernels/command_kernel.h"
 
 namespace wtcheck::cli {
 std::vector<std::string> split_list(const std::string& text) {
@@ -80,6 +82,11 @@ std::vector<const KernelInfo*> parse_kernels(const std::string& flag, const std:
       for (const KernelInfo* k : v) add(k);
     } else if (const KernelInfo* k = find_kernel(name)) {
       add(k);
+#ifdef WTCHECK_HAVE_THREEJS_ADAPTER
+    } else if (name == kThreejsRayKernel) {
+      // three.js pair by pair: its program starts when a command first names it.
+      add(&register_named_command_kernel(name, *threejs_command(), 30));
+#endif
     } else {
       throw InputError(flag, "", "unknown name " + quote_input(name) + "; valid: all, all@fma, all@fastmath, " + kernel_names());
     }

@@ -84,12 +84,31 @@ void PeerProcess::fail(const std::string& what) {
   throw InputError(label_, "", what + " (after " + std::to_string(answered_) + " answered)");
 }
 
+std::string PeerProcess::ended_how() {
+  if (!ended_.empty()) return ended_;
+  int status = 0;
+  // A pipe breaks a moment before the process can be reaped: wait up to a second.
+  bool reaped = false;
+  for (int i = 0; i < 100 && !reaped && pid_ > 0; ++i) {
+    reaped = ::waitpid(pid_, &status, WNOHANG) == pid_;
+    if (!reaped) ::usleep(10000);
+  }
+  if (!reaped) return "closed its end of the pipes";
+  pid_ = -1;
+  // Through `sh -c` a signal that kills the program shows as the shell's status 128 + N.
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 0;
+  ended_ = WIFSIGNALED(status) ? "crashed (signal " + std::to_string(WTERMSIG(status)) + ")"
+           : code > 128 && code < 128 + 65 ? "crashed (signal " + std::to_string(code - 128) + ")"
+                                           : "exited with status " + std::to_string(code);
+  return ended_;
+}
+
 void PeerProcess::write_all(const void* data, std::size_t n) {
   const char* p = static_cast<const char*>(data);
   while (n > 0) {
     const ssize_t w = ::write(to_peer_, p, n);
     if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) fail(errno == EPIPE ? "exited or closed its input early" : std::string("write failed: ") + std::strerror(errno));
+    if (w <= 0) fail(errno == EPIPE ? ended_how() + " before it read all it was sent" : std::string("write failed: ") + std::strerror(errno));
     p += w;
     n -= std::size_t(w);
   }
@@ -108,23 +127,7 @@ void PeerProcess::read_all(void* data, std::size_t n, const char* what) {
     const ssize_t got = ::read(from_peer_, p, n);
     if (got < 0 && errno == EINTR) continue;
     if (got <= 0) {
-      int status = 0;
-      std::string how = "closed its output";
-      // The output closes a moment before the process can be reaped: wait up to a second.
-      bool reaped = false;
-      for (int i = 0; i < 100 && !reaped; ++i) {
-        reaped = ::waitpid(pid_, &status, WNOHANG) == pid_;
-        if (!reaped) ::usleep(10000);
-      }
-      if (reaped) {
-        pid_ = -1;
-        // Through `sh -c` a signal that kills the program shows as the shell's status 128 + N.
-        const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 0;
-        how = WIFSIGNALED(status) ? "crashed (signal " + std::to_string(WTERMSIG(status)) + ")"
-              : code > 128 && code < 128 + 65 ? "crashed (signal " + std::to_string(code - 128) + ")"
-                                              : "exited with status " + std::to_string(code);
-      }
-      fail(how + " before it answered " + what);
+      fail(ended_how() + " before it answered " + what);
     }
     p += got;
     n -= std::size_t(got);

@@ -58,6 +58,8 @@ class PeerProcess {
   void read_all(void* data, std::size_t n, const char* what);
   std::uint32_t read_u32(const char* what);
   [[noreturn]] void fail(const std::string& what);
+  // How the process ended ("crashed (signal 6)", "exited with status 0"), once it has.
+  std::string ended_how();
   void batch(std::uint32_t tag, const void* items, std::size_t item_bytes, std::size_t n, PeerHit* hits);
 
   std::string label_;
@@ -67,6 +69,7 @@ class PeerProcess {
   std::uint32_t flags_ = 0;
   std::string name_, library_;
   std::uint64_t answered_ = 0;
+  std::string ended_;  // how the process ended, once reaped
   std::mutex mutex_;
 };
 

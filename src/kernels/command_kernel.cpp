@@ -51,6 +51,15 @@ class CommandKernel final : public Kernel {
   mutable PeerProcess peer_;
 };
 
+const KernelInfo& register_as(const std::string& name, const std::string& label, const std::string& command,
+                              double timeout_seconds) {
+  if (find_kernel(name)) throw InputError(label, "", "kernel '" + name + "' is already registered");
+  auto k = std::make_unique<CommandKernel>(label, command, timeout_seconds);
+  const std::string library = k->peer().library();
+  return register_external_kernel(name, "a program through the process protocol" + (library.empty() ? std::string() : ": " + library),
+                                  label, std::move(k));
+}
+
 }  // namespace
 
 const KernelInfo& register_command_kernel(const std::string& spec, double timeout_seconds) {
@@ -59,13 +68,12 @@ const KernelInfo& register_command_kernel(const std::string& spec, double timeou
   if (eq == std::string::npos || !valid_user_name(name) || eq + 1 == spec.size())
     throw InputError("--kernel-cmd", "", std::string("expected NAME=COMMAND with NAME of ") + kUserNameRule + ", got " +
                                              quote_input(spec));
-  const std::string label = "--kernel-cmd " + name;
-  if (find_kernel("cmd:" + name)) throw InputError(label, "", "kernel 'cmd:" + name + "' is already registered");
-  auto k = std::make_unique<CommandKernel>(label, spec.substr(eq + 1), timeout_seconds);
-  const std::string library = k->peer().library();
-  return register_external_kernel("cmd:" + name, "a program through the process protocol" +
-                                                     (library.empty() ? std::string() : ": " + library),
-                                  label, std::move(k));
+  return register_as("cmd:" + name, "--kernel-cmd " + name, spec.substr(eq + 1), timeout_seconds);
+}
+
+const KernelInfo& register_named_command_kernel(const std::string& name, const std::string& command,
+                                                double timeout_seconds) {
+  return register_as(name, "the " + name + " adapter (" + command + ")", command, timeout_seconds);
 }
 
 }  // namespace wtcheck
