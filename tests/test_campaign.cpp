@@ -1,4 +1,4 @@
-// The campaign engine: determinism across thread counts, the predictions
+// The campaign engine: determinism across thread counts, the predictions
 // on edge_aimed, the gate, and saved failures that replay from the file alone.
 #include <gtest/gtest.h>
 
@@ -55,7 +55,7 @@ TEST(Campaign, DifferentSeedsGiveDifferentCases) {
   EXPECT_NE(run_campaign(a, {}).generators, run_campaign(b, {}).generators);
 }
 
-// The "How you know it works": on edge_aimed, moller_trumbore shows cracks and
+// The prediction on edge_aimed: moller_trumbore shows cracks and
 // watertight shows zero cracks and zero false negatives.
 TEST(Campaign, EdgeAimedCracksMollerTrumboreButNotWatertight) {
   CampaignConfig cfg = config(40000, 2);

@@ -14,7 +14,7 @@ namespace {
 
 using nlohmann::json;
 
-// The issue's targets.
+// The speed targets cost.md judges: watertight per pair against moller_trumbore, the oracle against CGAL.
 constexpr double kWatertightTarget = 1.05;  // at most this many times moller_trumbore per pair
 constexpr double kOracleTarget = 8.0;       // at least this many times faster than CGAL's do_intersect
 
@@ -209,7 +209,7 @@ std::string cost_markdown(const CostInputs& in) {
   const std::optional<double> speedup_gm = ok_speedups.size() == G ? geomean(ok_speedups) : std::nullopt;
   const std::optional<double> speedup_gm_fast = ok_speedups_fast.size() == G ? geomean(ok_speedups_fast) : std::nullopt;
 
-  md += "\n## Targets (issue 6)\n\nJudged on the medians; the same ratio from each benchmark's fastest repetition is "
+  md += "\n## Targets\n\nJudged on the medians; the same ratio from each benchmark's fastest repetition is "
         "a check against noise from other processes (it can only lower times).\n\n"
         "| target | measured (medians) | fastest repetitions | met |\n|---|---:|---:|---|\n";
   {
