@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "reports/scene_report.h"
 #include "reports/text_format.h"
 
 namespace wtcheck {
@@ -31,23 +32,10 @@ json peers_to_json(const PeersResult& r) {
   for (const SceneRow& row : r.rows) {
     std::string library, version;
     split_library(row.library.empty() ? "wtcheck " + r.build.version : row.library, library, version);
-    rows.push_back({{"kernel", row.kernel},
-                    {"traversal", row.traversal},
-                    {"scene", row.scene},
-                    {"effect", row.effect},
-                    {"rays", row.rays},
-                    {"leaks", row.leaks},
-                    {"false_hits", row.judged_grazing ? json(row.false_hits) : json(nullptr)},
-                    {"wrong_closest", row.judged_closest ? json(row.wrong_closest) : json(nullptr)},
-                    {"invalid_hits", row.invalid_hits},
-                    {"rays_per_second", row.rays_per_second()},
-                    {"library", library},
-                    {"version", version},
-                    {"saved", [&] {
-                       json s = json::array();
-                       for (const SavedRay& x : row.saved) s.push_back({{"ray_index", x.ray_index}, {"finding", x.finding}, {"file", x.file}});
-                       return s;
-                     }()}});
+    json j = scene_row_to_json(row);
+    j["library"] = library;
+    j["version"] = version;
+    rows.push_back(std::move(j));
   }
   return {{"format", kPeersFormat},
           {"version", r.build.version},

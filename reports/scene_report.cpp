@@ -16,41 +16,43 @@ json saved_json(const std::vector<SavedRay>& saved) {
 
 }  // namespace
 
+json scene_row_to_json(const SceneRow& row) {
+  const double n = row.rays ? double(row.rays) : 1.0;
+  return json{{"kernel", row.kernel},
+              {"traversal", row.traversal},
+              {"scene", row.scene},
+              {"effect", row.effect},
+              {"rays", row.rays},
+              {"leaks", row.leaks},
+              {"wrong_closest", row.judged_closest ? json(row.wrong_closest) : json(nullptr)},
+              {"t_error_max_ulps", row.judged_closest ? json(row.t_error_max_ulps) : json(nullptr)},
+              {"t_error_mean_ulps", row.judged_closest && row.t_error_count
+                                        ? json(row.t_error_sum_ulps / double(row.t_error_count))
+                                        : json(nullptr)},
+              {"must_hit", row.judged_grazing ? json(row.must_hit) : json(nullptr)},
+              {"must_miss", row.judged_grazing ? json(row.must_miss) : json(nullptr)},
+              {"false_hits", row.judged_grazing ? json(row.false_hits) : json(nullptr)},
+              {"invalid_hits", row.invalid_hits},
+              {"library", row.library},
+              {"saved_cases", row.saved_cases},
+              {"max_saved", row.max_saved},
+              {"saved", saved_json(row.saved)},
+              {"t_error_sum_ulps", row.t_error_sum_ulps},
+              {"t_error_count", row.t_error_count},
+              {"box_tests", row.box_tests},
+              {"triangle_tests", row.triangle_tests},
+              {"counted", row.counted},
+              {"seconds", row.seconds},
+              {"fallbacks", row.fallbacks},
+              {"rays_per_second", row.rays_per_second()},
+              {"box_tests_per_ray", row.counted ? json(double(row.box_tests) / n) : json(nullptr)},
+              {"triangle_tests_per_ray", row.counted ? json(double(row.triangle_tests) / n) : json(nullptr)}};
+}
+
 json scene_report_to_json(const SceneResult& r) {
   auto per_tri = [&](std::uint64_t bytes) { return r.triangles ? double(bytes) / double(r.triangles) : 0.0; };
   json rows = json::array();
-  for (const SceneRow& row : r.rows) {
-    const double n = row.rays ? double(row.rays) : 1.0;
-    rows.push_back({{"kernel", row.kernel},
-                    {"traversal", row.traversal},
-                    {"scene", row.scene},
-                    {"effect", row.effect},
-                    {"rays", row.rays},
-                    {"leaks", row.leaks},
-                    {"wrong_closest", row.judged_closest ? json(row.wrong_closest) : json(nullptr)},
-                    {"t_error_max_ulps", row.judged_closest ? json(row.t_error_max_ulps) : json(nullptr)},
-                    {"t_error_mean_ulps", row.judged_closest && row.t_error_count
-                                              ? json(row.t_error_sum_ulps / double(row.t_error_count))
-                                              : json(nullptr)},
-                    {"must_hit", row.judged_grazing ? json(row.must_hit) : json(nullptr)},
-                    {"must_miss", row.judged_grazing ? json(row.must_miss) : json(nullptr)},
-                    {"false_hits", row.judged_grazing ? json(row.false_hits) : json(nullptr)},
-                    {"invalid_hits", row.invalid_hits},
-                    {"library", row.library},
-                    {"saved_cases", row.saved_cases},
-                    {"max_saved", row.max_saved},
-                    {"saved", saved_json(row.saved)},
-                    {"t_error_sum_ulps", row.t_error_sum_ulps},
-                    {"t_error_count", row.t_error_count},
-                    {"box_tests", row.box_tests},
-                    {"triangle_tests", row.triangle_tests},
-                    {"counted", row.counted},
-                    {"seconds", row.seconds},
-                    {"fallbacks", row.fallbacks},
-                    {"rays_per_second", row.rays_per_second()},
-                    {"box_tests_per_ray", row.counted ? json(double(row.box_tests) / n) : json(nullptr)},
-                    {"triangle_tests_per_ray", row.counted ? json(double(row.triangle_tests) / n) : json(nullptr)}});
-  }
+  for (const SceneRow& row : r.rows) rows.push_back(scene_row_to_json(row));
   return {{"format", kSceneReportFormat},
           {"version", r.build.version},
           {"seed", r.seed},

@@ -11,6 +11,8 @@ namespace wtcheck {
 
 inline constexpr const char* kSceneReportFormat = "wtcheck-scene-report/1";
 
+// One results row (the scene report's, and the peer table's before its library fields).
+nlohmann::json scene_row_to_json(const SceneRow& row);
 nlohmann::json scene_report_to_json(const SceneResult& r);
 std::string scene_summary(const SceneResult& r);
 
