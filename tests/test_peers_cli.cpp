@@ -1,5 +1,7 @@
 // `wtcheck peers`: every available ray caster on the same rays of the same four scenes and
 // three effects, peers.json in its format, and a saved failing ray behind every nonzero count.
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -24,7 +26,7 @@ TEST_F(PeersCli, EveryTracerOnEverySceneAndEffectWithSavedRaysBehindFailures) {
   // watertight+conservative, the scene kernels, the adapters and the loaded tracer.
   const std::size_t tracers = 1 + std::size(kSceneKernels) + adapters().size() + 1;
   EXPECT_EQ(j.at("results").size(), 4 * 3 * tracers);
-  std::size_t nonzero = 0;
+  std::size_t nonzero = 0, replayed = 0;
   for (const json& row : j.at("results")) {
     for (const char* k : {"kernel", "traversal", "scene", "effect", "rays", "leaks", "false_hits", "wrong_closest",
                           "invalid_hits", "rays_per_second", "library", "version"})
@@ -35,13 +37,53 @@ TEST_F(PeersCli, EveryTracerOnEverySceneAndEffectWithSavedRaysBehindFailures) {
     ++nonzero;
     ASSERT_FALSE(row.at("saved").empty()) << row.dump();
     for (const json& s : row.at("saved")) EXPECT_TRUE(fs::exists(dir() / "p" / s.at("file").get<std::string>())) << s;
+    // The first saved ray replays on the rebuilt scene through the same tracer and fails
+    // the way the row counted it.
+    const fs::path first = dir() / "p" / row.at("saved")[0].at("file").get<std::string>();
+    const RunResult rep = run({"replay", first.string(), "--kernels", "watertight", "--json", "--tracer", WTCHECK_EMBREE_TRACER});
+    ASSERT_EQ(rep.code, 0) << rep.err;
+    const json w = json::parse(rep.out).at("whole_scene");
+    EXPECT_TRUE(w.at("rebuilt").get<bool>()) << w.dump();
+    EXPECT_TRUE(w.at("fails_as_recorded").get<bool>()) << first << " " << w.dump();
+    ++replayed;
   }
   // Bullet far from the origin and Embree's default flags leak here (the finding of
   // docs/peers.md): the saved-ray path is exercised.
   EXPECT_GT(nonzero, 0u);
+  EXPECT_EQ(replayed, nonzero);
   const std::string md = read_file(dir() / "p" / "peers.md");
   EXPECT_NE(md.find("tracer:embree_robust_example+native"), std::string::npos);
   EXPECT_NE(md.find("Needles40k"), std::string::npos);
+}
+
+// A saved scene case rebuilds its scene only as recorded: a changed mesh fingerprint is
+// bad input, and a recorded finding the tracer does not show is reported as not reproduced.
+TEST_F(PeersCli, WholeSceneReplayChecksTheMeshAndTheFinding) {
+  // Our Pluecker kernel leaks once here (seed 1): a finding of our own code, not a library's.
+  ASSERT_EQ(run({"scene", "--mesh", "sphere:2000", "--shift", "1000,0,0", "--kernels", "plucker", "--traversals",
+                 "standard", "--rays", "20000", "--out", "s"}).code, 0);
+  fs::path leak;
+  for (const auto& e : fs::recursive_directory_iterator(dir() / "s" / "cases"))
+    if (e.path().filename().string().find("-leak-") != std::string::npos) leak = e.path();
+  ASSERT_FALSE(leak.empty()) << "plucker+standard saved no leak";
+  json c = json::parse(read_file(leak));
+  const RunResult ok = run({"replay", leak.string(), "--json"});
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  EXPECT_TRUE(json::parse(ok.out).at("whole_scene").at("fails_as_recorded").get<bool>());
+  // The same ray recorded as a false hit: the judge says leak, so it does not reproduce.
+  c["scene"]["finding"] = "false_hit";
+  std::ofstream(dir() / "relabelled.json") << c.dump(2);
+  const RunResult other = run({"replay", (dir() / "relabelled.json").string(), "--json"});
+  ASSERT_EQ(other.code, 0) << other.err;
+  const json w = json::parse(other.out).at("whole_scene");
+  EXPECT_FALSE(w.at("fails_as_recorded").get<bool>());
+  EXPECT_EQ(w.at("finding"), "leak");
+  // A mesh that differs from the one the case was cut from.
+  c["scene"]["geometry"]["triangles"] = 2100;
+  std::ofstream(dir() / "moved.json") << c.dump(2);
+  const RunResult moved = run({"replay", (dir() / "moved.json").string()});
+  EXPECT_EQ(moved.code, 2);
+  EXPECT_NE(moved.err.find("scene.mesh_hash"), std::string::npos) << moved.err;
 }
 
 }  // namespace

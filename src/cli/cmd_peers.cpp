@@ -19,7 +19,9 @@
 #include "reports/peers_report.h"
 #include "scene/abi_tracer.h"
 #include "scene/effects.h"
+#include "geometry/fingerprint.h"
 #include "scene/meshes.h"
+#include "scene/scene_file.h"
 
 namespace wtcheck::cli {
 namespace {
@@ -31,19 +33,26 @@ struct PeersOptions {
 struct PeerScene {
   const char* name;
   const char* description;
-  Mesh (*make)();
+  GeometrySpec geometry;
 };
+GeometrySpec sphere(const char* mesh, std::uint64_t triangles, double radius, const Vec3d& center) {
+  GeometrySpec g;
+  g.mesh = mesh;
+  g.triangles = triangles;
+  g.radius = radius;
+  g.center = center;
+  return g;
+}
 // The paper's two 40K spheres, the icosphere far from the origin of scenes/, and a
 // vertex-rich sphere of needles with two 2,857-triangle fans.
 const PeerScene kScenes[] = {
-    {"Sphere40k", "UV sphere, 40,000 triangles, radius 1 at the origin",
-     [] { return uv_sphere(40000, 1.0, Vec3d(0, 0, 0)); }},
+    {"Sphere40k", "UV sphere, 40,000 triangles, radius 1 at the origin", sphere("uv_sphere", 40000, 1.0, Vec3d(0, 0, 0))},
     {"Shifted40k", "UV sphere, 40,000 triangles, radius 1 at (1000, 0, 0)",
-     [] { return uv_sphere(40000, 1.0, Vec3d(1000, 0, 0)); }},
+     sphere("uv_sphere", 40000, 1.0, Vec3d(1000, 0, 0))},
     {"IcosphereFar", "icosphere, 81,920 triangles, radius 0.5 at (16384, -4096, 3000)",
-     [] { return icosphere(80000, 0.5, Vec3d(16384, -4096, 3000)); }},
+     sphere("icosphere", 80000, 0.5, Vec3d(16384, -4096, 3000))},
     {"Needles40k", "sphere of needles (8 rings, 2,857 slices: fans of 2,857 at the poles), radius 1 at (3, -2, 1)",
-     [] { return needle_sphere(40000, 1.0, Vec3d(3, -2, 1)); }},
+     sphere("needle_sphere", 40000, 1.0, Vec3d(3, -2, 1))},
 };
 
 int run(const PeersOptions& o) {
@@ -59,7 +68,9 @@ int run(const PeersOptions& o) {
   std::vector<std::pair<std::string, Case>> cases;
   for (const PeerScene& sc : kScenes) {
     res.scenes.push_back(std::string(sc.name) + ": " + sc.description);
-    const Mesh mesh = sc.make();
+    std::string described;
+    const Mesh mesh = load_geometry(sc.geometry, sc.name, described);
+    const std::string geometry = geometry_to_json(sc.geometry).dump(), fingerprint = mesh_fingerprint(mesh);
     const std::vector<Triangle> soup = mesh.triangles();
     const Bvh bvh = build_bvh(soup);
     std::vector<std::unique_ptr<SceneTracer>> tracers;
@@ -81,6 +92,8 @@ int run(const PeersOptions& o) {
       cfg.threads = res.threads;
       cfg.max_saved = max_saved;
       cfg.scene = sc.name;
+      cfg.geometry = geometry;
+      cfg.mesh_hash = fingerprint;
       for (const auto& t : tracers) cfg.tracers.push_back(t.get());
       EffectResult er = run_effect(cfg);
       for (std::size_t i = 0; i < er.rows.size(); ++i) {

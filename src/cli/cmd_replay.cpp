@@ -7,6 +7,9 @@
 #include "campaign/failure_kinds.h"
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "cli/scene_rebuild.h"
+#include "io/input_error.h"
+#include "scene/effects.h"
 #include "io/case_io.h"
 #include "oracle/oracle.h"
 #include "bvh/traversal.h"
@@ -73,6 +76,8 @@ int run(const ReplayOptions& o) {
   }
   // A case cut from a scene also replays the traversal over its saved leaves.
   const auto kind = c.scene ? traversal_from_string(c.scene->traversal) : std::nullopt;
+  const auto effect = c.scene ? effect_from_string(c.scene->effect) : std::nullopt;
+  if (c.scene && !effect) throw InputError(o.file, "scene.effect", "unknown effect " + quote_input(c.scene->effect));
   if (kind) {
     RayAnalysis a;  // the oracle over the case's triangles, as the scene effect judged it
     for (std::size_t i = 0; i < verdicts.size(); ++i) {
@@ -90,19 +95,20 @@ int run(const ReplayOptions& o) {
       TraversalStats ts;
       const auto h = trace_leaves(c.scene->leaves, c.triangles, bounds, c.ray, *k->impl, *kind, ks, ts);
       // Does this kernel, through the saved leaves, fail the way the scene run recorded?
-      bool fails = false;
-      if (c.scene->finding == "leak")
-        fails = !h && (c.scene->effect != "grazing_visibility" || obligation(a, k->culls_backfaces).must_hit);
-      else if (c.scene->finding == "false_hit")
-        fails = h && obligation(a, k->culls_backfaces).must_miss;
-      else if (c.scene->finding == "wrong_closest")
-        fails = h && !acceptable_closest(a, h->triangle, k->culls_backfaces);
+      const char* finding = judge_ray(*effect, &a, h ? std::optional(h->triangle) : std::nullopt, k->culls_backfaces);
+      const bool fails = finding && c.scene->finding == finding;
       st["kernels"][std::string(k->name)] = {{"hit", h.has_value()},
                                              {"triangle", h ? nlohmann::json(h->triangle) : nlohmann::json(nullptr)},
                                              {"t", h ? nlohmann::json(hex_float(h->hit.t)) : nlohmann::json(nullptr)},
                                              {"fails_as_recorded", fails}};
     }
     j["scene_trace"] = st;
+  }
+  // Every scene case also replays on its whole scene, through the tracer that failed.
+  std::optional<RebuiltTrace> whole;
+  if (c.scene) {
+    whole = replay_on_whole_scene(c, o.file);
+    j["whole_scene"] = to_json(*whole);
   }
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -139,6 +145,20 @@ int run(const ReplayOptions& o) {
                  r["hit"].get<bool>() ? fmt::format("hit triangle {} t={}", r["triangle"].get<std::uint32_t>(), r["t"].get<std::string>())
                                       : std::string("miss"),
                  r["fails_as_recorded"].get<bool>() ? "  (" + c.scene->finding + ")" : "");
+    }
+  }
+  if (whole) {
+    if (!whole->rebuilt) {
+      fmt::print("whole scene: not replayed: {}\n", whole->why);
+    } else {
+      fmt::print("whole scene rebuilt, {}+{}{}: {}{}\n", whole->kernel, whole->traversal,
+                 whole->library.empty() ? "" : " (" + whole->library + ")",
+                 whole->hit ? fmt::format("hit triangle {} t={}{}", whole->triangle, hex_float(whole->t),
+                                          whole->invalid ? " (invalid)" : "")
+                            : std::string("miss"),
+                 whole->fails_as_recorded ? "  (" + c.scene->finding + ", as recorded)"
+                 : whole->finding.empty() ? "  (correct now: the finding does not reproduce)"
+                                          : "  (" + whole->finding + ", recorded " + c.scene->finding + ")");
     }
   }
   return 0;

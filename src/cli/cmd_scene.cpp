@@ -17,6 +17,7 @@
 #include "reports/report_files.h"
 #include "reports/scene_report.h"
 #include "generators/rng.h"
+#include "geometry/fingerprint.h"
 #include "adapters/adapters.h"
 #include "scene/abi_tracer.h"
 #include "scene/effects.h"
@@ -223,6 +224,8 @@ int run(const SceneOptions& o) {
     cfg.ray_begin = slice.begin;
     cfg.ray_end = slice.end;
     cfg.scene = res.scene;
+    cfg.geometry = geometry_to_json(spec.geometry).dump();
+    cfg.mesh_hash = mesh_fingerprint(mesh);
     for (const auto& t : tracers) cfg.tracers.push_back(t.get());
     if (es.kind != EffectKind::grazing_visibility) {
       if (es.origin.kind == OriginSpec::Kind::random)

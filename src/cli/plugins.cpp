@@ -15,7 +15,7 @@ namespace wtcheck::cli {
 namespace {
 
 constexpr const char* kPluginCommands[] = {"campaign", "scene", "verify", "bench", "replay", "shrink", "kernels"};
-constexpr const char* kTracerCommands[] = {"scene", "bench", "peers"};
+constexpr const char* kTracerCommands[] = {"scene", "bench", "peers", "replay"};
 constexpr const char* kKernelCmdCommands[] = {"campaign", "replay", "shrink", "scene"};
 
 }  // namespace

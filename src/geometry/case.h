@@ -53,6 +53,10 @@ struct SceneRecord {
   std::uint64_t ray_index = 0;
   Vec3f bounds_lo, bounds_hi;
   std::vector<CaseLeaf> leaves;
+  // The whole scene, for tracers that need it rebuilt: the scene file's "geometry" object
+  // as JSON text (empty when not recorded) and the fingerprint of the mesh it makes.
+  std::string geometry;
+  std::string mesh_hash;
 };
 
 struct Case {

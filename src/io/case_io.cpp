@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "geometry/fingerprint.h"
 #include "io/input_error.h"
 #include "io/json_file.h"
 
@@ -42,11 +43,16 @@ json scene_to_json(const SceneRecord& s) {
   json leaves = json::array();
   for (const CaseLeaf& l : s.leaves)
     leaves.push_back({{"lo", vec_to_json(l.lo)}, {"hi", vec_to_json(l.hi)}, {"first", l.first}, {"count", l.count}});
-  return {{"scene", s.scene},         {"effect", s.effect},
-          {"kernel", s.kernel},       {"traversal", s.traversal},
-          {"finding", s.finding},     {"ray_index", s.ray_index},
-          {"bounds", {{"lo", vec_to_json(s.bounds_lo)}, {"hi", vec_to_json(s.bounds_hi)}}},
-          {"leaves", leaves}};
+  json j = {{"scene", s.scene},         {"effect", s.effect},
+            {"kernel", s.kernel},       {"traversal", s.traversal},
+            {"finding", s.finding},     {"ray_index", s.ray_index},
+            {"bounds", {{"lo", vec_to_json(s.bounds_lo)}, {"hi", vec_to_json(s.bounds_hi)}}},
+            {"leaves", leaves}};
+  if (!s.geometry.empty()) {
+    j["geometry"] = json::parse(s.geometry);
+    j["mesh_hash"] = s.mesh_hash;
+  }
+  return j;
 }
 
 std::string string_field(const json& j, const char* key, const std::string& source, const std::string& field) {
@@ -88,6 +94,16 @@ SceneRecord scene_from_json(const json& j, const std::string& source, std::size_
     l.first = std::uint32_t(first);
     l.count = std::uint32_t(count);
     s.leaves.push_back(l);
+  }
+  // The whole scene's geometry (checked when a replay rebuilds it) and its fingerprint.
+  if (auto g = j.find("geometry"); g != j.end()) {
+    if (!g->is_object()) throw InputError(source, f + ".geometry", "expected an object (a scene file's geometry)");
+    s.geometry = g->dump();
+    s.mesh_hash = string_field(j, "mesh_hash", source, f);
+    if (s.mesh_hash.size() != 16 || s.mesh_hash.find_first_not_of("0123456789abcdef") != std::string::npos)
+      throw InputError(source, f + ".mesh_hash", "expected 16 lowercase hex digits");
+  } else if (j.contains("mesh_hash")) {
+    throw InputError(source, f + ".mesh_hash", "given without scene.geometry");
   }
   return s;
 }
@@ -182,23 +198,15 @@ Case case_from_json(const json& j, const std::string& source) {
 Case load_case(const std::filesystem::path& path) { return case_from_json(read_json_file(path), path.string()); }
 
 std::string case_content_hash(const Case& c) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  auto mix = [&](std::uint32_t w) {
-    for (int b = 0; b < 4; ++b) h = (h ^ ((w >> (8 * b)) & 0xffu)) * 0x100000001b3ull;
-  };
-  auto mixv = [&](const Vec3f& v) {
-    for (int k = 0; k < 3; ++k) mix(std::bit_cast<std::uint32_t>(v[k]));
-  };
-  mixv(c.ray.org);
-  mixv(c.ray.dir);
-  mix(std::bit_cast<std::uint32_t>(c.ray.tnear));
-  mix(std::bit_cast<std::uint32_t>(c.ray.tfar));
-  mix(std::uint32_t(c.topology));
+  Fingerprint f;
+  f.mix(c.ray.org);
+  f.mix(c.ray.dir);
+  f.mix(c.ray.tnear);
+  f.mix(c.ray.tfar);
+  f.mix(std::uint32_t(c.topology));
   for (const Triangle& t : c.triangles)
-    for (int v = 0; v < 3; ++v) mixv(t[v]);
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+    for (int v = 0; v < 3; ++v) f.mix(t[v]);
+  return f.hex();
 }
 
 }  // namespace wtcheck

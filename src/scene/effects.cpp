@@ -118,6 +118,30 @@ std::optional<EffectKind> effect_from_string(std::string_view s) {
   return std::nullopt;
 }
 
+const char* judge_ray(EffectKind kind, const RayAnalysis* a, std::optional<std::uint32_t> hit, bool cull,
+                      RayObligation* ob) {
+  RayObligation local;
+  RayObligation& o = ob ? *ob : local;
+  // Without culling, every ray from inside a closed mesh crosses it: a miss is a leak,
+  // and any hit is visibility enough.
+  if (kind == EffectKind::interior_visibility && !cull) return hit ? nullptr : "leak";
+  if (kind == EffectKind::exact_closest_hit && !cull && !hit) return "leak";
+  if (!a) throw std::invalid_argument("judge_ray: this judgement needs the oracle's analysis of the ray");
+  o = obligation(*a, cull);
+  switch (kind) {
+    case EffectKind::interior_visibility:
+      return !hit && o.must_hit ? "leak" : nullptr;
+    case EffectKind::exact_closest_hit:
+      if (!hit) return o.must_hit ? "leak" : nullptr;
+      return acceptable_closest(*a, *hit, cull) ? nullptr : "wrong_closest";
+    case EffectKind::grazing_visibility:
+      if (o.must_hit && !hit) return "leak";
+      if (o.must_miss && hit) return "false_hit";
+      return nullptr;
+  }
+  return nullptr;
+}
+
 Ray effect_ray(const EffectConfig& cfg, std::uint64_t i) {
   if (cfg.kind == EffectKind::grazing_visibility) return grazing_ray(*cfg.bvh, cfg.seed, i);
   // The interior effects share their ray stream, so exact_closest_hit judges the very
@@ -139,7 +163,7 @@ EffectResult run_effect(const EffectConfig& cfg) {
   const unsigned threads = std::max(1u, cfg.threads);
   // Bvh::triangles index of each input triangle (tracers report input indices).
   std::vector<std::uint32_t> bvh_index;
-  if (cfg.bvh && (cfg.kind == EffectKind::exact_closest_hit || cfg.max_saved > 0)) {
+  if (cfg.bvh) {
     bvh_index.resize(cfg.bvh->order.size());
     for (std::size_t i = 0; i < cfg.bvh->order.size(); ++i) bvh_index[cfg.bvh->order[i]] = std::uint32_t(i);
   }
@@ -190,34 +214,21 @@ EffectResult run_effect(const EffectConfig& cfg) {
           row.triangle_tests += ts.triangle_tests;
           row.fallbacks += ks.fallbacks;
           for (std::uint64_t i = 0; i < n; ++i) {
-            const char* finding = nullptr;
             const auto& h = hits[i];
-            switch (cfg.kind) {
-              case EffectKind::interior_visibility:
-                if (!h && (!cull || obligation(analyses[i], cull).must_hit)) finding = "leak";
-                break;
-              case EffectKind::exact_closest_hit: {
-                const RayAnalysis& a = analyses[i];
-                if (!h) {
-                  if (!cull || obligation(a, cull).must_hit) finding = "leak";
-                } else if (!acceptable_closest(a, bvh_index[h->triangle], cull)) {
-                  finding = "wrong_closest";
-                } else if (a.closest_t) {
-                  const std::uint64_t e = ulps_between(h->t, *a.closest_t);
-                  row.t_error_max_ulps = std::max(row.t_error_max_ulps, e);
-                  row.t_error_sum_ulps += double(e);
-                  ++row.t_error_count;
-                }
-                break;
-              }
-              case EffectKind::grazing_visibility: {
-                const RayObligation ob = obligation(analyses[i], cull);
-                row.must_hit += ob.must_hit;
-                row.must_miss += ob.must_miss;
-                if (ob.must_hit && !h) finding = "leak";
-                if (ob.must_miss && h) finding = "false_hit";
-                break;
-              }
+            const RayAnalysis* a = oracle_needed ? &analyses[i] : nullptr;
+            const std::optional<std::uint32_t> at =
+                h ? std::optional(cfg.bvh ? bvh_index[h->triangle] : h->triangle) : std::nullopt;
+            RayObligation ob;
+            const char* finding = judge_ray(cfg.kind, a, at, cull, &ob);
+            if (cfg.kind == EffectKind::grazing_visibility) {
+              row.must_hit += ob.must_hit;
+              row.must_miss += ob.must_miss;
+            }
+            if (cfg.kind == EffectKind::exact_closest_hit && h && !finding && a->closest_t) {
+              const std::uint64_t e = ulps_between(h->t, *a->closest_t);
+              row.t_error_max_ulps = std::max(row.t_error_max_ulps, e);
+              row.t_error_sum_ulps += double(e);
+              ++row.t_error_count;
             }
             // An invalid answer that is not also a leak is saved as what it is.
             if (!finding && invalid[i]) finding = "invalid_hit";
@@ -280,6 +291,8 @@ EffectResult run_effect(const EffectConfig& cfg) {
       rec.traversal = r.traversal;
       rec.finding = finding;
       rec.ray_index = index;
+      rec.geometry = cfg.geometry;
+      rec.mesh_hash = cfg.mesh_hash;
       res.saved[c].push_back(scene_case(*cfg.bvh, ray, a, h ? std::optional(bvh_index[h->triangle]) : std::nullopt, rec));
       res.saved[c].back().seed = cfg.seed;
       r.saved.push_back({index, finding, ""});

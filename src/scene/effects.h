@@ -21,6 +21,7 @@
 
 #include "geometry/case.h"
 #include "oracle/oracle.h"
+#include "scene/ray_oracle.h"
 #include "scene/scene_results.h"
 #include "scene/tracer.h"
 
@@ -47,6 +48,9 @@ struct EffectConfig {
   std::vector<const SceneTracer*> tracers;
   std::size_t max_saved = 0;  // failing rays saved per tracer, lowest ray indices first
   std::string scene;          // description, recorded in saved cases
+  // The whole scene, recorded in saved cases so that a replay can rebuild it for a tracer
+  // (SceneRecord::geometry and mesh_hash); empty when the mesh has no scene-file form.
+  std::string geometry, mesh_hash;
 };
 
 struct EffectResult {
@@ -54,6 +58,14 @@ struct EffectResult {
   std::vector<std::vector<Case>> saved;    // per tracer, by ray index
   oracle::Stats oracle;
 };
+
+// The one judge of a scene ray: what a tracer's answer `hit` (a Bvh::triangles index, or
+// none) is under `kind`, given the oracle's analysis of the ray. `a` may be null only for
+// interior_visibility with a tracer that does not cull (any miss is a leak there).
+// Returns "leak", "wrong_closest", "false_hit", or nullptr for a correct answer; `ob`
+// receives the obligation when the analysis was consulted.
+const char* judge_ray(EffectKind kind, const RayAnalysis* a, std::optional<std::uint32_t> hit, bool cull,
+                      RayObligation* ob = nullptr);
 
 // Ray i of an effect, exactly as run_effect shoots it.
 Ray effect_ray(const EffectConfig& cfg, std::uint64_t i);

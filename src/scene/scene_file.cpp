@@ -79,15 +79,16 @@ struct Reader {
   }
 };
 
-GeometrySpec read_geometry(const Reader& r, const json& j, const std::filesystem::path& base) {
-  const std::string f = "geometry";
+bool procedural(const std::string& mesh) { return mesh != "file"; }
+
+GeometrySpec read_geometry(const Reader& r, const json& j, const std::string& f, const std::filesystem::path& base) {
   r.only_keys(j, f, {"mesh", "triangles", "radius", "center", "path", "scale", "shift"});
   GeometrySpec g;
-  if (!j.contains("mesh")) r.fail(f + ".mesh", "missing (uv_sphere, icosphere or file)");
+  if (!j.contains("mesh")) r.fail(f + ".mesh", "missing (uv_sphere, icosphere, needle_sphere or file)");
   g.mesh = r.string(j["mesh"], f + ".mesh");
-  if (g.mesh != "uv_sphere" && g.mesh != "icosphere" && g.mesh != "file")
-    r.fail(f + ".mesh", "expected uv_sphere, icosphere or file, got " + quote_input(g.mesh));
-  const bool file = g.mesh == "file";
+  if (g.mesh != "uv_sphere" && g.mesh != "icosphere" && g.mesh != "needle_sphere" && g.mesh != "file")
+    r.fail(f + ".mesh", "expected uv_sphere, icosphere, needle_sphere or file, got " + quote_input(g.mesh));
+  const bool file = !procedural(g.mesh);
   for (const char* key : {"triangles", "radius", "center"})
     if (file && j.contains(key)) r.fail(f + "." + key, "applies to procedural meshes only");
   if (!file && j.contains("path")) r.fail(f + ".path", "applies to mesh: file only");
@@ -152,7 +153,7 @@ SceneSpec scene_from_json(const json& j, const std::string& source, const std::f
   SceneSpec s;
   if (j.contains("name")) s.name = r.string(j["name"], "name");
   if (!j.contains("geometry")) r.fail("geometry", "missing");
-  s.geometry = read_geometry(r, j["geometry"], base);
+  s.geometry = read_geometry(r, j["geometry"], "geometry", base);
   if (j.contains("kernels"))
     s.kernels = r.names(j["kernels"], "kernels",
                         [&](const std::string& n) {
@@ -173,6 +174,27 @@ SceneSpec scene_from_json(const json& j, const std::string& source, const std::f
     for (std::size_t i = 0; i < j["gate"].size(); ++i) s.gate.push_back(r.string(j["gate"][i], "gate[" + std::to_string(i) + "]"));
   }
   return s;
+}
+
+GeometrySpec geometry_from_json(const json& j, const std::string& source, const std::string& field,
+                                const std::filesystem::path& base) {
+  return read_geometry(Reader{source}, j, field, base);
+}
+
+json geometry_to_json(const GeometrySpec& g) {
+  const auto hex = [](double x) { return fmt::format("{:a}", x); };
+  const auto vec = [&](const Vec3d& v) { return json::array({hex(v[0]), hex(v[1]), hex(v[2])}); };
+  json j = {{"mesh", g.mesh}};
+  if (procedural(g.mesh)) {
+    j["triangles"] = g.triangles;
+    j["radius"] = hex(g.radius);
+    j["center"] = vec(g.center);
+  } else {
+    j["path"] = std::filesystem::absolute(g.path).lexically_normal().string();
+  }
+  j["scale"] = hex(g.scale);
+  j["shift"] = vec(g.shift);
+  return j;
 }
 
 SceneSpec load_scene_file(const std::filesystem::path& path, const KernelNameCheck& also) {
@@ -200,11 +222,13 @@ IndexedMesh load_geometry(const GeometrySpec& g, const std::string& source, std:
       if (!all_finite(v))
         out_of_range(fmt::format("a vertex lands at ({}, {}, {}) after scale and shift, outside the float range", v[0], v[1], v[2]));
   };
-  if (g.mesh == "uv_sphere" || g.mesh == "icosphere") {
+  if (procedural(g.mesh)) {
     if (!std::isfinite(float(radius)) || !all_finite(Vec3f(float(center[0]), float(center[1]), float(center[2]))))
       out_of_range(fmt::format("the sphere (center {},{},{}, radius {}) is outside the float range after scale and shift",
                                center[0], center[1], center[2], radius));
-    IndexedMesh m = g.mesh == "uv_sphere" ? uv_sphere(g.triangles, radius, center) : icosphere(g.triangles, radius, center);
+    IndexedMesh m = g.mesh == "uv_sphere"   ? uv_sphere(g.triangles, radius, center)
+                    : g.mesh == "icosphere" ? icosphere(g.triangles, radius, center)
+                                            : needle_sphere(g.triangles, radius, center);
     finite_or_fail(m);
     description = fmt::format("{}:{} radius {} center {},{},{}", g.mesh, m.faces.size(), radius, center[0], center[1],
                               center[2]);

@@ -23,7 +23,7 @@ inline constexpr const char* kSceneFormat = "wtcheck-scene/1";
 inline constexpr std::uint64_t kMaxSceneTriangles = 16'000'000;
 
 struct GeometrySpec {
-  std::string mesh = "uv_sphere";  // uv_sphere, icosphere or file
+  std::string mesh = "uv_sphere";  // uv_sphere, icosphere, needle_sphere or file
   std::uint64_t triangles = 40000;  // procedural: about this many
   double radius = 1.0;
   Vec3d center{0, 0, 0};
@@ -61,6 +61,13 @@ using KernelNameCheck = std::function<bool(const std::string&)>;
 SceneSpec load_scene_file(const std::filesystem::path& path, const KernelNameCheck& also = {});
 SceneSpec scene_from_json(const nlohmann::json& j, const std::string& source, const std::filesystem::path& base,
                           const KernelNameCheck& also = {});
+
+// A scene file's "geometry" object, read alone (a saved scene case records one): errors
+// name `source` and `field`; a relative path is taken from `base`.
+GeometrySpec geometry_from_json(const nlohmann::json& j, const std::string& source, const std::string& field,
+                                const std::filesystem::path& base);
+// The geometry as a scene file writes it: numbers as C99 hex floats, a file's path absolute.
+nlohmann::json geometry_to_json(const GeometrySpec& g);
 
 // The transformed mesh, premise-checked when it comes from a file (a file mesh must be
 // closed for a leak count to mean anything). `source` names the scene file in errors.

@@ -1,0 +1,105 @@
+#include "cli/scene_rebuild.h"
+
+#include <fmt/format.h>
+
+#include "adapters/adapters.h"
+#include "bvh/bvh.h"
+#include "geometry/fingerprint.h"
+#include "io/case_io.h"
+#include "io/input_error.h"
+#include "kernels/registry.h"
+#include "scene/abi_tracer.h"
+#include "scene/effects.h"
+#include "scene/ray_oracle.h"
+#include "scene/scene_file.h"
+
+namespace wtcheck::cli {
+namespace {
+
+// The tracer a scene row names, built over the rebuilt scene; null with `why` when this
+// run cannot build it.
+std::unique_ptr<SceneTracer> named_tracer(const SceneRecord& rec, const IndexedMesh& mesh,
+                                          const std::vector<Triangle>& soup, const Bvh& bvh, std::string& why) {
+  if (const auto kind = traversal_from_string(rec.traversal)) {
+    const KernelInfo* k = find_kernel(rec.kernel);
+    if (k) return make_bvh_tracer(bvh, *k, *kind);
+    why = fmt::format("kernel {} is not registered in this run (a plugin: or cmd: kernel needs its flag again)", rec.kernel);
+    return nullptr;
+  }
+  if (is_scene_kernel(rec.kernel)) return make_scene_kernel(rec.kernel, soup);
+  if (const AdapterInfo* a = find_adapter(rec.kernel)) return a->make(mesh);
+  if (rec.kernel.rfind(kTracerPrefix, 0) == 0) {
+    if (const TracerPlugin* p = find_tracer_plugin(rec.kernel)) return make_user_tracer(*p, mesh);
+    why = fmt::format("{} is not loaded: pass --tracer PATH.so or --tracer-cmd {}=COMMAND", rec.kernel,
+                      rec.kernel.substr(std::string(kTracerPrefix).size()));
+    return nullptr;
+  }
+  why = fmt::format("{} is not a ray caster this build has (an adapter compiled without its package?)", rec.kernel);
+  return nullptr;
+}
+
+}  // namespace
+
+RebuiltTrace replay_on_whole_scene(const Case& c, const std::string& source) {
+  RebuiltTrace r;
+  const SceneRecord& rec = *c.scene;
+  r.kernel = rec.kernel;
+  r.traversal = rec.traversal;
+  if (rec.geometry.empty()) {
+    r.why = "the case records no geometry (saved by an older wtcheck)";
+    return r;
+  }
+  const auto effect = effect_from_string(rec.effect);
+  if (!effect) throw InputError(source, "scene.effect", "unknown effect " + quote_input(rec.effect));
+  const GeometrySpec g = geometry_from_json(nlohmann::json::parse(rec.geometry), source, "scene.geometry", {});
+  std::string described;
+  const IndexedMesh mesh = load_geometry(g, source, described);
+  if (mesh_fingerprint(mesh) != rec.mesh_hash)
+    throw InputError(source, "scene.mesh_hash",
+                     fmt::format("the rebuilt mesh ({}) has fingerprint {}, the case recorded {}: the mesh changed",
+                                 described, mesh_fingerprint(mesh), rec.mesh_hash));
+  const std::vector<Triangle> soup = mesh.triangles();
+  const Bvh bvh = build_bvh(soup);
+  const auto tracer = named_tracer(rec, mesh, soup, bvh, r.why);
+  if (!tracer) return r;
+  r.rebuilt = true;
+  r.library = tracer->library();
+  KernelStats ks;
+  TraversalStats ts;
+  const auto h = tracer->trace(c.ray, ts, ks);
+  std::optional<std::uint32_t> at;
+  if (h) {
+    r.hit = true;
+    r.triangle = h->triangle;
+    r.t = h->t;
+    r.invalid = h->triangle >= soup.size() || !(h->t > c.ray.tnear && h->t < c.ray.tfar);
+    if (!r.invalid)
+      for (std::uint32_t i = 0; i < bvh.order.size(); ++i)
+        if (bvh.order[i] == h->triangle) at = i;
+  }
+  oracle::Stats stats;
+  RayAnalysis a;
+  analyze_ray(bvh, c.ray, stats, a);
+  const char* f = judge_ray(*effect, &a, at, tracer->culls_backfaces());
+  r.finding = f ? f : (r.invalid ? "invalid_hit" : "");
+  r.fails_as_recorded = r.finding == rec.finding;
+  return r;
+}
+
+nlohmann::json to_json(const RebuiltTrace& r) {
+  nlohmann::json j = {{"rebuilt", r.rebuilt}, {"kernel", r.kernel}, {"traversal", r.traversal}};
+  if (!r.rebuilt) {
+    j["why"] = r.why;
+    return j;
+  }
+  j["library"] = r.library;
+  j["hit"] = r.hit;
+  j["triangle"] = r.hit ? nlohmann::json(r.triangle) : nlohmann::json(nullptr);
+  j["t"] = r.hit ? nlohmann::json(hex_float(r.t)) : nlohmann::json(nullptr);
+  j["invalid"] = r.invalid;
+  j["finding"] = r.finding;
+  j["fails_as_recorded"] = r.fails_as_recorded;
+  return j;
+}
+
+}  // namespace wtcheck::cli
