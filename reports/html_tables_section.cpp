@@ -134,7 +134,7 @@ std::string table2_section(const ReportInputs& in) {
 }
 
 std::string claims_section(const ReportInputs& in) {
-  std::string h = "<section id=\"claims\"><h2>4. Claims ledger</h2>";
+  std::string h = "<section id=\"claims\"><h2>5. Claims ledger</h2>";
   if (in.claims.empty())
     return h + missing("a claims.json (\"wtcheck-claims/1\")", "wtcheck verify --out DIR") + "</section>";
   for (const ReportDoc& d : in.claims) {
@@ -169,7 +169,7 @@ std::string claims_section(const ReportInputs& in) {
 }
 
 std::string build_section(const ReportInputs& in) {
-  std::string h = "<section id=\"build\"><h2>5. Build</h2><table class=\"build\"><thead><tr><th>input</th><th>version</th>"
+  std::string h = "<section id=\"build\"><h2>6. Build</h2><table class=\"build\"><thead><tr><th>input</th><th>version</th>"
                   "<th>compiler</th><th>build type</th><th>floating-point flags</th><th>all flags</th></tr></thead><tbody>";
   auto row = [&](const ReportDoc& d) {
     const std::string version = d.json.contains("version") ? xml_escape(s(d.json, "version")) : "-";
@@ -184,7 +184,7 @@ std::string build_section(const ReportInputs& in) {
                      code(d.source), version, xml_escape(s(b, "compiler")), xml_escape(s(b, "build_type")),
                      code(s(b, "fp_flags")), code(s(b, "flags")));
   };
-  for (const auto* docs : {&in.campaigns, &in.scenes, &in.paper_tables, &in.claims})
+  for (const auto* docs : {&in.campaigns, &in.scenes, &in.paper_tables, &in.claims, &in.peers})
     for (const ReportDoc& d : *docs) row(d);
   h += "</tbody></table>";
   // Kernels compiled with other flags (flag variants, plugins), where the campaign records them.

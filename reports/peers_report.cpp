@@ -46,7 +46,8 @@ json peers_to_json(const PeersResult& r) {
           {"build", {{"compiler", r.build.compiler}, {"flags", r.build.flags}, {"fp_flags", r.build.fp_flags},
                      {"build_type", r.build.build_type}}},
           {"scenes", r.scenes},
-          {"results", rows}};
+          {"results", rows},
+          {"interrupted", r.interrupted.empty() ? json(nullptr) : json(r.interrupted)}};
 }
 
 std::string peers_markdown(const PeersResult& r) {
@@ -54,6 +55,7 @@ std::string peers_markdown(const PeersResult& r) {
                                "exact_closest_hit and grazing_visibility), {} threads, {:.1f} s; build: {} `{}`\n\n",
                                r.seed, group_digits(r.rays), r.threads, r.wall_seconds, r.build.compiler, r.build.flags);
   for (const std::string& s : r.scenes) md += "- " + s + "\n";
+  if (!r.interrupted.empty()) md += "\n**Interrupted**: " + md_cell(r.interrupted) + ". The table holds what was judged before.\n";
   md += "\n| tracer | scene | effect | rays | leaks | wrong closest | false hits | invalid hits | Mrays/s | library |\n"
         "|---|---|---|--:|--:|--:|--:|--:|--:|---|\n";
   for (const SceneRow& row : r.rows)

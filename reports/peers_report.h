@@ -21,6 +21,7 @@ struct PeersResult {
   std::vector<SceneRow> rows;       // row.scene is the scene's name
   BuildMeta build;
   double wall_seconds = 0.0;
+  std::string interrupted;  // why the run stopped early (a tracer that failed); "" when it ran to the end
 };
 
 // "Embree 3.13.5 (...)" -> library "Embree", version "3.13.5": the version is the first

@@ -40,6 +40,7 @@ std::string inputs_list(const ReportInputs& in) {
   add(in.scenes, "scene report");
   add(in.paper_tables, "Table 2 (paper-table)");
   add(in.claims, "claims ledger");
+  add(in.peers, "peer table");
   return h + "</ul>";
 }
 
@@ -69,6 +70,7 @@ std::string report_html(const ReportInputs& in) {
   h += verdict_box(in);
   h += html::campaign_sections(in);
   h += html::table2_section(in);
+  h += html::peers_section(in);
   h += html::claims_section(in);
   h += html::build_section(in);
   h += "</body></html>\n";

@@ -5,6 +5,7 @@
 #include "io/input_error.h"
 #include "io/json_file.h"
 #include "reports/claims_report.h"
+#include "reports/peers_report.h"
 #include "reports/report_json.h"
 #include "reports/scene_report.h"
 
@@ -116,7 +117,8 @@ class Checker {
 
 void ReportInputs::append(ReportInputs&& other) {
   for (auto [to, from] : {std::pair{&campaigns, &other.campaigns}, {&scenes, &other.scenes},
-                          {&paper_tables, &other.paper_tables}, {&claims, &other.claims}})
+                          {&paper_tables, &other.paper_tables}, {&claims, &other.claims},
+                           {&peers, &other.peers}})
     for (ReportDoc& d : *from) to->push_back(std::move(d));
 }
 
@@ -171,6 +173,7 @@ void check_scene_report(const json& j, const std::string& source) {
     c.number(row, "rays_per_second", p);
   });
   c.strings(c.object(j, "gate", ""), "kernels", "gate");
+  if (j.contains("interrupted") && !j.at("interrupted").is_null()) c.string(j, "interrupted", "");
 }
 
 void check_paper_table(const json& j, const std::string& source) {
@@ -211,6 +214,26 @@ void check_claims(const json& j, const std::string& source) {
   c.strings(j, "disagreements", "");
 }
 
+void check_peers(const json& j, const std::string& source) {
+  const Checker c(source);
+  c.format(j, kPeersFormat);
+  c.string(j, "version", "");
+  c.seed(j, "seed", "");
+  c.count(j, "rays", "");
+  c.build(j);
+  c.strings(j, "scenes", "");
+  c.rows(j, "results", "", [&](const json& row, const std::string& p) {
+    for (const char* k : {"kernel", "traversal", "scene", "effect", "library", "version"}) c.string(row, k, p);
+    c.count(row, "rays", p);
+    c.count(row, "leaks", p);
+    c.count_or_null(row, "wrong_closest", p);
+    c.count_or_null(row, "false_hits", p);
+    c.count(row, "invalid_hits", p);
+    c.number(row, "rays_per_second", p);
+  });
+  if (j.contains("interrupted") && !j.at("interrupted").is_null()) c.string(j, "interrupted", "");
+}
+
 void add_report_json(ReportInputs& in, json j, const std::string& source) {
   const Checker c(source);
   if (!j.is_object()) c.fail("", "expected a JSON object");
@@ -248,10 +271,16 @@ ReportInputs load_report_dir(const std::filesystem::path& dir) {
     in.claims.push_back({p.string(), std::move(j)});
     any = true;
   }
+  if (const fs::path p = dir / "peers.json"; fs::exists(p)) {
+    json j = read_json_file(p);
+    check_peers(j, p.string());
+    in.peers.push_back({p.string(), std::move(j)});
+    any = true;
+  }
   if (!any)
     throw InputError(dir.string(), "",
-                     "holds none of report.json (wtcheck campaign or scene), paper-table.json (wtcheck paper-table) "
-                     "or claims.json (wtcheck verify)");
+                     "holds none of report.json (wtcheck campaign or scene), paper-table.json (wtcheck paper-table), "
+                     "claims.json (wtcheck verify) or peers.json (wtcheck peers)");
   return in;
 }
 

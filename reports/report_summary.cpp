@@ -122,6 +122,13 @@ Verdict overall_verdict(const ReportInputs& in) {
                                          group_digits(t.pairs), note.empty() ? "" : ", " + note));
     }
   }
+  // A run that stopped early proves nothing about the rays it did not judge.
+  for (const auto* docs : {&in.scenes, &in.peers})
+    for (const ReportDoc& d : *docs)
+      if (auto it = d.json.find("interrupted"); it != d.json.end() && it->is_string()) {
+        v.gated = true;
+        v.failures.push_back(fmt::format("{} was interrupted: {}", d.source, it->get<std::string>()));
+      }
   for (const ReportDoc& d : in.scenes) {
     for (const SceneGate& g : scene_gates(d.json)) {
       v.gated = true;

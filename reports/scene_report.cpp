@@ -72,7 +72,8 @@ json scene_report_to_json(const SceneResult& r) {
           {"bvh_build_seconds", r.build_seconds},
           {"wall_seconds", r.wall_seconds},
           {"results", rows},
-          {"gate", {{"kernels", r.gate}, {"passed", r.gate_failed.empty()}, {"failed", r.gate_failed}}}};
+          {"interrupted", r.interrupted.empty() ? json(nullptr) : json(r.interrupted)},
+          {"gate", {{"kernels", r.gate}, {"passed", r.gate_failed.empty() && r.interrupted.empty()}, {"failed", r.gate_failed}}}};
 }
 
 std::string scene_summary(const SceneResult& r) {
@@ -96,6 +97,7 @@ std::string scene_summary(const SceneResult& r) {
     out += fmt::format("{:<24} {:<13} {:>12} {:>10} {:>12.0f} {:>10} {:>10} {}\n", row.kernel, row.traversal, row.rays,
                        row.leaks, row.rays_per_second(), boxes, trist, extra);
   }
+  if (!r.interrupted.empty()) out += "INTERRUPTED, the rows above are what was judged before: " + r.interrupted + "\n";
   if (!r.gate.empty())
     out += r.gate_failed.empty() ? fmt::format("gate: PASSED ({})\n", fmt::join(r.gate, ", "))
                                  : fmt::format("gate: FAILED, leaks in: {}\n", fmt::join(r.gate_failed, ", "));

@@ -83,6 +83,7 @@ SceneResult scene_report_from_json(const json& j, const std::string& file) {
     }
     s.rows.push_back(std::move(row));
   }
+  if (auto it = j.find("interrupted"); it != j.end() && !it->is_null()) s.interrupted = r.text(j, "interrupted", "");
   const json& gate = r.field(j, "gate", "");
   s.gate = r.names(gate, "kernels", "gate");
   s.gate_failed = r.names(gate, "failed", "gate");

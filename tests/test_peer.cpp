@@ -91,6 +91,33 @@ TEST_F(Peer, FailingPeersAreNamedWithHowFarTheyGotAndExitTwo) {
     EXPECT_NE(r.err.find("--tracer-cmd pw"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(b.message), std::string::npos) << b.args << ": " << r.err;
     EXPECT_NE(r.err.find("after 4096 answered"), std::string::npos) << b.args << ": " << r.err;
+    // What was judged before is kept: one thread, so exactly the first chunk of 4096 rays.
+    const json rep = report("o");
+    ASSERT_TRUE(rep.at("interrupted").is_string()) << b.args;
+    EXPECT_NE(rep.at("interrupted").get<std::string>().find(b.message), std::string::npos) << rep.at("interrupted");
+    EXPECT_FALSE(rep.at("gate").at("passed").get<bool>());
+    ASSERT_EQ(rep.at("results").size(), 1u);
+    EXPECT_EQ(rep.at("results")[0].at("rays"), 4096u) << b.args;
+    EXPECT_EQ(rep.at("results")[0].at("leaks"), 0u) << b.args;
+    EXPECT_NE(read_file(dir() / "o" / "report.md").find("interrupted"), std::string::npos);
+    fs::remove_all(dir() / "o");
+  }
+  // The peer table keeps its rows too, and says where it stopped.
+  {
+    const RunResult p = run({"peers", "--rays", "8192", "--tracer-cmd", "pw=" + peer("--crash-after 6000"),
+                             "--threads", "1", "--out", "p"});
+    EXPECT_EQ(p.code, 2) << p.err;
+    const json j = json::parse(read_file(dir() / "p" / "peers.json"));
+    ASSERT_TRUE(j.at("interrupted").is_string());
+    EXPECT_NE(j.at("interrupted").get<std::string>().find("Sphere40k interior_visibility"), std::string::npos);
+    std::uint64_t pw_rays = 0, other_rows = 0;
+    for (const json& row : j.at("results")) {
+      if (row.at("kernel") == "tracer:pw") pw_rays += row.at("rays").get<std::uint64_t>();
+      else ++other_rows;
+    }
+    EXPECT_EQ(pw_rays, 4096u);  // the first chunk; the peer died in the second
+    EXPECT_GT(other_rows, 0u);
+    EXPECT_NE(read_file(dir() / "p" / "report.html").find("Interrupted"), std::string::npos);
   }
   // Not a peer at all; a malformed spec; a bad timeout; a crash in pairs mode.
   RunResult r = run({"scene", "--mesh", "sphere:200", "--tracer-cmd", "x=echo hello", "--kernels", "tracer:x", "--out", "o"});

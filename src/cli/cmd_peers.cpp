@@ -1,7 +1,7 @@
 // `wtcheck peers [--rays N] [--out DIR]`: every available ray caster (our watertight kernel
 // through the conservative traversal, Embree, the adapters, every --tracer and
 // --tracer-cmd) on the same rays of the same scenes, with the effects interior_visibility,
-// exact_closest_hit and grazing_visibility: peers.json, peers.md and the failing rays.
+// exact_closest_hit and grazing_visibility: peers.json, peers.md, report.html and the failing rays.
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -16,7 +16,10 @@
 #include "cli/options.h"
 #include "io/atomic_file.h"
 #include "io/case_io.h"
+#include "io/input_error.h"
 #include "reports/peers_report.h"
+#include "reports/report_html.h"
+#include "reports/report_inputs.h"
 #include "scene/abi_tracer.h"
 #include "scene/effects.h"
 #include "geometry/fingerprint.h"
@@ -94,6 +97,7 @@ int run(const PeersOptions& o) {
       cfg.scene = sc.name;
       cfg.geometry = geometry;
       cfg.mesh_hash = fingerprint;
+      cfg.keep_partial = true;
       for (const auto& t : tracers) cfg.tracers.push_back(t.get());
       EffectResult er = run_effect(cfg);
       for (std::size_t i = 0; i < er.rows.size(); ++i) {
@@ -113,13 +117,35 @@ int run(const PeersOptions& o) {
                   << (row.invalid_hits ? fmt::format(" {} invalid hits", row.invalid_hits) : "") << "\n";
         res.rows.push_back(std::move(row));
       }
+      if (er.error) {
+        try {
+          std::rethrow_exception(er.error);
+        } catch (const InputError& e) {  // a tracer's failure; anything else is ours and propagates
+          res.interrupted = fmt::format("{} {} stopped: {}", sc.name, to_string(kind), e.what());
+        }
+        break;
+      }
     }
+    if (!res.interrupted.empty()) break;
   }
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const auto& [path, c] : cases) write_file_atomic(out / path, case_to_json(c).dump(2) + "\n");
-  write_file_atomic(out / "peers.json", peers_to_json(res).dump(2) + "\n");
+  // report.html comes from the JSON, as `wtcheck report` renders it.
+  const nlohmann::json peers = peers_to_json(res);
+  ReportInputs inputs;
+  check_peers(peers, (out / "peers.json").string());
+  inputs.peers.push_back({(out / "peers.json").string(), peers});
+  const std::string html = report_html(inputs);
+  write_file_atomic(out / "peers.json", peers.dump(2) + "\n");
   write_file_atomic(out / "peers.md", peers_markdown(res));
-  std::cout << "peers: " << (out / "peers.json").string() << ", " << (out / "peers.md").string() << "\n";
+  write_file_atomic(out / "report.html", html);
+  std::cout << "peers: " << (out / "peers.json").string() << ", " << (out / "peers.md").string() << ", "
+            << (out / "report.html").string() << "\n";
+  if (!res.interrupted.empty()) {
+    std::cerr << "wtcheck: " << res.interrupted << "\nwtcheck: the tables in " << out.string()
+              << " hold what was judged before (marked interrupted)\n";
+    return 2;
+  }
   return 0;
 }
 

@@ -226,6 +226,7 @@ int run(const SceneOptions& o) {
     cfg.scene = res.scene;
     cfg.geometry = geometry_to_json(spec.geometry).dump();
     cfg.mesh_hash = mesh_fingerprint(mesh);
+    cfg.keep_partial = true;
     for (const auto& t : tracers) cfg.tracers.push_back(t.get());
     if (es.kind != EffectKind::grazing_visibility) {
       if (es.origin.kind == OriginSpec::Kind::random)
@@ -248,6 +249,14 @@ int run(const SceneOptions& o) {
       }
       res.rows.push_back(std::move(er.rows[c]));
     }
+    if (er.error) {
+      try {
+        std::rethrow_exception(er.error);
+      } catch (const InputError& e) {  // a tracer's failure; anything else is ours and propagates
+        res.interrupted = fmt::format("{} stopped: {}", to_string(es.kind), e.what());
+      }
+      break;
+    }
   }
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.gate = spec.gate;
@@ -266,6 +275,11 @@ int run(const SceneOptions& o) {
   write_file_atomic(out / "report.json", report.dump(2) + "\n");
   write_report_files(out, files);
   if (!cases.empty()) std::cout << fmt::format("saved {} failing ray(s) under {}\n", cases.size(), (out / "cases").string());
+  if (!res.interrupted.empty()) {
+    std::cerr << "wtcheck: " << res.interrupted << "\nwtcheck: the report in " << out.string()
+              << " holds what was judged before (marked interrupted)\n";
+    return 2;
+  }
   if (!res.gate_failed.empty()) {
     std::cerr << "wtcheck: gate failed: leaks in " << fmt::format("{}", fmt::join(res.gate_failed, ", ")) << "\n";
     return 1;

@@ -251,9 +251,10 @@ EffectResult run_effect(const EffectConfig& cfg) {
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, t);
   worker(0);
   for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  if (error && !cfg.keep_partial) std::rethrow_exception(error);
 
   EffectResult res;
+  res.error = error;
   res.rows.resize(nt);
   res.saved.resize(nt);
   for (const oracle::Stats& s : ostats) res.oracle += s;
@@ -275,6 +276,8 @@ EffectResult run_effect(const EffectConfig& cfg) {
     // The lowest indices over all threads, then each failing ray re-shot and cut out.
     std::sort(failures.begin(), failures.end());
     if (failures.size() > cfg.max_saved) failures.resize(cfg.max_saved);
+    // A stopped effect saves nothing: re-shooting could meet the failed tracer again.
+    if (error) failures.clear();
     for (const auto& [index, finding] : failures) {
       const Ray ray = effect_ray(cfg, index);
       RayAnalysis a;

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <exception>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -51,12 +52,17 @@ struct EffectConfig {
   // The whole scene, recorded in saved cases so that a replay can rebuild it for a tracer
   // (SceneRecord::geometry and mesh_hash); empty when the mesh has no scene-file form.
   std::string geometry, mesh_hash;
+  // A tracer that fails (a peer that dies, hangs or writes garbage) stops every worker.
+  // false: run_effect rethrows its error. true: run_effect returns the rows of what was
+  // judged before (each row counts the rays it judged) with `error` set, and saves nothing.
+  bool keep_partial = false;
 };
 
 struct EffectResult {
   std::vector<SceneRow> rows;              // in the order of `tracers`
   std::vector<std::vector<Case>> saved;    // per tracer, by ray index
   oracle::Stats oracle;
+  std::exception_ptr error;  // set only with EffectConfig::keep_partial
 };
 
 // The one judge of a scene ray: what a tracer's answer `hit` (a Bvh::triangles index, or

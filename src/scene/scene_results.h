@@ -77,6 +77,9 @@ struct SceneResult {
   // stored in leaf order are the mesh itself (the traversal reads no other copy).
   std::uint64_t bvh_node_bytes = 0, bvh_index_bytes = 0, bvh_triangle_bytes = 0;
   std::vector<std::string> gate, gate_failed;  // "kernel+traversal"
+  // Why the run stopped before every effect was judged (a tracer that failed); "" when it
+  // ran to the end. The rows then hold what was judged before.
+  std::string interrupted;
   std::uint64_t shard_index = 0, shard_count = 1;  // `--shard I/N`: each effect's rays sliced
   BuildMeta build;
 };
