@@ -135,6 +135,19 @@ TEST_F(Peer, FailingPeersAreNamedWithHowFarTheyGotAndExitTwo) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--kernel-cmd pw"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("crashed"), std::string::npos) << r.err;
+  // A campaign keeps the report of the chunks judged before the failing one (one thread:
+  // the needles generator's two pairs per case, so 5,000 pairs end in the third chunk).
+  fs::remove_all(dir() / "o");
+  r = run({"campaign", "--kernel-cmd", "pw=" + peer("--crash-after 5000"), "--kernels", "cmd:pw,watertight",
+           "--generators", "needles", "--cases", "2000", "--threads", "1", "--out", "o"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("marked partial"), std::string::npos) << r.err;
+  const json c = report("o");
+  EXPECT_TRUE(c.at("partial").get<bool>());
+  const std::uint64_t chunks = c.at("progress").at("chunks_end").get<std::uint64_t>();
+  EXPECT_GT(chunks, 0u);
+  EXPECT_LT(chunks, c.at("progress").at("chunks_total").get<std::uint64_t>());
+  EXPECT_EQ(c.at("generators")[0].at("cases").get<std::uint64_t>(), chunks * 128);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -39,6 +40,31 @@ void keep_smallest(std::vector<Candidate>& v, Candidate c, unsigned cap) {
   if (v.size() > cap) v.pop_back();
 }
 
+// What one chunk (of one generator) adds: counts per kernel, the generator's summary and
+// timing, failure candidates. Chunks are committed in chunk order, so a run that stops
+// (an interruption, a kernel that fails) has judged exactly a prefix of the chunk order.
+struct ChunkTally {
+  std::size_t generator = 0;
+  std::vector<Counts> counts;       // [kernel]
+  std::vector<double> kernel_time;  // [kernel]
+  GeneratorSummary gen;
+  GeneratorTiming timing;
+  std::vector<std::vector<Candidate>> failures;  // [kernel * kFailureKinds + kind]
+  double oracle_time = 0.0;
+  oracle::Stats oracle_stats;
+
+  void reset(std::size_t g, std::size_t kernels) {
+    generator = g;
+    counts.assign(kernels, {});
+    kernel_time.assign(kernels, 0.0);
+    gen = {};
+    timing = {};
+    failures.assign(kernels * kFailureKinds, {});
+    oracle_time = 0.0;
+    oracle_stats = {};
+  }
+};
+
 struct Accum {
   std::vector<Counts> counts;        // [kernel * G + generator]
   std::vector<double> kernel_time;   // same index
@@ -48,6 +74,27 @@ struct Accum {
   std::vector<std::vector<Candidate>> failures;
   double oracle_time = 0.0;
   oracle::Stats oracle_stats;
+
+  void add(const ChunkTally& t, unsigned max_failures) {
+    const std::size_t G = gen.size(), g = t.generator;
+    for (std::size_t k = 0; k < t.counts.size(); ++k) {
+      counts[k * G + g] += t.counts[k];
+      kernel_time[k * G + g] += t.kernel_time[k];
+    }
+    GeneratorSummary& s = gen[g];
+    s.cases += t.gen.cases;
+    s.pairs += t.gen.pairs;
+    s.in_band += t.gen.in_band;
+    s.outside_premise += t.gen.outside_premise;
+    for (int c = 0; c < oracle::kCategoryCount; ++c) s.categories[c] += t.gen.categories[c];
+    timing[g].generation_seconds += t.timing.generation_seconds;
+    timing[g].oracle_seconds += t.timing.oracle_seconds;
+    timing[g].total_seconds += t.timing.total_seconds;
+    for (std::size_t f = 0; f < t.failures.size(); ++f)
+      for (const Candidate& c : t.failures[f]) keep_smallest(failures[f], c, max_failures);
+    oracle_time += t.oracle_time;
+    oracle_stats += t.oracle_stats;
+  }
 };
 
 }  // namespace
@@ -63,7 +110,8 @@ CaseRange shard_range(std::uint64_t cases, std::uint64_t index, std::uint64_t co
   return {at(index), at(index + 1)};
 }
 
-CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::path& out_dir) {
+CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::path& out_dir,
+                            std::exception_ptr* error_out) {
   const std::size_t G = cfg.generators.size(), NK = cfg.kernels.size();
   const CaseRange range = shard_range(cfg.cases, cfg.shard_index, std::max<std::uint64_t>(1, cfg.shard_count));
   const std::uint64_t slice = range.end - range.begin;
@@ -73,7 +121,8 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
   const std::uint64_t first_chunk = std::min(cfg.first_chunk, total_chunks);
   std::atomic<std::uint64_t> next_chunk{first_chunk}, done_cases{0};
 
-  std::vector<Accum> acc(threads);
+  // One accumulator, fed in chunk order: chunks finished out of order wait in `pending`.
+  std::vector<Accum> acc(1);
   for (Accum& a : acc) {
     a.counts.assign(NK * G, {});
     a.kernel_time.assign(NK * G, 0.0);
@@ -81,6 +130,15 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
     a.timing.assign(G, {});
     a.failures.assign(NK * kFailureKinds, {});
   }
+  std::mutex commit_mutex;
+  std::map<std::uint64_t, ChunkTally> pending;
+  std::uint64_t committed = first_chunk;  // chunks [first_chunk, committed) are in acc
+  const auto commit = [&](std::uint64_t chunk, ChunkTally&& t) {
+    std::lock_guard<std::mutex> lock(commit_mutex);
+    pending.emplace(chunk, std::move(t));
+    for (auto it = pending.begin(); it != pending.end() && it->first == committed; it = pending.erase(it), ++committed)
+      acc[0].add(it->second, cfg.max_failures);
+  };
 
   const auto start = Clock::now();
   // A kernel behind a process (cmd:NAME) can fail with an InputError in any worker: the first
@@ -88,8 +146,8 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
   std::mutex error_mutex;
   std::exception_ptr error;
   std::atomic<bool> failed{false};
-  auto work = [&](unsigned tid) {
-    Accum& a = acc[tid];
+  auto work = [&](unsigned) {
+    ChunkTally a;
     std::vector<Case> cases;
     std::vector<std::vector<oracle::PairResult>> verdicts;
     std::vector<std::vector<std::optional<KernelHit>>> hits;
@@ -103,6 +161,7 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
       const std::size_t g = std::size_t(chunk / chunks_per_gen);
       const std::uint64_t first = range.begin + (chunk % chunks_per_gen) * kChunk;
       const std::uint64_t n = std::min(kChunk, range.end - first);
+      a.reset(g, NK);
       cases.resize(n);
       verdicts.resize(n);
       hits.resize(n);
@@ -111,7 +170,7 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
 
       // The oracle, once per pair, shared by all kernels.
       const auto t0 = Clock::now();
-      a.timing[g].generation_seconds += seconds(t0 - g0);
+      a.timing.generation_seconds += seconds(t0 - g0);
       for (std::uint64_t i = 0; i < n; ++i) {
         verdicts[i].resize(cases[i].triangles.size());
         for (std::size_t t = 0; t < cases[i].triangles.size(); ++t)
@@ -119,10 +178,10 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
       }
       const double oracle_s = seconds(Clock::now() - t0);
       a.oracle_time += oracle_s;
-      a.timing[g].oracle_seconds += oracle_s;
+      a.timing.oracle_seconds += oracle_s;
 
       if (contexts.size() < n) contexts.resize(n);
-      GeneratorSummary& gs = a.gen[g];
+      GeneratorSummary& gs = a.gen;
       for (std::uint64_t i = 0; i < n; ++i) {
         make_case_context(cases[i].triangles, verdicts[i], contexts[i]);
         ++gs.cases;
@@ -142,8 +201,8 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
         const auto k0 = Clock::now();
         for (std::uint64_t i = 0; i < n; ++i)
           kern.impl->intersect(cases[i].ray, cases[i].triangles, hits[i], stats);
-        a.kernel_time[k * G + g] += seconds(Clock::now() - k0);
-        Counts& cnt = a.counts[k * G + g];
+        a.kernel_time[k] += seconds(Clock::now() - k0);
+        Counts& cnt = a.counts[k];
         cnt.fallbacks += stats.fallbacks;
         for (std::uint64_t i = 0; i < n; ++i) {
           const KernelOutcome o = find_failures(kern, cases[i], contexts[i], hits[i], metamorphic);
@@ -178,7 +237,8 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
           }
         }
       }
-      a.timing[g].total_seconds += seconds(Clock::now() - g0);
+      a.timing.total_seconds += seconds(Clock::now() - g0);
+      commit(chunk, std::move(a));
       const std::uint64_t d = done_cases.fetch_add(n) + n;
       if (cfg.progress) cfg.progress(d, slice * G);
     }
@@ -196,17 +256,17 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, t);
   worker(0);
   for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  if (error && !error_out) std::rethrow_exception(error);
+  if (error_out) *error_out = error;
 
-  // Merge the per-thread accumulators; sums and maxima do not depend on the order.
+  // The accumulator holds chunks [first_chunk, committed), merged in chunk order.
   CampaignResult res;
   res.seed = cfg.seed;
   res.threads = threads;
   res.cases_per_generator = cfg.cases;
   res.shard = {cfg.shard_index, std::max<std::uint64_t>(1, cfg.shard_count), range.begin, range.end};
   res.max_failures = cfg.max_failures;
-  // Every chunk taken was finished: the chunks done are [first_chunk, chunks_end).
-  res.progress = {kChunk, first_chunk, std::min(next_chunk.load(), total_chunks), total_chunks};
+  res.progress = {kChunk, first_chunk, committed, total_chunks};
   res.build = this_build();
   for (const KernelInfo* k : cfg.kernels) res.kernels.push_back({std::string(k->name), k->culls_backfaces, std::string(k->flags), std::string(k->source)});
   for (std::size_t g = 0; g < G; ++g) {
@@ -259,12 +319,20 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
           write_file_atomic(out_dir / rel, case_to_json(cs).dump(2) + "\n");
           f.file = rel.generic_string();
           // The first failure of each kernel and kind is also saved shrunk.
-          if (&c == &all.front() && cfg.shrink) {
-            ShrinkStats st;
-            Case small = shrink_case(cs, *cfg.kernels[k], v, st, cfg.shrink_evaluations);
-            const std::filesystem::path srel = dir / (case_content_hash(small) + ".min.json");
-            write_file_atomic(out_dir / srel, case_to_json(small).dump(2) + "\n");
-            f.shrunk_file = srel.generic_string();
+          // (Not after a kernel failed: shrinking would call it again.)
+          // A kernel that fails while shrinking stops the shrinking, not the report.
+          if (&c == &all.front() && cfg.shrink && !error) {
+            try {
+              ShrinkStats st;
+              Case small = shrink_case(cs, *cfg.kernels[k], v, st, cfg.shrink_evaluations);
+              const std::filesystem::path srel = dir / (case_content_hash(small) + ".min.json");
+              write_file_atomic(out_dir / srel, case_to_json(small).dump(2) + "\n");
+              f.shrunk_file = srel.generic_string();
+            } catch (...) {
+              if (!error_out) throw;
+              error = std::current_exception();
+              *error_out = error;
+            }
           }
         }
         res.failures.push_back(f);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <exception>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -42,8 +43,11 @@ struct CampaignConfig {
 
 // Runs the campaign. Failure examples are chosen deterministically (the lowest
 // generator and case indices), so the result does not depend on `threads`;
-// they are saved when `out_dir` is non-empty.
-CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::path& out_dir);
+// they are saved when `out_dir` is non-empty. A kernel that fails (a cmd:NAME peer that
+// dies) stops every worker: without `error` its error is rethrown; with it, the error is
+// stored there and the result is the partial one of the chunks before the failing one.
+CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::path& out_dir,
+                            std::exception_ptr* error = nullptr);
 
 BuildMeta this_build();
 

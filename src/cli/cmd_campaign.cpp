@@ -90,7 +90,8 @@ int run(const CampaignOptions& o) {
   if (!resume) std::filesystem::remove_all(out / "failures");
   const InterruptGuard interrupt;
   cfg.stop = interrupt.flag();
-  const CampaignResult part = run_campaign(cfg, out);
+  std::exception_ptr kernel_error;  // a kernel that failed (a cmd:NAME peer): reported after the partial report
+  const CampaignResult part = run_campaign(cfg, out, &kernel_error);
   const CampaignResult res = resume ? finish_resume(*resume, part, out) : part;
   std::cout << summary_table(res);
   // report.md, report.html and junit.xml come from the JSON report, as in `wtcheck report`.
@@ -102,6 +103,21 @@ int run(const CampaignOptions& o) {
   write_file_atomic(out / "report-full.md", report_markdown(res));
   write_report_files(out, files);
   std::cout << "report: " << (out / "report.json").string() << "\n";
+  if (kernel_error) {
+    try {
+      std::rethrow_exception(kernel_error);
+    } catch (const InputError& e) {
+      std::cerr << "wtcheck: " << e.what() << "\n"
+                << (res.progress.partial()
+                        ? fmt::format("wtcheck: stopped after {} of {} chunks; the report in {} holds what was judged "
+                                      "before (marked partial)\n",
+                                      res.progress.end, res.progress.total, out.string())
+                        : fmt::format("wtcheck: every case was judged (the report in {} is whole); the kernel failed "
+                                      "while its first failure was being shrunk\n",
+                                      out.string()));
+      return 2;
+    }
+  }
   if (res.progress.partial()) {
     std::cerr << fmt::format("wtcheck: interrupted after {} of {} chunks; the report is marked partial. Continue with: "
                              "wtcheck campaign --resume {}\n",
