@@ -7,6 +7,7 @@
 // adapters, the built-in Embree peers and the example tracers alike.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -116,6 +117,94 @@ TEST_P(AdapterControl, HitsWhatMustBeHitMissesWhatMustBeMissedAndLeaksThroughAHo
   const EffectResult res = run_effect(cfg);
   EXPECT_GT(res.rows[0].leaks, 0u);
   EXPECT_EQ(res.rows[0].invalid_hits, 0u);
+}
+
+// All hits, for every ray caster that can list them: a ray from outside through a
+// triangle's centroid and the sphere's centre crosses the sphere twice; wherever the oracle
+// says every hit is robust (and every other triangle a robust miss), all_hits lists exactly
+// the oracle's hit triangles, each once, at the right t. A ray pointing away lists nothing,
+// and with one triangle removed the ray through the hole lists one hit fewer.
+void all_hits_control(const std::string& name, const MakeTracer& make) {
+  SCOPED_TRACE(name);
+  const Vec3d centre(3, -2, 1);
+  const IndexedMesh mesh = uv_sphere(200, 1.0, centre);
+  const std::vector<Triangle> tris = mesh.triangles();
+  const auto tracer = make(mesh);
+  const Vec3f o{float(centre[0]), float(centre[1]), float(centre[2])};
+  oracle::Stats st;
+  std::vector<TraceResult> hits;
+  std::size_t judged = 0;
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    const Vec3f c = centroid(tris[i]);
+    const Vec3f d(o[0] - c[0], o[1] - c[1], o[2] - c[2]);
+    const Ray ray{Vec3f(c[0] - 2 * d[0], c[1] - 2 * d[1], c[2] - 2 * d[2]), d, 0.0f, INFINITY};
+    std::vector<std::pair<std::uint32_t, float>> expected;
+    bool robust = true;
+    for (std::size_t j = 0; j < tris.size(); ++j) {
+      const oracle::PairResult r = oracle::classify(ray, tris[j], st);
+      robust = robust && (oracle::is_hit(r.category) ? r.category == oracle::Category::interior && !r.in_band : !r.in_band);
+      if (oracle::is_hit(r.category)) expected.emplace_back(std::uint32_t(j), r.t);
+    }
+    if (!robust) continue;
+    ++judged;
+    ASSERT_EQ(expected.size(), 2u) << "ray " << i;
+    ASSERT_TRUE(tracer->all_hits(ray, hits));
+    std::sort(hits.begin(), hits.end(), [](const TraceResult& a, const TraceResult& b) { return a.triangle < b.triangle; });
+    ASSERT_EQ(hits.size(), expected.size()) << "ray " << i;
+    for (std::size_t k = 0; k < hits.size(); ++k) {
+      EXPECT_EQ(hits[k].triangle, expected[k].first) << "ray " << i;
+      EXPECT_LE(ulps_between(hits[k].t, expected[k].second), 64u) << hits[k].t << " vs " << expected[k].second;
+    }
+    const Ray away{Vec3f(c[0] - 3 * d[0], c[1] - 3 * d[1], c[2] - 3 * d[2]), Vec3f(-d[0], -d[1], -d[2]), 0.0f, INFINITY};
+    ASSERT_TRUE(tracer->all_hits(away, hits));
+    EXPECT_TRUE(hits.empty()) << "ray " << i;
+  }
+  EXPECT_GT(judged, tris.size() / 2);
+  IndexedMesh holed = mesh;
+  const std::size_t gone = tris.size() / 3;
+  holed.faces.erase(holed.faces.begin() + std::ptrdiff_t(gone));
+  const auto leaky = make(holed);
+  const Vec3f c = centroid(tris[gone]);
+  const Vec3f d(o[0] - c[0], o[1] - c[1], o[2] - c[2]);
+  ASSERT_TRUE(leaky->all_hits(Ray{Vec3f(c[0] - 2 * d[0], c[1] - 2 * d[1], c[2] - 2 * d[2]), d, 0.0f, INFINITY}, hits));
+  EXPECT_EQ(hits.size(), 1u);
+}
+
+// Ray casters without all_hits: the process protocol has no all-hits message, and the
+// Embree example tracer leaves the ABI's all_hits NULL.
+bool lists_no_hits(const std::string& name) {
+  return name == "threejs" || name == "tracer:control_peer" || name == "tracer:embree_robust_example";
+}
+
+TEST_P(AdapterControl, AllHitsListsEveryRobustHitOnce) {
+  static const std::vector<Subject> all = subjects();
+  const Subject& subject = all.at(GetParam());
+  std::vector<TraceResult> hits;
+  const IndexedMesh mesh = uv_sphere(200, 1.0, Vec3d(3, -2, 1));
+  const bool can = subject.make(mesh)->all_hits(Ray{Vec3f(3, -2, 1), Vec3f(1, 0, 0), 0.0f, INFINITY}, hits);
+  EXPECT_EQ(can, !lists_no_hits(subject.name)) << subject.name;
+  if (!can) GTEST_SKIP() << subject.name << " cannot list all hits";
+  all_hits_control(subject.name, subject.make);
+}
+
+TEST(BvhTracerControl, AllHitsListsEveryRobustHitOnce) {
+  for (TraversalKind t : kTraversals)
+    all_hits_control(std::string("watertight+") + std::string(to_string(t)), [t](const IndexedMesh& m) {
+      struct Owned : SceneTracer {  // the BVH lives as long as its tracer
+        Bvh bvh;
+        std::unique_ptr<SceneTracer> inner;
+        std::string kernel() const override { return inner->kernel(); }
+        std::string traversal() const override { return inner->traversal(); }
+        std::optional<TraceResult> trace(const Ray& r, TraversalStats& ts, KernelStats& ks) const override {
+          return inner->trace(r, ts, ks);
+        }
+        bool all_hits(const Ray& r, std::vector<TraceResult>& out) const override { return inner->all_hits(r, out); }
+      };
+      auto o = std::make_unique<Owned>();
+      o->bvh = build_bvh(m.triangles());
+      o->inner = make_bvh_tracer(o->bvh, *find_kernel("watertight"), t);
+      return std::unique_ptr<SceneTracer>(std::move(o));
+    });
 }
 
 INSTANTIATE_TEST_SUITE_P(All, AdapterControl, ::testing::Range<std::size_t>(0, subject_count()));

@@ -1,7 +1,8 @@
 // Bullet as a game-engine user writes a scene query: the mesh in a btTriangleIndexVertexArray
 // (float vertices, int indices, shared vertices shared), a btBvhTriangleMeshShape over it
 // (quantized BVH), one static btCollisionObject in a btCollisionWorld, and
-// `rayTest(from, to, callback)` with a closest-hit callback that records the triangle index.
+// `rayTest(from, to, callback)` with a closest-hit callback that records the triangle index
+// (and, for all hits, a callback that records every hit and its triangle).
 //
 // Bullet's ray is a segment: `to = from + L dir` is computed in btVector3 float arithmetic,
 // as its users do, with L the ray's tfar when finite and otherwise twice the distance from
@@ -62,6 +63,24 @@ class BulletTracer final : public SceneTracer {
     if (!(t > ray.tnear && t < ray.tfar)) return std::nullopt;
     return TraceResult{t, std::uint32_t(cb.triangle)};
   }
+  // Every hit of the same segment, through a callback that records each and never shrinks
+  // the segment (as btCollisionWorld::AllHitsRayResultCallback does, with the triangle).
+  bool all_hits(const Ray& ray, std::vector<TraceResult>& out) const override {
+    out.clear();
+    const btVector3 from(ray.org[0], ray.org[1], ray.org[2]), dir(ray.dir[0], ray.dir[1], ray.dir[2]);
+    const btScalar length = std::isfinite(ray.tfar) ? btScalar(ray.tfar) : reach(ray);
+    const btVector3 to = from + dir * length;
+    All cb;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      world_->rayTest(from, to, cb);
+    }
+    for (const auto& [triangle, fraction] : cb.hits) {
+      const float t = float(fraction * length);
+      if (triangle >= 0 && t > ray.tnear && t < ray.tfar) out.push_back(TraceResult{t, std::uint32_t(triangle)});
+    }
+    return true;
+  }
 
  private:
   // The closest hit, with the triangle's index (Bullet reports it with every hit).
@@ -71,6 +90,14 @@ class BulletTracer final : public SceneTracer {
     btScalar addSingleResult(btCollisionWorld::LocalRayResult& r, bool normal_in_world) override {
       triangle = r.m_localShapeInfo ? r.m_localShapeInfo->m_triangleIndex : -1;
       return ClosestRayResultCallback::addSingleResult(r, normal_in_world);
+    }
+  };
+  struct All : btCollisionWorld::RayResultCallback {
+    std::vector<std::pair<int, btScalar>> hits;  // triangle, hit fraction
+    btScalar addSingleResult(btCollisionWorld::LocalRayResult& r, bool) override {
+      m_collisionObject = r.m_collisionObject;
+      hits.emplace_back(r.m_localShapeInfo ? r.m_localShapeInfo->m_triangleIndex : -1, r.m_hitFraction);
+      return m_closestHitFraction;
     }
   };
   // Twice the distance from the origin to the farthest box corner, over |dir|, in float.

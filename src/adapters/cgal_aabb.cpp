@@ -13,6 +13,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/version.h>
 
+#include <iterator>
 #include <vector>
 
 namespace wtcheck {
@@ -45,22 +46,40 @@ class CgalAabbTracer final : public SceneTracer {
     const K::Vector_3 d(ray.dir[0], ray.dir[1], ray.dir[2]);
     const auto hit = tree_.first_intersection(K::Ray_3(o, d));
     if (!hit) return std::nullopt;
-    // The intersection: a point, or the segment of a ray in the triangle's plane (its
-    // nearer end).
+    return judged(ray, hit->first, hit->second);
+  }
+  // `all_intersections` over the same ray.
+  bool all_hits(const Ray& ray, std::vector<TraceResult>& out) const override {
+    out.clear();
+    const K::Point_3 o = point(ray.org);
+    const K::Vector_3 d(ray.dir[0], ray.dir[1], ray.dir[2]);
+    std::vector<Tree::Intersection_and_primitive_id<K::Ray_3>::Type> hits;
+    tree_.all_intersections(K::Ray_3(o, d), std::back_inserter(hits));
+    for (const auto& h : hits)
+      if (const auto r = judged(ray, h.first, h.second)) out.push_back(*r);
+    return true;
+  }
+
+ private:
+  // The intersection as a hit: a point, or the segment of a ray in the triangle's plane
+  // (its nearer end); t from it, in the ray's range.
+  template <class Object>
+  std::optional<TraceResult> judged(const Ray& ray, const Object& what, Iterator triangle) const {
+    const K::Point_3 o = point(ray.org);
+    const K::Vector_3 d(ray.dir[0], ray.dir[1], ray.dir[2]);
     K::Point_3 p;
-    if (const K::Point_3* q = boost::get<K::Point_3>(&hit->first)) {
+    if (const K::Point_3* q = boost::get<K::Point_3>(&what)) {
       p = *q;
-    } else if (const K::Segment_3* s = boost::get<K::Segment_3>(&hit->first)) {
+    } else if (const K::Segment_3* s = boost::get<K::Segment_3>(&what)) {
       p = (s->source() - o) * d < (s->target() - o) * d ? s->source() : s->target();
     } else {
       return std::nullopt;
     }
     const float t = float(((p - o) * d) / (d * d));
     if (!(t > ray.tnear && t < ray.tfar)) return std::nullopt;
-    return TraceResult{t, std::uint32_t(hit->second - tris_.begin())};
+    return TraceResult{t, std::uint32_t(triangle - tris_.begin())};
   }
 
- private:
   std::vector<Tri3> tris_;
   Tree tree_;
 };

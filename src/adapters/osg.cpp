@@ -8,7 +8,8 @@
 // users do, with L the ray's tfar when finite and otherwise twice the distance from the
 // origin to the farthest corner of the mesh's bounding box over |dir|. The first
 // intersection (OSG sorts them by ratio) gives the triangle (`primitiveIndex`) and t = ratio
-// times L, rounded to float; a hit counts when tnear < t < tfar. Each call builds its own
+// times L, rounded to float; a hit counts when tnear < t < tfar. All hits are every
+// intersection the intersector collected. Each call builds its own
 // intersector and visitor; the scene graph and its kd-tree are only read.
 #include "adapters/osg.h"
 
@@ -52,21 +53,38 @@ class OsgTracer final : public SceneTracer {
            (double_ ? "USE_DOUBLE_CALCULATIONS)" : "USE_FLOAT_CALCULATIONS)");
   }
   std::optional<TraceResult> trace(const Ray& ray, TraversalStats&, KernelStats&) const override {
-    const osg::Vec3d start(ray.org[0], ray.org[1], ray.org[2]), dir(ray.dir[0], ray.dir[1], ray.dir[2]);
-    const double length = std::isfinite(ray.tfar) ? double(ray.tfar) : reach(ray);
-    osg::ref_ptr<osgUtil::LineSegmentIntersector> line = new osgUtil::LineSegmentIntersector(start, start + dir * length);
-    line->setPrecisionHint(double_ ? osgUtil::Intersector::USE_DOUBLE_CALCULATIONS
-                                   : osgUtil::Intersector::USE_FLOAT_CALCULATIONS);
-    osgUtil::IntersectionVisitor visitor(line.get());
-    geode_->accept(visitor);
+    double length;
+    const auto line = intersect(ray, length);
     if (!line->containsIntersections()) return std::nullopt;
     const osgUtil::LineSegmentIntersector::Intersection& first = line->getFirstIntersection();
     const float t = float(first.ratio * length);
     if (!(t > ray.tnear && t < ray.tfar)) return std::nullopt;
     return TraceResult{t, first.primitiveIndex};
   }
+  // Every intersection the intersector collected (it keeps them all, sorted by ratio).
+  bool all_hits(const Ray& ray, std::vector<TraceResult>& out) const override {
+    out.clear();
+    double length;
+    const auto line = intersect(ray, length);
+    for (const auto& hit : line->getIntersections()) {
+      const float t = float(hit.ratio * length);
+      if (t > ray.tnear && t < ray.tfar) out.push_back(TraceResult{t, hit.primitiveIndex});
+    }
+    return true;
+  }
 
  private:
+  // The segment query of one ray; `length` receives L.
+  osg::ref_ptr<osgUtil::LineSegmentIntersector> intersect(const Ray& ray, double& length) const {
+    const osg::Vec3d start(ray.org[0], ray.org[1], ray.org[2]), dir(ray.dir[0], ray.dir[1], ray.dir[2]);
+    length = std::isfinite(ray.tfar) ? double(ray.tfar) : reach(ray);
+    osg::ref_ptr<osgUtil::LineSegmentIntersector> line = new osgUtil::LineSegmentIntersector(start, start + dir * length);
+    line->setPrecisionHint(double_ ? osgUtil::Intersector::USE_DOUBLE_CALCULATIONS
+                                   : osgUtil::Intersector::USE_FLOAT_CALCULATIONS);
+    osgUtil::IntersectionVisitor visitor(line.get());
+    geode_->accept(visitor);
+    return line;
+  }
   // Twice the distance from the origin to the farthest box corner, over |dir|, in double.
   double reach(const Ray& ray) const {
     double d2 = 0, l2 = 0;

@@ -215,4 +215,32 @@ std::optional<SceneHit> trace(const Bvh& bvh, const Ray& ray, const Kernel& kern
   return best;
 }
 
+void trace_all(const Bvh& bvh, const Ray& ray, const Kernel& kernel, TraversalKind kind, std::vector<SceneHit>& out,
+               KernelStats& kstats, TraversalStats& tstats) {
+  out.clear();
+  if (bvh.nodes.empty() || bvh.triangles.empty()) return;
+  const SlabRay s = slabs_for(kind, ray, bvh.bounds());
+  PreparedRay pr;
+  kernel.prepare(ray, pr);
+  thread_local std::vector<std::uint32_t> stack;
+  stack.clear();
+  ++tstats.box_tests;
+  if (slab_entry(s, bvh.nodes[0].box, ray.tfar) == INFINITY) return;
+  stack.push_back(0);
+  while (!stack.empty()) {
+    const BvhNode& node = bvh.nodes[stack.back()];
+    stack.pop_back();
+    if (node.count > 0) {
+      for (std::uint32_t i = node.index; i < node.index + node.count; ++i) {
+        ++tstats.triangle_tests;
+        if (const auto h = kernel.test(pr, bvh.triangles[i], kstats)) out.push_back(SceneHit{i, *h});
+      }
+      continue;
+    }
+    tstats.box_tests += 2;
+    for (const std::uint32_t c : {node.index, node.index + 1})
+      if (slab_entry(s, bvh.nodes[c].box, ray.tfar) != INFINITY) stack.push_back(c);
+  }
+}
+
 }  // namespace wtcheck

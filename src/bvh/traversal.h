@@ -12,6 +12,7 @@
 #include <optional>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "bvh/bvh.h"
 #include "geometry/case.h"
@@ -38,6 +39,11 @@ struct SceneHit {
 
 std::optional<SceneHit> trace(const Bvh& bvh, const Ray& ray, const Kernel& kernel, TraversalKind kind,
                               KernelStats& kstats, TraversalStats& tstats);
+
+// Every hit in the ray's (tnear, tfar): the same traversal with tfar never shrunk, each
+// hit appended to `out` (which is cleared first) in the order the leaves are reached.
+void trace_all(const Bvh& bvh, const Ray& ray, const Kernel& kernel, TraversalKind kind, std::vector<SceneHit>& out,
+               KernelStats& kstats, TraversalStats& tstats);
 
 // One box test of a traversal, with the per-ray terms it would use in `scene_bounds`
 // (the verifier checks Appendix B's claim with it, box by box).

@@ -66,6 +66,21 @@ class AbiTracer final : public BatchSceneTracer {
         out[i] = TraceResult{hits[i].t, hits[i].triangle};
     }
   }
+  // The table's all_hits, asked again with room for all when the first answer overflows.
+  bool all_hits(const Ray& ray, std::vector<TraceResult>& out) const override {
+    out.clear();
+    if (!p_.table->all_hits) return false;
+    thread_local std::vector<wtcheck_trace_hit> hits(64);
+    const wtcheck_ray r = to_plugin_ray(ray);
+    std::size_t n = p_.table->all_hits(scene_, &r, hits.data(), hits.size());
+    if (n > hits.size()) {
+      if (n > mesh_.triangle_count) n = mesh_.triangle_count;  // no more hits than triangles
+      hits.resize(n);
+      n = std::min(p_.table->all_hits(scene_, &r, hits.data(), hits.size()), hits.size());
+    }
+    for (std::size_t i = 0; i < n; ++i) out.push_back(TraceResult{hits[i].t, hits[i].triangle});
+    return true;
+  }
 
  private:
   const TracerPlugin& p_;

@@ -14,6 +14,15 @@ class BvhTracer final : public SceneTracer {
     if (!h) return std::nullopt;
     return TraceResult{h->hit.t, bvh_.order[h->triangle]};
   }
+  bool all_hits(const Ray& ray, std::vector<TraceResult>& out) const override {
+    thread_local std::vector<SceneHit> hits;
+    KernelStats ks;
+    TraversalStats ts;
+    trace_all(bvh_, ray, *kernel_.impl, kind_, hits, ks, ts);
+    out.clear();
+    for (const SceneHit& h : hits) out.push_back(TraceResult{h.hit.t, bvh_.order[h.triangle]});
+    return true;
+  }
 
  private:
   const Bvh& bvh_;

@@ -31,6 +31,13 @@ class SceneTracer {
                           KernelStats& ks) const {
     for (std::size_t i = 0; i < rays.size(); ++i) out[i] = trace(rays[i], ts, ks);
   }
+  // Every hit in the ray's (tnear, tfar), in any order, into `out` (cleared first); false
+  // when the tracer cannot list them (a tracer ABI table without all_hits, a program).
+  virtual bool all_hits(const Ray& ray, std::vector<TraceResult>& out) const {
+    out.clear();
+    (void)ray;
+    return false;
+  }
   // The library behind the tracer and its version, for the reports ("" for our own).
   virtual std::string library() const { return ""; }
   // Whether `trace` counts box and triangle tests (Embree does not expose them).
