@@ -1,6 +1,7 @@
 // `wtcheck peers`: every available ray caster on the same rays of the same four scenes and
 // three effects, peers.json in its format, and a saved failing ray behind every nonzero count.
 #include <fstream>
+#include <functional>
 
 #include <gtest/gtest.h>
 
@@ -54,6 +55,30 @@ TEST_F(PeersCli, EveryTracerOnEverySceneAndEffectWithSavedRaysBehindFailures) {
   const std::string md = read_file(dir() / "p" / "peers.md");
   EXPECT_NE(md.find("tracer:embree_robust_example+native"), std::string::npos);
   EXPECT_NE(md.find("Needles40k"), std::string::npos);
+}
+
+// `wtcheck report` renders a peer table into report.html, and refuses a bad one by file and
+// field, writing nothing.
+TEST_F(PeersCli, ReportRendersThePeerTableAndRefusesABadOne) {
+  ASSERT_EQ(run({"peers", "--rays", "500", "--out", "p"}).code, 0);
+  RunResult r = run({"report", (dir() / "p").string(), "--out", "r"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(read_file(dir() / "r" / "report.html").find("4. Peer ray casters"), std::string::npos);
+  const json good = json::parse(read_file(dir() / "p" / "peers.json"));
+  const auto refused = [&](const std::function<void(json&)>& edit, const std::string& field) {
+    json j = good;
+    edit(j);
+    fs::create_directories(dir() / "bad");
+    std::ofstream(dir() / "bad" / "peers.json") << j.dump();
+    const RunResult b = run({"report", (dir() / "bad").string(), "--out", "rb"});
+    EXPECT_EQ(b.code, 2) << field;
+    EXPECT_NE(b.err.find("peers.json: field '" + field + "'"), std::string::npos) << b.err;
+    EXPECT_FALSE(fs::exists(dir() / "rb")) << field;
+  };
+  refused([](json& j) { j["format"] = "wtcheck-peers/2"; }, "format");
+  refused([](json& j) { j["results"][0]["leaks"] = -1; }, "results[0].leaks");
+  refused([](json& j) { j["results"][2].erase("library"); }, "results[2].library");
+  refused([](json& j) { j["interrupted"] = 5; }, "interrupted");
 }
 
 // A saved scene case rebuilds its scene only as recorded: a changed mesh fingerprint is

@@ -82,7 +82,8 @@ TEST_F(ReportHtml, RendersEveryChartAndSectionInHeadlessChromium) {
             "--traversals", "standard,conservative", "--threads", "2", "--gate", "watertight+conservative", "--out", "S"});
   must_run({"paper-table", "--rays", "2000", "--threads", "2", "--out", "T"});
   must_run({"verify", "--cases", "50", "--rays", "200", "--leak-rays", "2000", "--threads", "2", "--out", "C"});
-  must_run({"report", "A", "S", "T", "C", "--out", "D"});
+  must_run({"peers", "--rays", "500", "--threads", "2", "--out", "P"});
+  must_run({"report", "A", "S", "T", "C", "P", "--out", "D"});
   const fs::path page = dir() / "D" / "report.html";
   const std::string html = read_file(page);
 
@@ -113,7 +114,7 @@ TEST_F(ReportHtml, RendersEveryChartAndSectionInHeadlessChromium) {
   // (3) Table 2: every cell and configuration of paper-table.json, the published counts
   // beside ours, then the scene report; no notice of a missing input anywhere.
   const json table = json::parse(read_file(dir() / "T" / "paper-table.json"));
-  const std::string t2 = dom.substr(dom.find("id=\"table2\""), dom.find("id=\"claims\"") - dom.find("id=\"table2\""));
+  const std::string t2 = dom.substr(dom.find("id=\"table2\""), dom.find("id=\"peers\"") - dom.find("id=\"table2\""));
   for (const json& cell : table.at("cells")) {
     EXPECT_TRUE(contains(t2, cell.at("cell").get<std::string>())) << cell.at("cell");
     for (const json& row : cell.at("rows"))
@@ -123,12 +124,19 @@ TEST_F(ReportHtml, RendersEveryChartAndSectionInHeadlessChromium) {
   EXPECT_TRUE(contains(t2, "[41]"));  // the paper's Moller-Trumbore count on Sphere40k
   EXPECT_TRUE(contains(t2, "Scene reports"));
   EXPECT_FALSE(contains(dom, "class=\"missing\""));
-  // (4) every claim of the ledger.
+  // (4) the peer table: every ray caster of peers.json.
+  const json peers = json::parse(read_file(dir() / "P" / "peers.json"));
+  const std::string ps = dom.substr(dom.find("id=\"peers\""), dom.find("id=\"claims\"") - dom.find("id=\"peers\""));
+  for (const json& row : peers.at("results"))
+    EXPECT_TRUE(contains(ps, "<code>" + row.at("kernel").get<std::string>() + "+" + row.at("traversal").get<std::string>() +
+                                 "</code>"))
+        << row.at("kernel");
+  // (5) every claim of the ledger.
   const json claims = json::parse(read_file(dir() / "C" / "claims.json"));
   for (const json& c : claims.at("claims"))
     EXPECT_TRUE(contains(dom, "<code>" + c.at("id").get<std::string>() + "</code>")) << c.at("id");
-  // (5) the build of every input.
-  for (const char* source : {"A/report.json", "S/report.json", "T/paper-table.json", "C/claims.json"})
+  // (6) the build of every input.
+  for (const char* source : {"A/report.json", "S/report.json", "T/paper-table.json", "C/claims.json", "P/peers.json"})
     EXPECT_TRUE(contains(dom.substr(dom.find("id=\"build\"")), source)) << source;
   EXPECT_TRUE(contains(dom, report.at("build").at("flags").get<std::string>()));
 
