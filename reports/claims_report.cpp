@@ -17,6 +17,13 @@ json ledger_to_json(const Ledger& l) {
                       {"result", c.result},
                       {"evidence", c.evidence.size() == 1 ? json(c.evidence[0]) : json(c.evidence)},
                       {"counterexample", c.counterexample.empty() ? json(nullptr) : json(c.counterexample)},
+                      {"guarantee", c.guarantee ? json{{"claim", c.guarantee->claim},
+                                                        {"status", std::string(to_string(c.guarantee->status))},
+                                                        {"result", c.guarantee->result},
+                                                        {"counterexample", c.guarantee->counterexample.empty()
+                                                                               ? json(nullptr)
+                                                                               : json(c.guarantee->counterexample)}}
+                                                  : json(nullptr)},
                       {"kernel_depends", c.kernel_depends},
                       {"data", c.data.is_null() ? json::object() : c.data}});
   return {{"format", kClaimsFormat},
@@ -29,20 +36,43 @@ json ledger_to_json(const Ledger& l) {
           {"disagreements", l.disagreements}};
 }
 
+bool breaks_guarantee(const json& claim) {
+  if (!claim.at("kernel_depends").get<bool>()) return false;
+  const json* g = claim.contains("guarantee") && claim.at("guarantee").is_object() ? &claim.at("guarantee") : nullptr;
+  return (g ? g->at("status") : claim.at("status")).get<std::string>() == "refuted";
+}
+
+std::vector<std::string> broken_guarantees(const json& ledger) {
+  std::vector<std::string> out;
+  for (const json& c : ledger.at("claims"))
+    if (breaks_guarantee(c)) out.push_back(c.at("id").get<std::string>());
+  return out;
+}
+
 std::string ledger_markdown(const Ledger& l) {
   std::string md = "# Claims ledger: Woop, Benthin, Wald 2013\n\n";
   md += fmt::format("Build: {} `{}`; seed {}; {} cases per generator.\n\n", l.build.compiler, l.build.flags, l.seed,
                     l.cases);
   md += "| id | section | status | result |\n|---|---|---|---|\n";
   for (const Claim& c : l.claims)
-    md += fmt::format("| `{}` | {} | **{}**{} | {} |\n", c.id, c.section, to_string(c.status),
-                      c.kernel_depends ? " (kernel)" : "", c.result);
+    md += fmt::format("| `{}` | {} | **{}**{}{} | {} |\n", c.id, c.section, to_string(c.status),
+                      c.kernel_depends && !c.guarantee ? " (kernel)" : "",
+                      c.guarantee ? fmt::format("; guarantee **{}**{}", to_string(c.guarantee->status),
+                                                c.kernel_depends ? " (kernel)" : "")
+                                  : "",
+                      c.result);
   md += "\n";
   for (const Claim& c : l.claims) {
     md += fmt::format("## `{}` (Section {})\n\n{}\n\n- method: {}\n- status: **{}**: {}\n", c.id, c.section, c.claim,
                       c.method, to_string(c.status), c.result);
     for (const std::string& e : c.evidence) md += fmt::format("- evidence: `{}`\n", e);
     if (!c.counterexample.empty()) md += fmt::format("- counterexample: `{}` (`wtcheck replay` it)\n", c.counterexample);
+    if (c.guarantee) {
+      md += fmt::format("- the guarantee's form: {}\n  - status: **{}**: {}\n", c.guarantee->claim,
+                        to_string(c.guarantee->status), c.guarantee->result);
+      if (!c.guarantee->counterexample.empty())
+        md += fmt::format("  - counterexample: `{}`\n", c.guarantee->counterexample);
+    }
     md += "\n";
   }
   md += "## Where the paper's text and the arithmetic disagree\n\n";

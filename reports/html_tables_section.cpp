@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "reports/claims_report.h"
 #include "reports/html_sections.h"
 #include "reports/report_summary.h"
 #include "reports/text_format.h"
@@ -149,11 +150,20 @@ std::string claims_section(const ReportInputs& in) {
          "</thead><tbody>";
     for (const json& c : d.json.at("claims")) {
       const std::string st = s(c, "status");
+      // A claim with a guarantee form shows both: the paper's literal claim, then the form
+      // the kernel's guarantee needs (only that one can fail the gate).
+      std::string guarantee;
+      if (c.contains("guarantee") && c.at("guarantee").is_object()) {
+        const json& g = c.at("guarantee");
+        guarantee = fmt::format("<br><b>guarantee</b> <span class=\"status {0}\">{0}</span> <span class=\"sub\">{1}"
+                                "</span><br>{2}",
+                                xml_escape(s(g, "status")), xml_escape(s(g, "claim")), xml_escape(s(g, "result")));
+      }
       h += fmt::format("<tr{}><td>{}</td><td>{}</td><td><span class=\"status {}\">{}</span></td><td>{}</td>"
-                       "<td class=\"text\"><span class=\"sub\">{}</span><br>{}</td></tr>",
-                       st == "refuted" && c.at("kernel_depends").get<bool>() ? " class=\"fail\"" : "", code(s(c, "id")),
-                       xml_escape(s(c, "section")), st, st, c.at("kernel_depends").get<bool>() ? "yes" : "",
-                       xml_escape(s(c, "claim")), xml_escape(s(c, "result")));
+                       "<td class=\"text\"><span class=\"sub\">{}</span><br>{}{}</td></tr>",
+                       breaks_guarantee(c) ? " class=\"fail\"" : "", code(s(c, "id")), xml_escape(s(c, "section")), st,
+                       st, c.at("kernel_depends").get<bool>() ? "yes" : "", xml_escape(s(c, "claim")),
+                       xml_escape(s(c, "result")), guarantee);
     }
     h += "</tbody></table>";
     const json& dis = d.json.at("disagreements");

@@ -1,5 +1,7 @@
 #include "reports/report_brief.h"
 
+#include "reports/claims_report.h"
+
 #include <algorithm>
 #include <map>
 
@@ -108,7 +110,10 @@ std::string claims_line(const ReportDoc& d) {
   for (const json& c : d.json.at("claims")) {
     ++by[s(c, "status")];
     if (s(c, "status") == "refuted")
-      refuted.push_back(fmt::format("`{}`{}", s(c, "id"), c.at("kernel_depends").get<bool>() ? " (kernel depends)" : ""));
+      refuted.push_back(fmt::format("`{}`{}", s(c, "id"),
+                                    breaks_guarantee(c)                   ? " (breaks the kernel's guarantee)"
+                                    : c.at("kernel_depends").get<bool>() ? " (literal form; the guarantee holds)"
+                                                                         : ""));
   }
   return fmt::format("### Claims `{}`\n\n{} proved, {} hold, {} refuted, {} measured{}{}.\n\n", md_cell(d.source),
                      by["proved"], by["holds"], by["refuted"], by["measured"], refuted.empty() ? "" : "; refuted: ",

@@ -210,6 +210,14 @@ void check_claims(const json& j, const std::string& source) {
     if (status != "proved" && status != "holds" && status != "refuted" && status != "measured")
       c.fail(Checker::join(p, "status"), "expected proved, holds, refuted or measured, got " + quote_input(status));
     c.boolean(claim, "kernel_depends", p);
+    if (claim.contains("guarantee") && !claim.at("guarantee").is_null()) {
+      const std::string gp = Checker::join(p, "guarantee");
+      const json& g = c.object(claim, "guarantee", p);
+      for (const char* k : {"claim", "status", "result"}) c.string(g, k, gp);
+      const std::string gs = g.at("status").get<std::string>();
+      if (gs != "proved" && gs != "holds" && gs != "refuted")
+        c.fail(Checker::join(gp, "status"), "expected proved, holds or refuted, got " + quote_input(gs));
+    }
   });
   c.strings(j, "disagreements", "");
 }

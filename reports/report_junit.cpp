@@ -1,5 +1,7 @@
 #include "reports/report_junit.h"
 
+#include "reports/claims_report.h"
+
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -130,10 +132,12 @@ Suite claims_suite(const ReportDoc& d) {
     Case c;
     c.classname = "claims";
     c.name = claim.at("id").get<std::string>();
-    if (claim.at("status") == "refuted") {
+    if (breaks_guarantee(claim)) {
+      const bool own = claim.contains("guarantee") && claim.at("guarantee").is_object();
+      const json& form = own ? claim.at("guarantee") : claim;
       c.kind = Case::Kind::failed;
-      c.message = "refuted: " + claim.at("result").get<std::string>();
-      c.detail = claim.at("claim").get<std::string>();
+      c.message = "refuted: " + form.at("result").get<std::string>();
+      c.detail = form.at("claim").get<std::string>();
     }
     s.cases.push_back(std::move(c));
   }

@@ -1,5 +1,7 @@
 #include "reports/report_summary.h"
 
+#include "reports/claims_report.h"
+
 #include <algorithm>
 
 #include <fmt/format.h>
@@ -141,8 +143,9 @@ Verdict overall_verdict(const ReportInputs& in) {
     for (const json& c : d.json.at("claims")) {
       if (!c.at("kernel_depends").get<bool>()) continue;
       v.gated = true;
-      if (c.at("status") == "refuted")
-        v.failures.push_back(fmt::format("claim {} in {} is refuted (the watertight kernel depends on it)",
+      if (breaks_guarantee(c))
+        v.failures.push_back(fmt::format("claim {} in {} is refuted in the form the watertight kernel's guarantee "
+                                         "needs",
                                          c.at("id").get<std::string>(), d.source));
     }
   }

@@ -16,6 +16,7 @@
 #include "cli/commands.h"
 #include "cli/interrupt.h"
 #include "cli/options.h"
+#include "cli/progress.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
 #include "reports/report_files.h"
@@ -70,20 +71,10 @@ int run(const CampaignOptions& o) {
   const std::filesystem::path out = resume ? check_out_folder("--resume", o.resume) : check_out_folder("--out", o.out);
 
   {
-    const bool tty = ::isatty(2);
-    auto last = std::make_shared<std::atomic<long long>>(0);
     auto chunks = std::make_shared<std::atomic<std::uint64_t>>(0);
-    cfg.progress = [last, chunks, tty](std::uint64_t done, std::uint64_t total) {
+    cfg.progress = [chunks, line = terminal_progress("campaign")](std::uint64_t done, std::uint64_t total) {
       maybe_self_interrupt(chunks->fetch_add(1) + 1);
-      if (!tty) return;
-      const long long now = std::chrono::duration_cast<std::chrono::milliseconds>(
-                                std::chrono::steady_clock::now().time_since_epoch())
-                                .count();
-      long long prev = last->load();
-      if (done < total && (now - prev < 250 || !last->compare_exchange_strong(prev, now))) return;
-      std::cerr << fmt::format("\rcampaign: {}/{} cases ({:.0f}%)", done, total,
-                               100.0 * double(done) / double(total))
-                << (done == total ? "\n" : "") << std::flush;
+      line(done, total);
     };
   }
   // Old failure examples would mix with this run's (a resumed run keeps its own).

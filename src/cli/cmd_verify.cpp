@@ -9,6 +9,7 @@
 #include "campaign/campaign.h"
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "cli/progress.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
 #include "oracle/oracle.h"
@@ -55,7 +56,13 @@ int run(const VerifyOptions& o) {
   ledger.seed = seed;
   ledger.build = this_build();
   std::cerr << "verify: pair claims on every generator...\n";
-  for (Claim& c : check_pair_claims({cases, seed, threads, stage})) ledger.claims.push_back(std::move(c));
+  PairClaimsConfig pc;
+  pc.cases = cases;
+  pc.seed = seed;
+  pc.threads = threads;
+  pc.out = stage;
+  pc.progress = terminal_progress("verify: pair claims");
+  for (Claim& c : check_pair_claims(pc)) ledger.claims.push_back(std::move(c));
   for (const KernelInfo* k : default_kernels()) {
     if (k->source.empty()) continue;
     std::cerr << "verify: " << k->name << " on every generator...\n";
@@ -194,19 +201,19 @@ int run(const VerifyOptions& o) {
       ledger.disagreements.push_back("Section 3.1's anti-commutativity holds as numbers, not bit for bit: an exactly "
                                      "zero edge is +0 from both triangles.");
   }
-  write_file_atomic(stage / "claims.json", ledger_to_json(ledger).dump(2) + "\n");
+  const nlohmann::json ledger_json = ledger_to_json(ledger);
+  write_file_atomic(stage / "claims.json", ledger_json.dump(2) + "\n");
   const std::string md = ledger_markdown(ledger);
   write_file_atomic(stage / "claims.md", md);
   std::filesystem::remove_all(out);
   std::filesystem::rename(stage, out);
   // The summary table, then the verdict.
   std::cout << md.substr(0, md.find("\n## "));
-  std::vector<std::string> broken;
-  for (const Claim& c : ledger.claims)
-    if (c.kernel_depends && c.status == ClaimStatus::refuted) broken.push_back(c.id);
+  const std::vector<std::string> broken = broken_guarantees(ledger_json);
   std::cout << fmt::format("\nledger: {}\n", (out / "claims.md").string());
   if (!broken.empty()) {
-    std::cerr << fmt::format("wtcheck: refuted claims the watertight kernel depends on: {}\n", fmt::join(broken, ", "));
+    std::cerr << fmt::format("wtcheck: refuted in the form the watertight kernel's guarantee needs: {}\n",
+                             fmt::join(broken, ", "));
     return 1;
   }
   return 0;

@@ -2,6 +2,7 @@
 // was checked, what came out, and the files that show it (docs/claims.md).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,8 +31,19 @@ struct Claim {
   std::string result;   // one line: counts, slack, measured value
   std::vector<std::string> evidence;  // files under the output folder
   std::string counterexample;         // a replayable case file, when refuted
-  // The shipped `watertight` kernel's correctness rests on this claim: a refutation
-  // makes `wtcheck verify` exit 1.
+  // The statement the kernel's guarantee needs, where the paper's literal claim is
+  // stronger than that: the literal form above is then a finding (reported, refuted or
+  // not), and only this form can break the guarantee. Absent: the literal claim is itself
+  // what the guarantee needs. docs/claims.md says which claim has which form and why.
+  struct Guarantee {
+    std::string claim;
+    ClaimStatus status = ClaimStatus::holds;
+    std::string result;
+    std::string counterexample;  // a replayable case file, when refuted
+  };
+  std::optional<Guarantee> guarantee;
+  // The shipped `watertight` kernel's correctness rests on this claim: its guarantee form
+  // refuted makes `wtcheck verify` exit 1 (breaks_guarantee in reports/claims_report.h).
   bool kernel_depends = false;
   nlohmann::json data;  // the numbers behind `result`
 };

@@ -28,13 +28,16 @@ namespace {
 using Q = boost::multiprecision::mpq_rational;
 
 // Claim keys with a counterexample slot, in ledger order.
-enum Slot { kConservative, kAnticommutative, kFallbackWide, kFallbackCast, kDegenerateHit, kDetZero,
-            kShearNormal, kShearUnderflow, kSxRange, kProducts, kSlots };
+enum Slot { kConservative, kAnticommutative, kSharedSignMismatch, kFallbackWide, kFallbackCast, kDegenerateHit, kDegenerateHitOutsideBand,
+            kDetZero, kShearNormal, kShearUnderflow, kSxRange, kProducts, kSlots };
+
+// Cases per unit of work: generators differ a lot in cost, so work is handed out by chunk.
+constexpr std::uint64_t kChunk = 512;
 
 struct Stats {
   std::uint64_t cases = 0, pairs = 0, fallbacks = 0;
   SignViolations sign;
-  std::uint64_t degenerate_pairs = 0, degenerate_hits = 0;
+  std::uint64_t degenerate_pairs = 0, degenerate_hits = 0, degenerate_hits_outside_band = 0;
   std::uint64_t edge_pass_pairs = 0, det_zero_not_parallel = 0, parallel_pairs = 0, parallel_det_nonzero = 0;
   std::uint64_t shear_coords = 0, shear_underflow_coords = 0, shear_normal_violations = 0,
                 shear_underflow_violations = 0;
@@ -46,6 +49,27 @@ struct Stats {
   // same misses as false_negatives_outside_premise.
   std::uint64_t outside_premise = 0, misses_outside_premise = 0, misses_inside_premise = 0;
   std::array<std::optional<std::uint64_t>, kSlots> first;  // lowest failing case index
+
+  // Sums and maxima, and the lowest failing index per slot: the same whatever the order.
+  Stats& operator+=(const Stats& o) {
+    cases += o.cases, pairs += o.pairs, fallbacks += o.fallbacks;
+    sign += o.sign;
+    degenerate_pairs += o.degenerate_pairs, degenerate_hits += o.degenerate_hits;
+    degenerate_hits_outside_band += o.degenerate_hits_outside_band;
+    edge_pass_pairs += o.edge_pass_pairs, det_zero_not_parallel += o.det_zero_not_parallel;
+    parallel_pairs += o.parallel_pairs, parallel_det_nonzero += o.parallel_det_nonzero;
+    shear_coords += o.shear_coords, shear_underflow_coords += o.shear_underflow_coords;
+    shear_normal_violations += o.shear_normal_violations, shear_underflow_violations += o.shear_underflow_violations;
+    shear_max_ratio_normal = std::max(shear_max_ratio_normal, o.shear_max_ratio_normal);
+    shear_max_ratio_underflow = std::max(shear_max_ratio_underflow, o.shear_max_ratio_underflow);
+    rays += o.rays, sx_below_half += o.sx_below_half, sx_above_one += o.sx_above_one;
+    products += o.products, products_inexact += o.products_inexact;
+    outside_premise += o.outside_premise, misses_outside_premise += o.misses_outside_premise;
+    misses_inside_premise += o.misses_inside_premise;
+    for (int k = 0; k < kSlots; ++k)
+      if (o.first[k] && (!first[k] || *o.first[k] < *first[k])) first[k] = o.first[k];
+    return *this;
+  }
 };
 
 void note(Stats& s, Slot slot, std::uint64_t index) {
@@ -117,6 +141,8 @@ void check_case(const Case& c, std::uint64_t index, const KernelInfo& wt, std::v
     const bool parallel = r.category == oracle::Category::parallel;
     s.degenerate_pairs += degenerate;
     if (degenerate && hits[t]) ++s.degenerate_hits, note(s, kDegenerateHit, index);
+    // What the kernel's guarantee forbids: a hit the band does not forgive.
+    if (degenerate && hits[t] && !r.in_band) ++s.degenerate_hits_outside_band, note(s, kDegenerateHitOutsideBand, index);
     const bool any_neg = e.U < 0 || e.V < 0 || e.W < 0, any_pos = e.U > 0 || e.V > 0 || e.W > 0;
     if (!(any_neg && any_pos)) {  // the two-sided edge test passed: det is evaluated
       ++s.edge_pass_pairs;
@@ -145,9 +171,10 @@ void check_case(const Case& c, std::uint64_t index, const KernelInfo& wt, std::v
     product_check(e.Bx, e.Ay, s, index);
     product_check(e.By, e.Ax, s, index);
   }
-  const std::uint64_t before = sv.anticommutative + sv.shared_sign_mismatch;
+  const std::uint64_t before = sv.anticommutative + sv.shared_sign_mismatch, mismatches = sv.shared_sign_mismatch;
   check_anticommutativity(c.triangles, samples, sv);
   if (sv.anticommutative + sv.shared_sign_mismatch > before) note(s, kAnticommutative, index);
+  if (sv.shared_sign_mismatch > mismatches) note(s, kSharedSignMismatch, index);
   s.sign += sv;
 }
 
@@ -175,47 +202,48 @@ Claim make(const char* id, const char* section, const char* claim, std::string m
 }  // namespace
 
 std::vector<Claim> check_pair_claims(const PairClaimsConfig& cfg) {
-  const KernelInfo& wt = *find_kernel("watertight");
+  const KernelInfo& wt = cfg.kernel ? *cfg.kernel : *find_kernel("watertight");
   const auto gens = all_generators();
-  std::vector<Stats> per_gen(gens.size());
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
+  // Chunks of one generator's cases, generator-major; each thread sums into its own
+  // per-generator Stats, merged afterwards (sums, maxima, lowest indices: thread-count free).
+  const std::uint64_t chunks_per_gen = (cfg.cases + kChunk - 1) / kChunk;
+  const std::uint64_t total_chunks = chunks_per_gen * gens.size();
+  const unsigned threads = std::max(1u, cfg.threads);
+  std::vector<std::vector<Stats>> per_thread(threads, std::vector<Stats>(gens.size()));
+  std::atomic<std::uint64_t> next{0}, done{0};
+  auto worker = [&](unsigned tid) {
     std::vector<EdgeSample> samples;
     std::vector<std::optional<KernelHit>> hits;
     Case c;
-    for (std::size_t g; (g = next.fetch_add(1)) < gens.size();)
-      for (std::uint64_t i = 0; i < cfg.cases; ++i) {
+    for (std::uint64_t chunk; (chunk = next.fetch_add(1)) < total_chunks;) {
+      const std::size_t g = std::size_t(chunk / chunks_per_gen);
+      const std::uint64_t first = (chunk % chunks_per_gen) * kChunk, end = std::min(cfg.cases, first + kChunk);
+      for (std::uint64_t i = first; i < end; ++i) {
         gens[g].fill(cfg.seed, i, c);
-        check_case(c, i, wt, samples, hits, per_gen[g]);
+        check_case(c, i, wt, samples, hits, per_thread[tid][g]);
       }
+      const std::uint64_t d = done.fetch_add(end - first) + (end - first);
+      if (cfg.progress) cfg.progress(d, cfg.cases * gens.size());
+    }
   };
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < std::max(1u, cfg.threads); ++t) pool.emplace_back(worker);
-  worker();
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+  worker(0);
   for (auto& t : pool) t.join();
+  std::vector<Stats> per_gen(gens.size());
+  for (const auto& mine : per_thread)
+    for (std::size_t g = 0; g < gens.size(); ++g) per_gen[g] += mine[g];
   Stats products;
   random_products(cfg.seed, 4 * cfg.cases, products);
 
-  // Totals, per-generator tables and the first counterexample of each slot.
+  // Totals, per-generator tables and the first counterexample of each slot (the lowest
+  // generator, then the lowest case index).
   Stats tot;
   nlohmann::json by_gen = nlohmann::json::object();
   std::array<std::optional<std::pair<std::size_t, std::uint64_t>>, kSlots> first;
   for (std::size_t g = 0; g < gens.size(); ++g) {
     const Stats& s = per_gen[g];
-    tot.cases += s.cases, tot.pairs += s.pairs, tot.fallbacks += s.fallbacks;
-    tot.sign += s.sign;
-    tot.degenerate_pairs += s.degenerate_pairs, tot.degenerate_hits += s.degenerate_hits;
-    tot.edge_pass_pairs += s.edge_pass_pairs, tot.det_zero_not_parallel += s.det_zero_not_parallel;
-    tot.parallel_pairs += s.parallel_pairs, tot.parallel_det_nonzero += s.parallel_det_nonzero;
-    tot.shear_coords += s.shear_coords, tot.shear_underflow_coords += s.shear_underflow_coords;
-    tot.shear_normal_violations += s.shear_normal_violations;
-    tot.shear_underflow_violations += s.shear_underflow_violations;
-    tot.shear_max_ratio_normal = std::max(tot.shear_max_ratio_normal, s.shear_max_ratio_normal);
-    tot.shear_max_ratio_underflow = std::max(tot.shear_max_ratio_underflow, s.shear_max_ratio_underflow);
-    tot.rays += s.rays, tot.sx_below_half += s.sx_below_half, tot.sx_above_one += s.sx_above_one;
-    tot.products += s.products, tot.products_inexact += s.products_inexact;
-    tot.outside_premise += s.outside_premise, tot.misses_outside_premise += s.misses_outside_premise;
-    tot.misses_inside_premise += s.misses_inside_premise;
+    tot += s;
     for (int k = 0; k < kSlots; ++k)
       if (s.first[k] && !first[k]) first[k] = std::pair{g, *s.first[k]};
     by_gen[std::string(gens[g].name)] = {
@@ -225,6 +253,7 @@ std::vector<Claim> check_pair_claims(const PairClaimsConfig& cfg) {
         {"shared_sign_mismatch", s.sign.shared_sign_mismatch}, {"fallback_wide", s.sign.fallback_wide},
         {"fallback_cast", s.sign.fallback_cast}, {"exact_zero_edges", s.sign.exact_zero_edges},
         {"degenerate_pairs", s.degenerate_pairs}, {"degenerate_hits", s.degenerate_hits},
+        {"degenerate_hits_outside_band", s.degenerate_hits_outside_band},
         {"det_zero_not_parallel", s.det_zero_not_parallel}, {"parallel_det_nonzero", s.parallel_det_nonzero},
         {"shear_coords", s.shear_coords}, {"shear_normal_violations", s.shear_normal_violations},
         {"shear_underflow_violations", s.shear_underflow_violations},
@@ -270,6 +299,14 @@ std::vector<Claim> check_pair_claims(const PairClaimsConfig& cfg) {
                       "(equal as numbers, not bitwise negations)",
                       tot.sign.anticommutative, tot.sign.shared_sign_mismatch));
   c2.counterexample = counterexample(kAnticommutative, "anticommutativity");
+  // No crack needs the values to be negations bit for bit, only the two triangles' edge
+  // tests to take the same side.
+  c2.guarantee = Claim::Guarantee{
+      "On every edge shared bit for bit by two triangles, the signs the two triangles' edge tests use (after the "
+      "fallback) put the ray on the same side of the edge.",
+      tot.sign.shared_sign_mismatch ? ClaimStatus::refuted : ClaimStatus::holds,
+      fmt::format("{} sign disagreements", tot.sign.shared_sign_mismatch),
+      counterexample(kSharedSignMismatch, "anticommutativity_sign_mismatch")};
   out.push_back(c2);
 
   Claim c3 = make("fallback_exact", "3.2",
@@ -305,6 +342,18 @@ std::vector<Claim> check_pair_claims(const PairClaimsConfig& cfg) {
                   on + ", exact degeneracy from the CGAL oracle", true);
   verdict(c4, tot.degenerate_hits, fmt::format("{} hits on {} degenerate pairs", tot.degenerate_hits, tot.degenerate_pairs));
   c4.counterexample = counterexample(kDegenerateHit, "det_zero_degenerate");
+  // The shear rounds the vertices it transforms, so an exactly degenerate triangle can
+  // become a float sliver that is hit: the paper's own perturbation, inside the band.
+  // What watertightness needs is that no such hit lies outside it.
+  c4.guarantee = Claim::Guarantee{
+      "No hit on an exactly degenerate triangle lies outside the tolerance band (a hit inside it is a vertex "
+      "perturbation Section 3.3 allows).",
+      tot.degenerate_hits_outside_band ? ClaimStatus::refuted : ClaimStatus::holds,
+      fmt::format("{} of the {} hits on degenerate pairs lie outside the band", tot.degenerate_hits_outside_band,
+                  tot.degenerate_hits),
+      counterexample(kDegenerateHitOutsideBand, "det_zero_degenerate_outside_band")};
+  c4.data = {{"degenerate_pairs", tot.degenerate_pairs}, {"degenerate_hits", tot.degenerate_hits},
+             {"degenerate_hits_outside_band", tot.degenerate_hits_outside_band}};
   out.push_back(c4);
 
   Claim c4b = make("det_zero_parallel", "3.1",
@@ -378,6 +427,7 @@ std::vector<Claim> check_pair_claims(const PairClaimsConfig& cfg) {
   for (Claim& c : out) {
     c.evidence.push_back(evidence.string());
     if (!c.counterexample.empty()) c.evidence.push_back(c.counterexample);
+    if (c.guarantee && !c.guarantee->counterexample.empty()) c.evidence.push_back(c.guarantee->counterexample);
   }
   return out;
 }
