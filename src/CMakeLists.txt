@@ -114,7 +114,7 @@ target_link_libraries(wtcheck_verify PUBLIC wtcheck::kernels)
 target_include_directories(wtcheck_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # `wtcheck verify`: the claims ledger (generators, scenes, exact rationals, Gappa).
-add_library(wtcheck_verify_claims STATIC verify/pair_claims.cpp verify/rounding_claims.cpp verify/scene_claims.cpp
+add_library(wtcheck_verify_claims STATIC verify/pair_claims.cpp verify/exact_shear.cpp verify/rounding_claims.cpp verify/scene_claims.cpp
   verify/gappa_runner.cpp verify/user_kernel_claims.cpp)
 add_library(wtcheck::verify_claims ALIAS wtcheck_verify_claims)
 target_link_libraries(wtcheck_verify_claims PUBLIC wtcheck::verify wtcheck::campaign wtcheck::scene wtcheck::generators wtcheck::io

@@ -10,7 +10,6 @@
 #include <optional>
 #include <thread>
 
-#include <boost/multiprecision/gmp.hpp>
 #include <fmt/format.h>
 
 #include "generators/generator.h"
@@ -20,12 +19,11 @@
 #include "io/case_io.h"
 #include "kernels/registry.h"
 #include "oracle/oracle.h"
+#include "verify/exact_shear.h"
 #include "verify/sign_checks.h"
 
 namespace wtcheck {
 namespace {
-
-using Q = boost::multiprecision::mpq_rational;
 
 // Claim keys with a counterexample slot, in ledger order.
 enum Slot { kConservative, kAnticommutative, kSharedSignMismatch, kFallbackWide, kFallbackCast, kDegenerateHit, kDegenerateHitOutsideBand,
@@ -76,34 +74,24 @@ void note(Stats& s, Slot slot, std::uint64_t index) {
   if (!s.first[slot] || index < *s.first[slot]) s.first[slot] = index;
 }
 
-bool tiny(const Q& q) { return q != 0 && abs(q) < Q(0x1p-126); }
-
 // Claim 5 on one coordinate: x' from the kernel against the exact (x - Px) - (Dx/Dz)(z - Pz).
 void shear_check(float computed, float x, float px, float z, float pz, float dx, float dz, Stats& s, std::uint64_t index) {
-  const Q xp = Q(double(x)) - Q(double(px));
-  const Q zp = Q(double(z)) - Q(double(pz));
-  const Q prod = (Q(double(dx)) / Q(double(dz))) * zp;
-  const Q exact = xp - prod;
-  const Q err = abs(Q(double(computed)) - exact);
-  const Q bound = Q(5) * Q(0x1p-24) * (abs(xp) + abs(zp));
-  const bool underflow = tiny(xp) || tiny(zp) || tiny(prod) || tiny(Q(double(computed))) || tiny(exact);
+  const ShearCheck r = check_shear_coordinate(computed, x, px, z, pz, dx, dz);
   ++s.shear_coords;
-  s.shear_underflow_coords += underflow;
-  const bool violated = bound == 0 ? err != 0 : err > bound;
-  const double ratio = bound == 0 ? (err == 0 ? 0.0 : INFINITY) : double(err / bound);
-  if (underflow) {
-    s.shear_max_ratio_underflow = std::max(s.shear_max_ratio_underflow, ratio);
-    if (violated) ++s.shear_underflow_violations, note(s, kShearUnderflow, index);
+  s.shear_underflow_coords += r.underflow;
+  if (r.underflow) {
+    s.shear_max_ratio_underflow = std::max(s.shear_max_ratio_underflow, r.ratio);
+    if (r.violated) ++s.shear_underflow_violations, note(s, kShearUnderflow, index);
   } else {
-    s.shear_max_ratio_normal = std::max(s.shear_max_ratio_normal, ratio);
-    if (violated) ++s.shear_normal_violations, note(s, kShearNormal, index);
+    s.shear_max_ratio_normal = std::max(s.shear_max_ratio_normal, r.ratio);
+    if (r.violated) ++s.shear_normal_violations, note(s, kShearNormal, index);
   }
 }
 
 void product_check(float a, float b, Stats& s, std::uint64_t index) {
   if (!std::isfinite(a) || !std::isfinite(b)) return;
   ++s.products;
-  if (Q(double(a) * double(b)) != Q(double(a)) * Q(double(b))) ++s.products_inexact, note(s, kProducts, index);
+  if (!float_product_exact_in_double(a, b)) ++s.products_inexact, note(s, kProducts, index);
 }
 
 void check_case(const Case& c, std::uint64_t index, const KernelInfo& wt, std::vector<EdgeSample>& samples,
@@ -370,7 +358,8 @@ std::vector<Claim> check_pair_claims(const PairClaimsConfig& cfg) {
   Claim c5 = make("shear_bound", "3.3",
                   "The float sheared coordinate x' = (x - Px) - Sx (z - Pz) differs from the exact one by at most "
                   "5 eps (|x - Px| + |z - Pz|), eps = 2^-24.",
-                  on + ", every vertex coordinate against exact rationals (Boost.Multiprecision mpq)", false);
+                  on + ", every vertex coordinate decided exactly in GMP integers (floats scaled by 2^149; verify/exact_shear.h, "
+                  "cross-checked against Boost.Multiprecision rationals in the tests)", false);
   verdict(c5, tot.shear_normal_violations,
           fmt::format("{} violations in {} coordinates without underflow; largest error {:.4f} of the bound",
                       tot.shear_normal_violations, tot.shear_coords - tot.shear_underflow_coords, tot.shear_max_ratio_normal));
@@ -407,7 +396,7 @@ std::vector<Claim> check_pair_claims(const PairClaimsConfig& cfg) {
   Claim c12 = make("float_products_exact", "3.2",
                    "The product of two floats is exact in double (53 >= 2 x 24 bits, and the exponent range of double "
                    "holds every such product, subnormals included).",
-                   fmt::format("exact check (mpq) on the {} edge-function products of the cases above and {} products "
+                   fmt::format("exact check (GMP integers) on the {} edge-function products of the cases above and {} products "
                                "of random float bit patterns",
                                tot.products, products.products),
                    true);
