@@ -98,6 +98,20 @@ class Checker {
     const json& b = object(j, "build", "");
     for (const char* k : {"compiler", "flags", "fp_flags", "build_type"}) string(b, k, "build");
   }
+  // An optional key that is a string or null.
+  void string_or_null(const json& j, const char* key, const std::string& path) const {
+    if (j.contains(key) && !j.at(key).is_null()) string(j, key, path);
+  }
+  // One row of a scene report's or a peer table's results.
+  void scene_row(const json& row, const std::string& p) const {
+    for (const char* k : {"kernel", "traversal", "effect"}) string(row, k, p);
+    count(row, "rays", p);
+    count(row, "leaks", p);
+    count_or_null(row, "wrong_closest", p);
+    count_or_null(row, "false_hits", p);
+    count(row, "invalid_hits", p);
+    number(row, "rays_per_second", p);
+  }
   // Every element of j[key] must be an object; `each` checks one (with its path).
   template <class Each>
   void rows(const json& j, const char* key, const std::string& path, Each each) const {
@@ -163,17 +177,9 @@ void check_scene_report(const json& j, const std::string& source) {
   c.string(j, "scene", "");
   c.count(j, "triangles", "");
   c.build(j);
-  c.rows(j, "results", "", [&](const json& row, const std::string& p) {
-    for (const char* k : {"kernel", "traversal", "effect"}) c.string(row, k, p);
-    c.count(row, "rays", p);
-    c.count(row, "leaks", p);
-    c.count_or_null(row, "wrong_closest", p);
-    c.count_or_null(row, "false_hits", p);
-    c.count(row, "invalid_hits", p);
-    c.number(row, "rays_per_second", p);
-  });
+  c.rows(j, "results", "", [&](const json& row, const std::string& p) { c.scene_row(row, p); });
   c.strings(c.object(j, "gate", ""), "kernels", "gate");
-  if (j.contains("interrupted") && !j.at("interrupted").is_null()) c.string(j, "interrupted", "");
+  c.string_or_null(j, "interrupted", "");
 }
 
 void check_paper_table(const json& j, const std::string& source) {
@@ -231,15 +237,10 @@ void check_peers(const json& j, const std::string& source) {
   c.build(j);
   c.strings(j, "scenes", "");
   c.rows(j, "results", "", [&](const json& row, const std::string& p) {
-    for (const char* k : {"kernel", "traversal", "scene", "effect", "library", "version"}) c.string(row, k, p);
-    c.count(row, "rays", p);
-    c.count(row, "leaks", p);
-    c.count_or_null(row, "wrong_closest", p);
-    c.count_or_null(row, "false_hits", p);
-    c.count(row, "invalid_hits", p);
-    c.number(row, "rays_per_second", p);
+    c.scene_row(row, p);
+    for (const char* k : {"scene", "library", "version"}) c.string(row, k, p);
   });
-  if (j.contains("interrupted") && !j.at("interrupted").is_null()) c.string(j, "interrupted", "");
+  c.string_or_null(j, "interrupted", "");
 }
 
 void add_report_json(ReportInputs& in, json j, const std::string& source) {
