@@ -37,11 +37,17 @@ add_library(wtcheck_bvh STATIC bvh/bvh_build.cpp bvh/traversal.cpp)
 add_library(wtcheck::bvh ALIAS wtcheck_bvh)
 target_link_libraries(wtcheck_bvh PUBLIC wtcheck::geometry wtcheck::kernels)
 
+# Mesh files (OBJ, OFF, PLY) read with CGAL's readers and checked (closed, oriented).
+add_library(wtcheck_mesh_files STATIC mesh_files/mesh_files.cpp mesh_files/mesh_file_checks.cpp mesh_files/mesh_file_checks_off.cpp)
+add_library(wtcheck::mesh_files ALIAS wtcheck_mesh_files)
+target_link_libraries(wtcheck_mesh_files PUBLIC wtcheck::geometry PRIVATE CGAL::CGAL)
+target_include_directories(wtcheck_mesh_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
 # Scenes: procedural meshes and the effects they declare.
 add_library(wtcheck_scene STATIC scene/meshes.cpp scene/effects.cpp scene/ray_oracle.cpp scene/scene_cases.cpp scene/scene_file.cpp scene/bvh_tracer.cpp
   scene/embree_tracer.cpp scene/abi_tracer.cpp scene/command_tracer.cpp scene/scene_merge.cpp)
 add_library(wtcheck::scene ALIAS wtcheck_scene)
-target_link_libraries(wtcheck_scene PUBLIC wtcheck::bvh wtcheck::results wtcheck::generators wtcheck::oracle wtcheck::io fmt::fmt Threads::Threads
+target_link_libraries(wtcheck_scene PUBLIC wtcheck::bvh wtcheck::results wtcheck::generators wtcheck::oracle wtcheck::mesh_files wtcheck::io fmt::fmt Threads::Threads
   PRIVATE embree)
 
 # Adapters for ray casters people ship (docs/peers.md): each a scene tracer, compiled when its
@@ -82,8 +88,10 @@ else()
 endif()
 
 # Case files and atomic writes.
-add_library(wtcheck_io STATIC io/case_io.cpp io/atomic_file.cpp io/json_file.cpp io/peer_process.cpp io/shared_object.cpp)
+add_library(wtcheck_io STATIC io/case_io.cpp io/atomic_file.cpp io/json_file.cpp io/peer_process.cpp io/shared_object.cpp
+  io/build_meta.cpp)
 add_library(wtcheck::io ALIAS wtcheck_io)
+target_include_directories(wtcheck_io PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(wtcheck_io PUBLIC wtcheck::geometry nlohmann_json::nlohmann_json PRIVATE ${CMAKE_DL_LIBS})
 
 # Campaign results: plain data, the only thing report writers see.
@@ -91,13 +99,20 @@ add_library(wtcheck_results INTERFACE)
 add_library(wtcheck::results ALIAS wtcheck_results)
 target_include_directories(wtcheck_results INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
-# The campaign engine: generators -> oracle -> kernels -> verdicts.
-add_library(wtcheck_campaign STATIC
-  campaign/campaign.cpp campaign/verdicts.cpp campaign/patch_topology.cpp campaign/metamorphic.cpp campaign/failure_kinds.cpp campaign/shrink.cpp campaign/merge.cpp)
+# The judge: one kernel on one case against the oracle (verdicts, patch topology,
+# metamorphic relations, the sign checks of claims 1-3 in exact integer arithmetic).
+add_library(wtcheck_judge STATIC judge/judge.cpp judge/verdicts.cpp judge/patch_topology.cpp judge/metamorphic.cpp
+  judge/failure_kinds.cpp judge/sign_checks.cpp)
+add_library(wtcheck::judge ALIAS wtcheck_judge)
+target_link_libraries(wtcheck_judge PUBLIC wtcheck::kernels wtcheck::oracle)
+target_include_directories(wtcheck_judge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The campaign engine: a scheduler over generators' cases, the judge, an accumulator.
+add_library(wtcheck_campaign STATIC campaign/campaign.cpp campaign/shrink.cpp campaign/merge.cpp campaign/kernel_gate.cpp)
 add_library(wtcheck::campaign ALIAS wtcheck_campaign)
 target_include_directories(wtcheck_campaign PUBLIC ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(wtcheck_campaign PUBLIC
-  wtcheck::results wtcheck::kernels wtcheck::oracle wtcheck::generators wtcheck::io wtcheck::verify Threads::Threads)
+  wtcheck::results wtcheck::judge wtcheck::generators wtcheck::io Threads::Threads)
 
 # `wtcheck bench`: Google Benchmark over the kernels, the oracle (against a CGAL baseline in
 # oracle/) and the traversals, and cost.md from its JSON and a campaign on the same cases.
@@ -107,17 +122,11 @@ add_library(wtcheck::bench ALIAS wtcheck_bench)
 target_link_libraries(wtcheck_bench PUBLIC wtcheck::campaign wtcheck::scene wtcheck::adapters wtcheck::oracle nlohmann_json::nlohmann_json
   PRIVATE benchmark::benchmark fmt::fmt)
 
-# The verifier's exact checks of the paper's claims (no CGAL: integer arithmetic).
-add_library(wtcheck_verify STATIC verify/exact_sign.cpp verify/sign_checks.cpp)
-add_library(wtcheck::verify ALIAS wtcheck_verify)
-target_link_libraries(wtcheck_verify PUBLIC wtcheck::kernels)
-target_include_directories(wtcheck_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-
 # `wtcheck verify`: the claims ledger (generators, scenes, exact rationals, Gappa).
 add_library(wtcheck_verify_claims STATIC verify/pair_claims.cpp verify/exact_shear.cpp verify/rounding_claims.cpp verify/scene_claims.cpp
-  verify/gappa_runner.cpp verify/user_kernel_claims.cpp)
+  verify/gappa_runner.cpp verify/user_kernel_claims.cpp verify/ledger_notes.cpp)
 add_library(wtcheck::verify_claims ALIAS wtcheck_verify_claims)
-target_link_libraries(wtcheck_verify_claims PUBLIC wtcheck::verify wtcheck::campaign wtcheck::scene wtcheck::generators wtcheck::io
+target_link_libraries(wtcheck_verify_claims PUBLIC wtcheck::judge wtcheck::campaign wtcheck::verify_exhaustive wtcheck::scene wtcheck::generators wtcheck::io
   wtcheck::oracle nlohmann_json::nlohmann_json fmt::fmt Boost::headers gmp Threads::Threads)
 target_include_directories(wtcheck_verify_claims PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
@@ -150,7 +159,7 @@ string(APPEND WTCHECK_GAPPA_HEADER "};\n}  // namespace wtcheck\n")
 file(WRITE ${CMAKE_BINARY_DIR}/generated/gappa_scripts.h.tmp "${WTCHECK_GAPPA_HEADER}")
 configure_file(${CMAKE_BINARY_DIR}/generated/gappa_scripts.h.tmp ${CMAKE_BINARY_DIR}/generated/wtcheck/gappa_scripts.h COPYONLY)
 
-# The installed library (include/wtcheck/gate.h): run_gate for users' own test suites.
+# The installed library (include/wtcheck/cxx/gate.h): run_gate for users' own test suites.
 # Everything it needs is linked in privately; only the plugin ABI and gate headers show.
 add_library(wtcheck_gate SHARED gate/gate.cpp)
 add_library(wtcheck::wtcheck ALIAS wtcheck_gate)

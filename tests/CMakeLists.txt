@@ -24,6 +24,7 @@ wtcheck_test(test_crosscheck test_crosscheck.cpp)
 wtcheck_test(test_kernels test_kernels.cpp)
 wtcheck_test(test_campaign test_campaign.cpp)
 wtcheck_test(test_case_io test_case_io.cpp)
+wtcheck_test(test_case_rejections test_case_rejections.cpp)
 wtcheck_test(test_cli test_cli.cpp)
 wtcheck_test(test_corpus test_corpus.cpp)
 wtcheck_test(test_generators test_generators.cpp)
@@ -31,6 +32,9 @@ wtcheck_test(test_shrink test_shrink.cpp)
 wtcheck_test(test_stability test_stability.cpp)
 wtcheck_test(test_bvh test_bvh.cpp)
 wtcheck_test(test_scene test_scene.cpp)
+wtcheck_test(test_scene_meshes test_scene_meshes.cpp)
+wtcheck_test(test_ray_oracle test_ray_oracle.cpp)
+wtcheck_test(test_scene_cli test_scene_cli.cpp)
 wtcheck_test(test_scene_cases test_scene_cases.cpp)
 wtcheck_test(test_verify_guarantee test_verify_guarantee.cpp)
 target_link_libraries(test_verify_guarantee PRIVATE wtcheck::verify_claims)
@@ -104,7 +108,7 @@ wtcheck_test(test_plugin test_plugin.cpp)
 wtcheck_test(test_merge test_merge.cpp)
 wtcheck_test(test_resume test_resume.cpp)
 # Bad input everywhere (docs/bad_input.md): exit 2, a message naming file and field, nothing written.
-wtcheck_test(test_bad_input test_bad_input.cpp)
+wtcheck_test(test_bad_input test_bad_input.cpp bad_input_rows.cpp bad_input_file_rows.cpp)
 add_dependencies(test_plugin moller_trumbore_plugin watertight_plugin bad_plugin_1 bad_plugin_2 bad_plugin_3 bad_plugin_4
   bad_plugin_5)
 target_compile_definitions(test_plugin PRIVATE
@@ -145,3 +149,17 @@ add_test(NAME flag_variant_symbols
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
           "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:wtcheck_kernels_fma>;$<TARGET_OBJECTS:wtcheck_kernels_fastmath>,$<SEMICOLON>>"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_variant_symbols.cmake)
+
+# The layering of docs/architecture.md, read from the includes of the whole tree; and the
+# same check on a copy of the layer list with one planted upward include, which it must name.
+add_test(NAME check_layers COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+set(_planted ${CMAKE_CURRENT_BINARY_DIR}/layers_planted)
+file(MAKE_DIRECTORY ${_planted}/docs ${_planted}/src/geometry ${_planted}/src/cli)
+configure_file(${PROJECT_SOURCE_DIR}/docs/architecture.md ${_planted}/docs/architecture.md COPYONLY)
+file(WRITE ${_planted}/src/cli/options.h "#pragma once\n#include \"geometry/vec3.h\"\n")
+file(WRITE ${_planted}/src/geometry/vec3.h "#pragma once\n")
+file(WRITE ${_planted}/src/geometry/planted.h "#pragma once\n#include \"geometry/vec3.h\"\n#include \"cli/options.h\"\n")
+add_test(NAME check_layers_finds_a_planted_upward_include
+  COMMAND ${CMAKE_COMMAND} -DROOT=${_planted} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+set_tests_properties(check_layers_finds_a_planted_upward_include PROPERTIES
+  PASS_REGULAR_EXPRESSION "layer violation: src/geometry/planted.h includes cli/ from module geometry: cli is above geometry")

@@ -8,10 +8,10 @@
 
 #include "bvh/bvh.h"
 #include "bvh/traversal.h"
-#include "campaign/patch_topology.h"
+#include "judge/patch_topology.h"
 #include "generators/rng.h"
 #include "kernels/registry.h"
-#include "oracle/mesh_files.h"
+#include "mesh_files/mesh_files.h"
 #include "scene/effects.h"
 #include "scene/meshes.h"
 

@@ -7,8 +7,8 @@
 
 #include "adversarial_cases.h"
 #include "campaign/campaign.h"
-#include "campaign/metamorphic.h"
-#include "campaign/verdicts.h"
+#include "judge/judge.h"
+#include "judge/verdicts.h"
 #include "io/case_io.h"
 #include "oracle/oracle.h"
 
@@ -85,21 +85,10 @@ TEST(Campaign, SavedFailuresReplayFromTheFileAlone) {
   for (const FailureRecord& f : r.failures) {
     const Case c = load_case(dir / f.file);
     EXPECT_EQ(case_content_hash(c) + ".json", std::filesystem::path(f.file).filename().string());
-    oracle::Stats st;
-    std::vector<oracle::PairResult> o;
-    for (const Triangle& t : c.triangles) o.push_back(oracle::classify(c.ray, t, st));
-    std::vector<std::optional<KernelHit>> hits(c.triangles.size());
-    KernelStats ks;
-    find_kernel(f.kernel)->impl->intersect(c.ray, c.triangles, hits, ks);
-    const CaseOutcome out = judge_case(make_case_context(c.triangles, o), false, hits);
-    bool reproduced = false;
-    for (int v = 0; v < kVerdictCount; ++v) reproduced |= out.failed[v] && to_string(Verdict(v)) == f.verdict;
-    std::vector<char> band;
-    for (const auto& r : o) band.push_back(r.in_band);
-    const RelationMask bad = MetamorphicChecker().check(*find_kernel(f.kernel), c, hits, band).violated;
-    for (int rel = 0; rel < kRelationCount; ++rel)
-      reproduced |= ((bad >> rel) & 1u) && "metamorphic_" + std::string(to_string(Relation(rel))) == f.verdict;
-    EXPECT_TRUE(reproduced) << f.verdict << " " << f.file;
+    // The saved case alone, judged afresh, fails the way the campaign recorded.
+    const std::optional<int> kind = failure_kind_from_name(f.verdict);
+    ASSERT_TRUE(kind.has_value()) << f.verdict;
+    EXPECT_TRUE(judge_case(*find_kernel(f.kernel), c).fails(*kind)) << f.verdict << " " << f.file;
   }
   std::filesystem::remove_all(dir);
 }
@@ -125,17 +114,15 @@ TEST(Campaign, WatertightHasNoFalseNegativesOnAdversarialMix) {
   const KernelInfo& wt = *find_kernel("watertight");
   Counts total;
   oracle::Stats st;
+  Judge judge;
   std::uint64_t in_domain = 0;
   for (std::uint64_t i = 0; i < 100000; ++i) {
     const Case c = testing::adversarial_case(5, i);
     if (!within_float_range(c)) continue;
     ++in_domain;
-    std::vector<oracle::PairResult> o;
-    for (const Triangle& t : c.triangles) o.push_back(oracle::classify(c.ray, t, st));
-    std::vector<std::optional<KernelHit>> hits(c.triangles.size());
-    KernelStats ks;
-    wt.impl->intersect(c.ray, c.triangles, hits, ks);
-    const CaseOutcome out = judge_case(make_case_context(c.triangles, o), false, hits);
+    CaseFacts facts;
+    facts.establish(c, st);
+    const Judgement out = judge.run(wt, c, facts);
     if (out.counts.false_negatives + out.counts.cracks > 0 && total.false_negatives + total.cracks < 3)
       ADD_FAILURE() << "watertight misses case " << i << ":\n" << case_to_json(c).dump();
     total += out.counts;

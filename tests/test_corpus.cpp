@@ -1,5 +1,5 @@
 // Replays every case of tests/corpus/ and checks each kernel's failures (verdicts and
-// metamorphic relations, through find_failures) against the `expected` map stored in
+// metamorphic relations, through the judge) against the `expected` map stored in
 // the file (kernel name -> list of failure kinds).
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "campaign/failure_kinds.h"
+#include "judge/judge.h"
 #include "io/case_io.h"
 #include "kernels/registry.h"
 #include "oracle/oracle.h"
@@ -36,7 +36,7 @@ TEST_P(Corpus, KernelsGiveTheRecordedVerdicts) {
   for (const auto& [name, verdicts] : j["expected"].items()) {
     const KernelInfo* k = find_kernel(name);
     ASSERT_NE(k, nullptr) << name;
-    const FailureMask failed = find_failures(*k, c);
+    const FailureMask failed = judge_case(*k, c).failures;
     std::set<std::string> got, want;
     for (int v = 0; v < kFailureKinds; ++v)
       if ((failed >> v) & 1u) got.insert(failure_kind_name(v));

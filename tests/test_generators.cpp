@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "campaign/patch_topology.h"
+#include "judge/patch_topology.h"
 #include "generators/generator.h"
 #include "generators/patch_builder.h"
 #include "io/case_io.h"

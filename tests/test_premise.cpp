@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "campaign/campaign.h"
-#include "campaign/verdicts.h"
+#include "judge/verdicts.h"
 #include "kernels/registry.h"
 #include "oracle/oracle.h"
 #include "oracle/premise.h"
@@ -91,7 +91,7 @@ TEST(Premise, CentroidRayOfSubnormalLatticeTriangleIsRobust) {
     // Judged: a false negative, outside the premise.
     const CaseContext ctx = make_case_context(std::span(&c.tri, 1), std::span(&r, 1));
     const std::optional<KernelHit> miss;
-    const CaseOutcome o = judge_case(ctx, false, std::span(&miss, 1));
+    const CaseOutcome o = decide_verdicts(ctx, false, std::span(&miss, 1));
     EXPECT_EQ(o.counts.false_negatives, 1u);
     EXPECT_EQ(o.counts.false_negatives_outside_premise, 1u);
     EXPECT_EQ(o.counts.pairs_outside_premise, 1u);

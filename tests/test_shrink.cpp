@@ -24,7 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "campaign/failure_kinds.h"
+#include "judge/judge.h"
 #include "cli_fixture.h"
 #include "campaign/shrink.h"
 #include "generators/generator.h"
@@ -51,7 +51,7 @@ const KernelInfo& kernel_named(const char* name) {
   return *k;
 }
 
-bool fails_with(const KernelInfo& k, const Case& c, int kind) { return ((find_failures(k, c) >> kind) & 1u) != 0; }
+bool fails_with(const KernelInfo& k, const Case& c, int kind) { return judge_case(k, c).fails(kind); }
 
 // Significant bits summed over every coordinate, vertex copies included.
 int total_bits(const Case& c) { return total_significant_bits(c); }
@@ -162,7 +162,7 @@ const std::vector<Failing>& failing_cases() {
         std::map<int, int> taken;
         for (std::uint64_t i = 0; i < 400; ++i) {
           const Case c = g->make(kSeed, i);
-          const FailureMask m = find_failures(k, c);
+          const FailureMask m = judge_case(k, c).failures;
           for (int kind = 0; kind < kFailureKinds; ++kind) {
             if (!((m >> kind) & 1u) || taken[kind] >= per_kind) continue;
             ++taken[kind];
@@ -379,7 +379,7 @@ Case find_mt_case(const std::function<bool(FailureMask)>& want, FailureMask* mas
     const GeneratorInfo* g = find_generator(gname);
     for (std::uint64_t i = 0; i < 2000; ++i) {
       const Case c = g->make(kSeed, i);
-      const FailureMask m = find_failures(mt, c);
+      const FailureMask m = judge_case(mt, c).failures;
       if (want(m)) {
         if (mask_out) *mask_out = m;
         return c;
@@ -492,7 +492,7 @@ TEST_F(ShrinkCli, VerdictCrackKeepsTheCrack) {
 
 TEST_F(ShrinkCli, ACaseThatDoesNotFailIsAnInputError) {
   const Case c = interior_hit_case();
-  ASSERT_EQ(find_failures(kernel_named("watertight"), c), 0u);
+  ASSERT_EQ(judge_case(kernel_named("watertight"), c).failures, 0u);
   save(c, "ok.json");
   const std::vector<std::string> args = {"shrink", "ok.json", "--kernel", "watertight"};
   const RunResult r = run(args);

@@ -13,7 +13,7 @@
 
 #include <cmath>
 
-#include "campaign/failure_kinds.h"
+#include "judge/judge.h"
 #include "generators/generator.h"
 #include "io/case_io.h"
 #include "kernels/registry.h"
@@ -44,15 +44,15 @@ TEST_P(Stability, WatertightResultsStayWithinTheirDerivedBounds) {
   for (const char* kname : {"watertight", "watertight_cull", "watertight_nofallback"}) {
     const KernelInfo& k = *find_kernel(kname);
     Tally t;
-    MetamorphicChecker checker;
+    Judge judge;
     for (std::uint64_t i = 0; i < cases; ++i) {
       const Case c = g->make(77, i);
       oracle::Stats st;
-      std::vector<oracle::PairResult> o;
-      for (const Triangle& tri : c.triangles) o.push_back(oracle::classify(c.ray, tri, st));
-      std::vector<std::optional<KernelHit>> hits(c.triangles.size());
-      KernelStats ks;
-      k.impl->intersect(c.ray, c.triangles, hits, ks);
+      CaseFacts facts;
+      facts.establish(c, st);
+      const std::span<const oracle::PairResult> o = facts.oracle();
+      std::vector<std::optional<KernelHit>> hits;
+      const Judgement out = judge.run(k, c, facts, &hits);
       for (std::size_t j = 0; j < hits.size(); ++j) {
         if (!hits[j]) continue;
         const KernelHit& h = *hits[j];
@@ -73,8 +73,6 @@ TEST_P(Stability, WatertightResultsStayWithinTheirDerivedBounds) {
           }
         }
       }
-      const CaseContext ctx = make_case_context(c.triangles, o);
-      const KernelOutcome out = find_failures(k, c, ctx, hits, checker);
       const RelationMask decisive = out.metamorphic.outside_band & ~(1u << int(Relation::relabel));
       t.metamorphic_outside_band += decisive != 0;
       t.relabel_without_tie += ((out.metamorphic.violated >> int(Relation::relabel)) & 1u) && !tie(c.ray.dir);

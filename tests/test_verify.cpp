@@ -18,8 +18,8 @@
 #include "generators/rng.h"
 #include "kernels/registry.h"
 #include "oracle/oracle.h"
-#include "verify/exact_sign.h"
-#include "verify/sign_checks.h"
+#include "judge/exact_sign.h"
+#include "judge/sign_checks.h"
 
 namespace wtcheck {
 namespace {

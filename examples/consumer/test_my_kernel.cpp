@@ -1,6 +1,6 @@
 // A user's test suite: gate the kernel on the harness's adversarial generators.
 #include <gtest/gtest-spi.h>
-#include <wtcheck/gtest.h>
+#include <wtcheck/cxx/gtest.h>
 
 extern "C" const wtcheck_kernel* my_watertight_v1(void);
 extern "C" const wtcheck_kernel* moller_trumbore_v1(void);

@@ -7,13 +7,10 @@
 #include <mutex>
 #include <thread>
 
-#include "campaign/failure_kinds.h"
 #include "campaign/shrink.h"
 #include "io/atomic_file.h"
 #include "io/case_io.h"
-#include "oracle/oracle.h"
-#include "verify/sign_checks.h"
-#include "wtcheck/build_info.h"
+#include "judge/judge.h"
 
 namespace wtcheck {
 namespace {
@@ -65,8 +62,10 @@ struct ChunkTally {
   }
 };
 
-struct Accum {
-  std::vector<Counts> counts;        // [kernel * G + generator]
+// The whole campaign's counts, fed chunk by chunk in chunk order.
+struct CampaignTally {
+  std::size_t generators = 0;
+  std::vector<Counts> counts;        // [kernel * generators + generator]
   std::vector<double> kernel_time;   // same index
   std::vector<GeneratorSummary> gen;
   std::vector<GeneratorTiming> timing;
@@ -75,8 +74,12 @@ struct Accum {
   double oracle_time = 0.0;
   oracle::Stats oracle_stats;
 
+  CampaignTally(std::size_t kernels, std::size_t G)
+      : generators(G), counts(kernels * G), kernel_time(kernels * G, 0.0), gen(G), timing(G),
+        failures(kernels * kFailureKinds) {}
+
   void add(const ChunkTally& t, unsigned max_failures) {
-    const std::size_t G = gen.size(), g = t.generator;
+    const std::size_t G = generators, g = t.generator;
     for (std::size_t k = 0; k < t.counts.size(); ++k) {
       counts[k * G + g] += t.counts[k];
       kernel_time[k * G + g] += t.kernel_time[k];
@@ -97,12 +100,131 @@ struct Accum {
   }
 };
 
-}  // namespace
+// One worker's storage, reused from chunk to chunk.
+struct ChunkScratch {
+  std::vector<Case> cases;
+  std::vector<CaseFacts> facts{kChunk};  // never resized: a CaseFacts does not move
+  std::vector<std::vector<std::optional<KernelHit>>> hits;
+  Judge judge;
+};
 
-BuildMeta this_build() {
-  return {build_info::compiler, build_info::flags, build_info::fp_flags, build_info::build_type,
-          build_info::version};
+// Judges cases [first, first + n) of generator g with every kernel into `a`: the oracle
+// once per case, each kernel timed alone over the whole chunk, then the judge.
+void judge_chunk(const CampaignConfig& cfg, std::size_t g, std::uint64_t first, std::uint64_t n, ChunkScratch& w,
+                 ChunkTally& a) {
+  const std::size_t NK = cfg.kernels.size();
+  a.reset(g, NK);
+  w.cases.resize(n);
+  w.hits.resize(n);
+  const auto g0 = Clock::now();
+  for (std::uint64_t i = 0; i < n; ++i) cfg.generators[g]->fill(cfg.seed, first + i, w.cases[i]);
+  const auto t0 = Clock::now();
+  a.timing.generation_seconds += seconds(t0 - g0);
+  for (std::uint64_t i = 0; i < n; ++i) w.facts[i].establish(w.cases[i], a.oracle_stats);
+  const double oracle_s = seconds(Clock::now() - t0);
+  a.oracle_time += oracle_s;
+  a.timing.oracle_seconds += oracle_s;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    ++a.gen.cases;
+    for (const oracle::PairResult& r : w.facts[i].oracle()) {
+      ++a.gen.pairs;
+      ++a.gen.categories[int(r.category)];
+      a.gen.in_band += r.in_band;
+      a.gen.outside_premise += !r.premise.holds();
+    }
+  }
+  for (std::size_t k = 0; k < NK; ++k) {
+    const KernelInfo& kern = *cfg.kernels[k];
+    KernelStats stats;
+    for (std::uint64_t i = 0; i < n; ++i) w.hits[i].resize(w.cases[i].triangles.size());
+    const auto k0 = Clock::now();
+    for (std::uint64_t i = 0; i < n; ++i) kern.impl->intersect(w.cases[i].ray, w.cases[i].triangles, w.hits[i], stats);
+    a.kernel_time[k] += seconds(Clock::now() - k0);
+    Counts& cnt = a.counts[k];
+    cnt.fallbacks += stats.fallbacks;
+    for (std::uint64_t i = 0; i < n; ++i) {
+      const Judgement j = w.judge.judge(kern, w.cases[i], w.facts[i], w.hits[i]);
+      cnt += j.counts;
+      for (int kind = 0; kind < kFailureKinds; ++kind)
+        if (j.fails(kind)) keep_smallest(a.failures[k * kFailureKinds + kind], {g, first + i}, cfg.max_failures);
+    }
+  }
+  a.timing.total_seconds += seconds(Clock::now() - g0);
 }
+
+// The campaign's result from its tally (no failure files yet).
+CampaignResult assemble(const CampaignConfig& cfg, const CampaignTally& acc, CaseRange range, unsigned threads,
+                        ChunkProgress progress) {
+  const std::size_t G = cfg.generators.size(), NK = cfg.kernels.size();
+  CampaignResult res;
+  res.seed = cfg.seed;
+  res.threads = threads;
+  res.cases_per_generator = cfg.cases;
+  res.shard = {cfg.shard_index, std::max<std::uint64_t>(1, cfg.shard_count), range.begin, range.end};
+  res.max_failures = cfg.max_failures;
+  res.progress = progress;
+  res.build = this_build();
+  for (const KernelInfo* k : cfg.kernels) res.kernels.push_back({std::string(k->name), k->culls_backfaces, std::string(k->flags), std::string(k->source)});
+  for (std::size_t g = 0; g < G; ++g) {
+    GeneratorSummary s = acc.gen[g];
+    s.generator = std::string(cfg.generators[g]->name);
+    res.generators.push_back(s);
+    res.generator_timing.push_back(acc.timing[g]);
+  }
+  res.oracle_seconds = acc.oracle_time;
+  res.oracle_pairs = acc.oracle_stats.pairs;
+  res.oracle_exact_path = acc.oracle_stats.exact_path;
+  res.oracle_exact_t = acc.oracle_stats.exact_t;
+  for (std::size_t k = 0; k < NK; ++k) {
+    for (std::size_t g = 0; g < G; ++g)
+      res.rows.push_back({std::string(cfg.kernels[k]->name), std::string(cfg.generators[g]->name), acc.counts[k * G + g],
+                          acc.kernel_time[k * G + g]});
+    for (int v = 0; v < kFailureKinds; ++v)
+      for (const Candidate& c : acc.failures[k * kFailureKinds + v])
+        res.failures.push_back({std::string(cfg.kernels[k]->name), failure_kind_name(v),
+                                std::string(cfg.generators[c.generator]->name), c.index, "", ""});
+  }
+  for (const KernelInfo* k : cfg.gate) res.gate_kernels.emplace_back(k->name);
+  res.gate_premise = cfg.gate_premise;
+  res.gate_failed = failed_gates(res);
+  return res;
+}
+
+// Saves every failure's case under out_dir/failures/KERNEL/KIND/, and the first of each
+// kernel and kind shrunk too (not after a kernel failed: shrinking would call it again).
+// A kernel that fails while shrinking stops the shrinking, not the report.
+void save_failures(const CampaignConfig& cfg, const std::filesystem::path& out_dir, CampaignResult& res,
+                   std::exception_ptr& error, std::exception_ptr* error_out) {
+  std::string last_kernel, last_kind;
+  for (FailureRecord& f : res.failures) {
+    const bool first = f.kernel != last_kernel || f.verdict != last_kind;
+    last_kernel = f.kernel;
+    last_kind = f.verdict;
+    const GeneratorInfo& gen = **std::find_if(cfg.generators.begin(), cfg.generators.end(),
+                                              [&](const GeneratorInfo* g) { return g->name == f.generator; });
+    const Case cs = gen.make(cfg.seed, f.index);
+    const std::filesystem::path dir = std::filesystem::path("failures") / f.kernel / f.verdict;
+    const std::filesystem::path rel = dir / (case_content_hash(cs) + ".json");
+    write_file_atomic(out_dir / rel, case_to_json(cs).dump(2) + "\n");
+    f.file = rel.generic_string();
+    if (!first || !cfg.shrink || error) continue;
+    const KernelInfo& kernel = **std::find_if(cfg.kernels.begin(), cfg.kernels.end(),
+                                              [&](const KernelInfo* k) { return k->name == f.kernel; });
+    try {
+      ShrinkStats st;
+      Case small = shrink_case(cs, kernel, *failure_kind_from_name(f.verdict), st, cfg.shrink_evaluations);
+      const std::filesystem::path srel = dir / (case_content_hash(small) + ".min.json");
+      write_file_atomic(out_dir / srel, case_to_json(small).dump(2) + "\n");
+      f.shrunk_file = srel.generic_string();
+    } catch (...) {
+      if (!error_out) throw;
+      error = std::current_exception();
+      *error_out = error;
+    }
+  }
+}
+
+}  // namespace
 
 CaseRange shard_range(std::uint64_t cases, std::uint64_t index, std::uint64_t count) {
   using Wide = unsigned __int128;
@@ -121,15 +243,8 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
   const std::uint64_t first_chunk = std::min(cfg.first_chunk, total_chunks);
   std::atomic<std::uint64_t> next_chunk{first_chunk}, done_cases{0};
 
-  // One accumulator, fed in chunk order: chunks finished out of order wait in `pending`.
-  std::vector<Accum> acc(1);
-  for (Accum& a : acc) {
-    a.counts.assign(NK * G, {});
-    a.kernel_time.assign(NK * G, 0.0);
-    a.gen.assign(G, {});
-    a.timing.assign(G, {});
-    a.failures.assign(NK * kFailureKinds, {});
-  }
+  // One tally, fed in chunk order: chunks finished out of order wait in `pending`.
+  CampaignTally acc(NK, G);
   std::mutex commit_mutex;
   std::map<std::uint64_t, ChunkTally> pending;
   std::uint64_t committed = first_chunk;  // chunks [first_chunk, committed) are in acc
@@ -137,7 +252,7 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
     std::lock_guard<std::mutex> lock(commit_mutex);
     pending.emplace(chunk, std::move(t));
     for (auto it = pending.begin(); it != pending.end() && it->first == committed; it = pending.erase(it), ++committed)
-      acc[0].add(it->second, cfg.max_failures);
+      acc.add(it->second, cfg.max_failures);
   };
 
   const auto start = Clock::now();
@@ -146,14 +261,9 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
   std::mutex error_mutex;
   std::exception_ptr error;
   std::atomic<bool> failed{false};
-  auto work = [&](unsigned) {
-    ChunkTally a;
-    std::vector<Case> cases;
-    std::vector<std::vector<oracle::PairResult>> verdicts;
-    std::vector<std::vector<std::optional<KernelHit>>> hits;
-    std::vector<CaseContext> contexts;
-    MetamorphicChecker metamorphic;
-    std::vector<EdgeSample> samples;
+  auto work = [&] {
+    ChunkScratch scratch;
+    ChunkTally tally;
     for (;;) {
       if ((cfg.stop && cfg.stop->load()) || failed.load()) break;
       const std::uint64_t chunk = next_chunk.fetch_add(1);
@@ -161,91 +271,15 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
       const std::size_t g = std::size_t(chunk / chunks_per_gen);
       const std::uint64_t first = range.begin + (chunk % chunks_per_gen) * kChunk;
       const std::uint64_t n = std::min(kChunk, range.end - first);
-      a.reset(g, NK);
-      cases.resize(n);
-      verdicts.resize(n);
-      hits.resize(n);
-      const auto g0 = Clock::now();
-      for (std::uint64_t i = 0; i < n; ++i) cfg.generators[g]->fill(cfg.seed, first + i, cases[i]);
-
-      // The oracle, once per pair, shared by all kernels.
-      const auto t0 = Clock::now();
-      a.timing.generation_seconds += seconds(t0 - g0);
-      for (std::uint64_t i = 0; i < n; ++i) {
-        verdicts[i].resize(cases[i].triangles.size());
-        for (std::size_t t = 0; t < cases[i].triangles.size(); ++t)
-          verdicts[i][t] = oracle::classify(cases[i].ray, cases[i].triangles[t], a.oracle_stats);
-      }
-      const double oracle_s = seconds(Clock::now() - t0);
-      a.oracle_time += oracle_s;
-      a.timing.oracle_seconds += oracle_s;
-
-      if (contexts.size() < n) contexts.resize(n);
-      GeneratorSummary& gs = a.gen;
-      for (std::uint64_t i = 0; i < n; ++i) {
-        make_case_context(cases[i].triangles, verdicts[i], contexts[i]);
-        ++gs.cases;
-        for (const oracle::PairResult& r : verdicts[i]) {
-          ++gs.pairs;
-          ++gs.categories[int(r.category)];
-          gs.in_band += r.in_band;
-          gs.outside_premise += !r.premise.holds();
-        }
-      }
-
-      for (std::size_t k = 0; k < NK; ++k) {
-        const KernelInfo& kern = *cfg.kernels[k];
-        KernelStats stats;
-        // Time the kernel alone, over the whole chunk.
-        for (std::uint64_t i = 0; i < n; ++i) hits[i].resize(cases[i].triangles.size());
-        const auto k0 = Clock::now();
-        for (std::uint64_t i = 0; i < n; ++i)
-          kern.impl->intersect(cases[i].ray, cases[i].triangles, hits[i], stats);
-        a.kernel_time[k] += seconds(Clock::now() - k0);
-        Counts& cnt = a.counts[k];
-        cnt.fallbacks += stats.fallbacks;
-        for (std::uint64_t i = 0; i < n; ++i) {
-          const KernelOutcome o = find_failures(kern, cases[i], contexts[i], hits[i], metamorphic);
-          cnt += o.verdicts.counts;
-          cnt.metamorphic_outside_band += o.metamorphic.outside_band != 0;
-          cnt.metamorphic_violations += o.metamorphic.violated != 0;
-          for (int rel = 0; rel < kRelationCount; ++rel) cnt.metamorphic_by_relation[rel] += (o.metamorphic.violated >> rel) & 1u;
-          for (int kind = 0; kind < kFailureKinds; ++kind)
-            if ((o.failures >> kind) & 1u)
-              keep_smallest(a.failures[k * kFailureKinds + kind], {g, first + i}, cfg.max_failures);
-        }
-        // Claims 1-3 on the instrumented 2D stage, on every pair of the chunk.
-        if (kern.edges) {
-          for (std::uint64_t i = 0; i < n; ++i) {
-            samples.resize(cases[i].triangles.size());
-            SignViolations sv;
-            for (std::size_t t = 0; t < cases[i].triangles.size(); ++t) {
-              samples[t] = kern.edges(cases[i].ray, cases[i].triangles[t]);
-              check_edge_signs(samples[t], sv);
-            }
-            // Claim 2 on the edges the patch topology found shared (vertices equal bit for bit).
-            const PatchTopology& topo = contexts[i].all;
-            for (const auto& slots : topo.edge_slots) {
-              if (slots[1] < 0) continue;
-              const int ta = slots[0] / 3, ka = slots[0] % 3, tb = slots[1] / 3, kb = slots[1] % 3;
-              if (ta == tb || topo.vertex_id[ta][(ka + 1) % 3] == topo.vertex_id[ta][(ka + 2) % 3]) continue;
-              const bool opposite = topo.vertex_id[ta][(ka + 1) % 3] == topo.vertex_id[tb][(kb + 2) % 3];
-              check_shared_edge(samples[ta], ka, samples[tb], kb, opposite, sv);
-            }
-            cnt.sign_checked_pairs += cases[i].triangles.size();
-            cnt.sign += sv;
-          }
-        }
-      }
-      a.timing.total_seconds += seconds(Clock::now() - g0);
-      commit(chunk, std::move(a));
+      judge_chunk(cfg, g, first, n, scratch, tally);
+      commit(chunk, std::move(tally));
       const std::uint64_t d = done_cases.fetch_add(n) + n;
       if (cfg.progress) cfg.progress(d, slice * G);
     }
   };
-  auto worker = [&](unsigned tid) {
+  auto worker = [&] {
     try {
-      work(tid);
+      work();
     } catch (...) {
       std::lock_guard<std::mutex> lock(error_mutex);
       if (!error) error = std::current_exception();
@@ -253,95 +287,15 @@ CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::pa
     }
   };
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-  worker(0);
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
   for (std::thread& t : pool) t.join();
   if (error && !error_out) std::rethrow_exception(error);
   if (error_out) *error_out = error;
 
-  // The accumulator holds chunks [first_chunk, committed), merged in chunk order.
-  CampaignResult res;
-  res.seed = cfg.seed;
-  res.threads = threads;
-  res.cases_per_generator = cfg.cases;
-  res.shard = {cfg.shard_index, std::max<std::uint64_t>(1, cfg.shard_count), range.begin, range.end};
-  res.max_failures = cfg.max_failures;
-  res.progress = {kChunk, first_chunk, committed, total_chunks};
-  res.build = this_build();
-  for (const KernelInfo* k : cfg.kernels) res.kernels.push_back({std::string(k->name), k->culls_backfaces, std::string(k->flags), std::string(k->source)});
-  for (std::size_t g = 0; g < G; ++g) {
-    GeneratorSummary s;
-    s.generator = std::string(cfg.generators[g]->name);
-    for (const Accum& a : acc) {
-      s.cases += a.gen[g].cases;
-      s.pairs += a.gen[g].pairs;
-      s.in_band += a.gen[g].in_band;
-      s.outside_premise += a.gen[g].outside_premise;
-      for (int c = 0; c < oracle::kCategoryCount; ++c) s.categories[c] += a.gen[g].categories[c];
-    }
-    res.generators.push_back(s);
-    GeneratorTiming tm;
-    for (const Accum& a : acc) {
-      tm.generation_seconds += a.timing[g].generation_seconds;
-      tm.oracle_seconds += a.timing[g].oracle_seconds;
-      tm.total_seconds += a.timing[g].total_seconds;
-    }
-    res.generator_timing.push_back(tm);
-  }
-  oracle::Stats os;
-  for (const Accum& a : acc) {
-    os += a.oracle_stats;
-    res.oracle_seconds += a.oracle_time;
-  }
-  res.oracle_pairs = os.pairs;
-  res.oracle_exact_path = os.exact_path;
-  res.oracle_exact_t = os.exact_t;
-  for (std::size_t k = 0; k < NK; ++k) {
-    for (std::size_t g = 0; g < G; ++g) {
-      ResultRow row{std::string(cfg.kernels[k]->name), std::string(cfg.generators[g]->name), {}, 0.0};
-      for (const Accum& a : acc) {
-        row.counts += a.counts[k * G + g];
-        row.kernel_seconds += a.kernel_time[k * G + g];
-      }
-      res.rows.push_back(row);
-    }
-    for (int v = 0; v < kFailureKinds; ++v) {
-      std::vector<Candidate> all;
-      for (const Accum& a : acc)
-        for (const Candidate& c : a.failures[k * kFailureKinds + v]) keep_smallest(all, c, cfg.max_failures);
-      for (const Candidate& c : all) {
-        FailureRecord f{std::string(cfg.kernels[k]->name), failure_kind_name(v),
-                        std::string(cfg.generators[c.generator]->name), c.index, "", ""};
-        if (!out_dir.empty()) {
-          const Case cs = cfg.generators[c.generator]->make(cfg.seed, c.index);
-          const std::filesystem::path dir = std::filesystem::path("failures") / f.kernel / f.verdict;
-          const std::filesystem::path rel = dir / (case_content_hash(cs) + ".json");
-          write_file_atomic(out_dir / rel, case_to_json(cs).dump(2) + "\n");
-          f.file = rel.generic_string();
-          // The first failure of each kernel and kind is also saved shrunk.
-          // (Not after a kernel failed: shrinking would call it again.)
-          // A kernel that fails while shrinking stops the shrinking, not the report.
-          if (&c == &all.front() && cfg.shrink && !error) {
-            try {
-              ShrinkStats st;
-              Case small = shrink_case(cs, *cfg.kernels[k], v, st, cfg.shrink_evaluations);
-              const std::filesystem::path srel = dir / (case_content_hash(small) + ".min.json");
-              write_file_atomic(out_dir / srel, case_to_json(small).dump(2) + "\n");
-              f.shrunk_file = srel.generic_string();
-            } catch (...) {
-              if (!error_out) throw;
-              error = std::current_exception();
-              *error_out = error;
-            }
-          }
-        }
-        res.failures.push_back(f);
-      }
-    }
-  }
-  for (const KernelInfo* k : cfg.gate) res.gate_kernels.emplace_back(k->name);
-  res.gate_premise = cfg.gate_premise;
-  res.gate_failed = failed_gates(res);
+  // The tally holds chunks [first_chunk, committed), merged in chunk order.
+  CampaignResult res = assemble(cfg, acc, range, threads, {kChunk, first_chunk, committed, total_chunks});
+  if (!out_dir.empty()) save_failures(cfg, out_dir, res, error, error_out);
   res.wall_seconds = seconds(Clock::now() - start);
   return res;
 }

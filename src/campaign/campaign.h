@@ -49,8 +49,6 @@ struct CampaignConfig {
 CampaignResult run_campaign(const CampaignConfig& cfg, const std::filesystem::path& out_dir,
                             std::exception_ptr* error = nullptr);
 
-BuildMeta this_build();
-
 // The case indices [begin, end) of shard `index` of `count` over [0, cases).
 struct CaseRange {
   std::uint64_t begin = 0, end = 0;

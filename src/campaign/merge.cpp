@@ -4,7 +4,7 @@
 #include <map>
 
 #include "campaign/campaign.h"
-#include "campaign/failure_kinds.h"
+#include "judge/failure_kinds.h"
 #include "io/input_error.h"
 
 namespace wtcheck {

@@ -8,69 +8,11 @@
 #include <string_view>
 #include <vector>
 
-#include "verify/sign_checks.h"
+#include "io/build_meta.h"
+#include "judge/counts.h"
+#include "judge/gate_rule.h"
 
 namespace wtcheck {
-
-// Verdict counts of one kernel on one generator (see docs/verdicts.md).
-struct Counts {
-  std::uint64_t cases = 0;
-  std::uint64_t pairs = 0;
-  std::uint64_t false_negatives = 0;
-  std::uint64_t false_positives = 0;
-  std::uint64_t cracks = 0;
-  std::uint64_t double_hits = 0;
-  std::uint64_t boundary_misses = 0;
-  std::uint64_t boundary_hits = 0;
-  // Pairs outside the paper's premise (their float computation underflows or overflows,
-  // oracle/premise.h), and of the failures above those that lie there: a false negative
-  // or positive on such a pair, a crack on a case with such a pair among the ones the ray
-  // may hit (docs/verdicts.md).
-  std::uint64_t pairs_outside_premise = 0;
-  std::uint64_t false_negatives_outside_premise = 0;
-  std::uint64_t false_positives_outside_premise = 0;
-  std::uint64_t cracks_outside_premise = 0;
-  std::uint64_t fallbacks = 0;
-  std::uint64_t nonfinite_results = 0;
-  std::uint64_t t_error_ulps_max = 0;
-  // Cases on which a metamorphic relation failed, in total and per relation
-  // (cyclic, winding, scale, relabel).
-  std::uint64_t metamorphic_violations = 0;
-  std::array<std::uint64_t, 4> metamorphic_by_relation{};
-  // Of those, cases where a differing triangle's pair is outside the tolerance band.
-  std::uint64_t metamorphic_outside_band = 0;
-  // Instrumented watertight-family kernels only (src/verify/sign_checks.h): pairs whose
-  // edge functions were checked, and what the checks found (claims 1-3 by kind, and the
-  // edge signs lost by the fallback's cast to float, which the claims do not cover).
-  std::uint64_t sign_checked_pairs = 0;
-  SignViolations sign;
-  std::uint64_t sign_violations() const { return sign.total(); }
-
-  Counts& operator+=(const Counts& o) {
-    cases += o.cases;
-    pairs += o.pairs;
-    false_negatives += o.false_negatives;
-    false_positives += o.false_positives;
-    cracks += o.cracks;
-    double_hits += o.double_hits;
-    boundary_misses += o.boundary_misses;
-    boundary_hits += o.boundary_hits;
-    pairs_outside_premise += o.pairs_outside_premise;
-    false_negatives_outside_premise += o.false_negatives_outside_premise;
-    false_positives_outside_premise += o.false_positives_outside_premise;
-    cracks_outside_premise += o.cracks_outside_premise;
-    fallbacks += o.fallbacks;
-    nonfinite_results += o.nonfinite_results;
-    if (o.t_error_ulps_max > t_error_ulps_max) t_error_ulps_max = o.t_error_ulps_max;
-    metamorphic_violations += o.metamorphic_violations;
-    metamorphic_outside_band += o.metamorphic_outside_band;
-    for (std::size_t i = 0; i < metamorphic_by_relation.size(); ++i) metamorphic_by_relation[i] += o.metamorphic_by_relation[i];
-    sign_checked_pairs += o.sign_checked_pairs;
-    sign += o.sign;
-    return *this;
-  }
-  bool operator==(const Counts&) const = default;
-};
 
 struct ResultRow {
   std::string kernel;
@@ -114,31 +56,6 @@ struct KernelMeta {
   std::string flags;   // compiler flags of a flag variant or plugin; "" = this build's
   std::string source;  // a plugin's shared object
 };
-
-struct BuildMeta {
-  std::string compiler, flags, fp_flags, build_type, version;
-};
-
-// Which failures the gate counts: all of them (the default), or only those inside the
-// paper's premise (`--premise paper`, for users who accept the paper's domain).
-enum class GatePremise { all, paper };
-
-// The gate rule: a gated kernel fails on any of these. Defined here once; every writer,
-// reader and command that gates calls it.
-struct GatedFailures {
-  std::uint64_t false_negatives = 0, cracks = 0;
-  std::uint64_t total() const { return false_negatives + cracks; }
-};
-inline GatedFailures gated_failures(const Counts& c, GatePremise p) {
-  if (p == GatePremise::all) return {c.false_negatives, c.cracks};
-  return {c.false_negatives - c.false_negatives_outside_premise, c.cracks - c.cracks_outside_premise};
-}
-inline const char* to_string(GatePremise p) { return p == GatePremise::all ? "all" : "paper"; }
-inline std::optional<GatePremise> gate_premise_from(std::string_view text) {
-  if (text == "all") return GatePremise::all;
-  if (text == "paper") return GatePremise::paper;
-  return std::nullopt;
-}
 
 // Which slice of the case indices a campaign ran (`--shard I/N`; 0/1 is all of them).
 struct ShardMeta {

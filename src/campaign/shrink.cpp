@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "campaign/failure_kinds.h"
+#include "judge/judge.h"
 
 namespace wtcheck {
 namespace {
@@ -67,7 +67,7 @@ Case shrink_case(const Case& input, const KernelInfo& kernel, int kind, ShrinkSt
   stats.bits_before = total_significant_bits(c);
   auto fails = [&](const Case& x) {
     ++stats.evaluations;
-    return ((find_failures(kernel, x) >> kind) & 1u) != 0;
+    return judge_case(kernel, x).fails(kind);
   };
   auto budget = [&] { return stats.evaluations < max_evaluations; };
 

@@ -1,5 +1,5 @@
 // The shrinker: turns a failing case into a small one that fails the same way (same
-// kernel, same failure kind), judged by find_failures alone. Passes, repeated until
+// kernel, same failure kind), judged by the judge (judge_case) alone. Passes, repeated until
 // nothing changes: drop triangles; then, for every distinct vertex (all its copies at
 // once, so shared edges stay shared) and every ray component, try simpler floats
 // (0, +-1, fewer significant bits, smaller exponents) in order of simplicity.

@@ -32,6 +32,7 @@ constexpr const char* kDefaultCases = "250000";
 struct CampaignOptions {
   std::string kernels = "all", generators = "all", cases = kDefaultCases, seed = "1";
   std::string threads, gate, premise = "all", max_failures = "5", out = "wtcheck-out", shard = "0/1", resume;
+  bool full_table = false;  // print the kernel x generator table instead of the per-kernel summary
   // Settings that --resume takes from the partial report instead (set when given).
   std::vector<const CLI::Option*> recorded;
 };
@@ -84,7 +85,6 @@ int run(const CampaignOptions& o) {
   std::exception_ptr kernel_error;  // a kernel that failed (a cmd:NAME peer): reported after the partial report
   const CampaignResult part = run_campaign(cfg, out, &kernel_error);
   const CampaignResult res = resume ? finish_resume(*resume, part, out) : part;
-  std::cout << summary_table(res);
   // report.md, report.html and junit.xml come from the JSON report, as in `wtcheck report`.
   const nlohmann::json report = report_to_json(res);
   ReportInputs inputs;
@@ -93,6 +93,19 @@ int run(const CampaignOptions& o) {
   write_file_atomic(out / "report.json", report.dump(2) + "\n");
   write_file_atomic(out / "report-full.md", report_markdown(res));
   write_report_files(out, files);
+  // What a newcomer needs first: the per-kernel summary of report.md (or, with
+  // --full-table, every kernel x generator row), then where everything else is.
+  if (o.full_table) {
+    std::cout << summary_table(res);
+  } else {
+    for (const auto& [name, text] : files)
+      if (name == "report.md") std::cout << text;
+  }
+  std::cout << "\nfull table (kernel x generator): " << (out / "report-full.md").string() << "\n"
+            << "charts and claims: " << (out / "report.html").string() << "\n";
+  if (!res.failures.empty())
+    std::cout << fmt::format("saved failing cases: {} ({} files; replay one with `wtcheck replay FILE`)\n",
+                             (out / "failures").string(), res.failures.size());
   std::cout << "report: " << (out / "report.json").string() << "\n";
   if (kernel_error) {
     try {
@@ -136,6 +149,7 @@ void add_campaign_command(CLI::App& app, Action& action) {
   c->add_option("--seed", opts->seed, "campaign seed")->capture_default_str();
   c->add_option("--threads", opts->threads, "worker threads (default: all cores)");
   c->add_option("--out", opts->out, "output folder")->capture_default_str();
+  c->add_flag("--full-table", opts->full_table, "print every kernel x generator row instead of the per-kernel summary");
   c->add_option("--shard", opts->shard, "run the I-th of N disjoint slices of the case indices (I/N, from 0); merge with `wtcheck merge`")
       ->capture_default_str();
   c->add_option("--resume", opts->resume,

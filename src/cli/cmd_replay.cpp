@@ -4,7 +4,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "campaign/failure_kinds.h"
+#include "judge/judge.h"
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "cli/scene_rebuild.h"
@@ -31,13 +31,11 @@ int run(const ReplayOptions& o) {
   const auto kernels = parse_kernels("--kernels", o.kernels);
   const Case c = load_case(o.file);
   oracle::Stats stats;
-  std::vector<oracle::PairResult> verdicts;
+  CaseFacts facts;
+  facts.establish(c, stats);
+  const std::span<const oracle::PairResult> verdicts = facts.oracle();
   std::vector<std::optional<std::string>> t_exact;
-  for (const Triangle& t : c.triangles) {
-    verdicts.push_back(oracle::classify(c.ray, t, stats));
-    t_exact.push_back(oracle::exact_plane_t(c.ray, t));
-  }
-  const CaseContext ctx = make_case_context(c.triangles, verdicts);
+  for (const Triangle& t : c.triangles) t_exact.push_back(oracle::exact_plane_t(c.ray, t));
 
   nlohmann::json j;
   j["file"] = o.file;
@@ -59,16 +57,14 @@ int run(const ReplayOptions& o) {
   }
   j["kernels"] = nlohmann::json::object();
   j["verdicts"] = nlohmann::json::object();
+  Judge judge;
   for (const KernelInfo* k : kernels) {
-    std::vector<std::optional<KernelHit>> hits(c.triangles.size());
-    KernelStats ks;
-    k->impl->intersect(c.ray, c.triangles, hits, ks);
+    std::vector<std::optional<KernelHit>> hits;
+    const FailureMask failed = judge.run(*k, c, facts, &hits).failures;
     nlohmann::json list = nlohmann::json::array();
     for (const auto& h : hits)
       list.push_back({{"hit", h.has_value()}, {"t", h ? nlohmann::json(hex_float(h->t)) : nlohmann::json(nullptr)}});
     j["kernels"][std::string(k->name)] = list;
-    MetamorphicChecker checker;
-    const FailureMask failed = find_failures(*k, c, ctx, hits, checker).failures;
     nlohmann::json v = nlohmann::json::array();
     for (int i = 0; i < kFailureKinds; ++i)
       if ((failed >> i) & 1u) v.push_back(failure_kind_name(i));

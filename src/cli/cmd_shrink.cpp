@@ -3,7 +3,7 @@
 
 #include <fmt/format.h>
 
-#include "campaign/failure_kinds.h"
+#include "judge/judge.h"
 #include "campaign/shrink.h"
 #include "cli/commands.h"
 #include "cli/options.h"
@@ -35,7 +35,7 @@ int run(const ShrinkOptions& o) {
   }
   check_out_file("--out", out);  // before the work, not when it comes to write
   const Case c = load_case(o.file);
-  const FailureMask failed = find_failures(*k, c);
+  const FailureMask failed = judge_case(*k, c).failures;
   int kind = -1;
   for (int i = 0; i < kFailureKinds && kind < 0; ++i)
     if (((failed >> i) & 1u) && (!wanted || *wanted == i)) kind = i;

@@ -1,5 +1,5 @@
-// run_gate: the installed library's entry point (include/wtcheck/gate.h).
-#include "wtcheck/gate.h"
+// run_gate: the installed library's entry point (include/wtcheck/cxx/gate.h).
+#include "wtcheck/cxx/gate.h"
 
 #include <algorithm>
 #include <mutex>
@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "campaign/campaign.h"
+#include "campaign/kernel_gate.h"
 #include "generators/generator.h"
 #include "kernels/registry.h"
 
@@ -42,31 +42,20 @@ GateResult run_gate(const wtcheck_kernel* kernel, const std::string& generator, 
     r.message = std::string("the kernel is not usable: ") + e.what();
     return r;
   }
-  CampaignConfig cfg;
-  cfg.kernels = {info};
-  cfg.generators = {gen};
-  cfg.cases = cases;
-  cfg.seed = options.seed;
-  cfg.threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
-  cfg.gate = {info};
-  std::string name(info->name);
-  std::replace(name.begin(), name.end(), ':', '_');
-  const std::filesystem::path out = std::filesystem::path(options.out_dir) / name / generator;
+  const std::filesystem::path out = std::filesystem::path(options.out_dir) / kernel_folder_name(info->name) / generator;
   std::filesystem::remove_all(out);
-  const CampaignResult res = run_campaign(cfg, out);
+  const unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+  const KernelGateRun run = gate_kernel(*info, {gen}, cases, options.seed, threads, out);
   r.ran = true;
-  for (const ResultRow& row : res.rows) {
-    r.cases += row.counts.cases;
-    r.pairs += row.counts.pairs;
-    const GatedFailures g = gated_failures(row.counts, GatePremise::all);
-    r.false_negatives += g.false_negatives;
-    r.cracks += g.cracks;
-    r.false_positives += row.counts.false_positives;
-    r.double_hits += row.counts.double_hits;
-  }
-  if (!res.failures.empty()) r.failures_dir = out.string();
+  r.cases = run.total.cases;
+  r.pairs = run.total.pairs;
+  r.false_negatives = run.gated.false_negatives;
+  r.cracks = run.gated.cracks;
+  r.false_positives = run.total.false_positives;
+  r.double_hits = run.total.double_hits;
+  if (!run.campaign.failures.empty()) r.failures_dir = out.string();
   r.message = fmt::format("{} cases, {} pairs (seed {}): {} false negatives, {} cracks, {} false positives, {} double hits",
-                          r.cases, r.pairs, cfg.seed, r.false_negatives, r.cracks, r.false_positives, r.double_hits);
+                          r.cases, r.pairs, options.seed, r.false_negatives, r.cracks, r.false_positives, r.double_hits);
   if (!r.failures_dir.empty()) r.message += "; failing cases in " + r.failures_dir;
   return r;
 }

@@ -1,4 +1,4 @@
-// The small interface through which the harness (and later the BVH) calls a
+// The small interface through which the harness and the BVH call a
 // kernel: per-ray set-up once, then the per-triangle test for each triangle.
 #pragma once
 

@@ -28,19 +28,21 @@ constexpr std::string_view kKinChoi1995 =
     "Kin, Choi. Efficient Ray-Triangle Intersection Using Plucker Coordinates. 1995; "
     "Jones. Intersecting a Ray and a Triangle with Plucker Coordinates. Ray Tracing News 13(1), 2000";
 
+// Each built-in kernel's description and citation, by name.
 struct Text {
-  std::string_view description, citation;
+  std::string_view kernel, description, citation;
 };
 constexpr Text kText[] = {
-    {"two-sided watertight test with double fallback on zero edges (Appendix A)", kWoop2013},
-    {"watertight test with backface culling and double fallback", kWoop2013},
-    {"two-sided watertight test without the double fallback (Sec. 3.2)", kWoop2013},
-    {"two-sided watertight test whose double fallback keeps double through det, depth test and t "
+    {"watertight", "two-sided watertight test with double fallback on zero edges (Appendix A)", kWoop2013},
+    {"watertight_cull", "watertight test with backface culling and double fallback", kWoop2013},
+    {"watertight_nofallback", "two-sided watertight test without the double fallback (Sec. 3.2)", kWoop2013},
+    {"watertight_widefallback",
+     "two-sided watertight test whose double fallback keeps double through det, depth test and t "
      "(Appendix A casts back to float)",
      kWoop2013},
-    {"Moller-Trumbore as published: float, |det| < 1e-6 rejected, u+v <= 1", kMoller1997},
-    {"Moller-Trumbore as published, in double precision", kMoller1997},
-    {"Plucker-coordinate world-space edge tests in float (Kin and Choi)", kKinChoi1995},
+    {"moller_trumbore", "Moller-Trumbore as published: float, |det| < 1e-6 rejected, u+v <= 1", kMoller1997},
+    {"moller_trumbore_double", "Moller-Trumbore as published, in double precision", kMoller1997},
+    {"plucker", "Plucker-coordinate world-space edge tests in float (Kin and Choi)", kKinChoi1995},
 };
 
 #define WTCHECK_IMPL(name, Algo, culls, probe) const KernelAdapter<Algo> name##_impl;
@@ -50,7 +52,16 @@ WTCHECK_FOR_EACH_BUILTIN_KERNEL(WTCHECK_IMPL)
 #define WTCHECK_INFO(name, Algo, culls, probe) {#name, {}, {}, culls, &name##_impl, probe},
 KernelInfo kBuiltins[] = {WTCHECK_FOR_EACH_BUILTIN_KERNEL(WTCHECK_INFO)};
 #undef WTCHECK_INFO
-static_assert(std::size(kBuiltins) == std::size(kText), "one description per built-in kernel");
+#define WTCHECK_NAME(name, Algo, culls, probe) std::string_view(#name),
+constexpr std::string_view kBuiltinNames[] = {WTCHECK_FOR_EACH_BUILTIN_KERNEL(WTCHECK_NAME)};
+#undef WTCHECK_NAME
+constexpr bool texts_follow_the_kernels() {
+  if (std::size(kText) != std::size(kBuiltinNames)) return false;
+  for (std::size_t i = 0; i < std::size(kText); ++i)
+    if (kText[i].kernel != kBuiltinNames[i]) return false;
+  return true;
+}
+static_assert(texts_follow_the_kernels(), "kText lists every built-in kernel, in WTCHECK_FOR_EACH_BUILTIN_KERNEL's order");
 
 const FlagVariant kVariants[] = {{"fma", WTCHECK_FMA_FLAGS}, {"fastmath", WTCHECK_FASTMATH_FLAGS}};
 

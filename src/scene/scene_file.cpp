@@ -9,7 +9,7 @@
 #include "io/input_error.h"
 #include "io/json_file.h"
 #include "kernels/registry.h"
-#include "oracle/mesh_files.h"
+#include "mesh_files/mesh_files.h"
 #include "scene/meshes.h"
 
 namespace wtcheck {

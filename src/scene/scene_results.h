@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "campaign/results.h"
+#include "io/build_meta.h"
 
 namespace wtcheck {
 

@@ -19,8 +19,9 @@
 #include "io/case_io.h"
 #include "kernels/registry.h"
 #include "oracle/oracle.h"
+#include "judge/judge.h"
+#include "judge/sign_checks.h"
 #include "verify/exact_shear.h"
-#include "verify/sign_checks.h"
 
 namespace wtcheck {
 namespace {
@@ -42,6 +43,9 @@ struct Stats {
   double shear_max_ratio_normal = 0, shear_max_ratio_underflow = 0;
   std::uint64_t rays = 0, sx_below_half = 0, sx_above_one = 0;
   std::uint64_t products = 0, products_inexact = 0;
+  // Shared edges traversed in opposite directions whose single-precision values are +0
+  // from both triangles: equal as numbers, not bitwise negations.
+  std::uint64_t shared_zero_edges = 0;
   // The paper's premise (oracle/premise.h): pairs outside it, and the robust hits (outside
   // the band) the watertight kernel misses outside it and inside it. Campaigns count the
   // same misses as false_negatives_outside_premise.
@@ -62,6 +66,7 @@ struct Stats {
     shear_max_ratio_underflow = std::max(shear_max_ratio_underflow, o.shear_max_ratio_underflow);
     rays += o.rays, sx_below_half += o.sx_below_half, sx_above_one += o.sx_above_one;
     products += o.products, products_inexact += o.products_inexact;
+    shared_zero_edges += o.shared_zero_edges;
     outside_premise += o.outside_premise, misses_outside_premise += o.misses_outside_premise;
     misses_inside_premise += o.misses_inside_premise;
     for (int k = 0; k < kSlots; ++k)
@@ -110,6 +115,9 @@ void check_case(const Case& c, std::uint64_t index, const KernelInfo& wt, std::v
   if (std::fabs(sx) > 1.0f || std::fabs(sy) > 1.0f) ++s.sx_above_one;
   SignViolations sv;
   oracle::Stats os;
+  // The oracle on every triangle and the patch context, as the judge sees the case.
+  thread_local CaseFacts facts;
+  facts.establish(c, os);
   for (std::size_t t = 0; t < n; ++t) {
     ++s.pairs;
     const EdgeSample& e = samples[t] = wt.edges(c.ray, c.triangles[t]);
@@ -120,7 +128,7 @@ void check_case(const Case& c, std::uint64_t index, const KernelInfo& wt, std::v
     if (one.fallback_cast) note(s, kFallbackCast, index);
     sv += one;
     // Claim 4: det == 0 exactly for parallel rays and degenerate triangles.
-    const oracle::PairResult r = oracle::classify(c.ray, c.triangles[t], os);
+    const oracle::PairResult& r = facts.oracle()[t];
     const bool robust_miss = oracle::is_hit(r.category) && !r.in_band && !hits[t];
     s.outside_premise += !r.premise.holds();
     s.misses_outside_premise += robust_miss && !r.premise.holds();
@@ -160,7 +168,12 @@ void check_case(const Case& c, std::uint64_t index, const KernelInfo& wt, std::v
     product_check(e.By, e.Ax, s, index);
   }
   const std::uint64_t before = sv.anticommutative + sv.shared_sign_mismatch, mismatches = sv.shared_sign_mismatch;
-  check_anticommutativity(c.triangles, samples, sv);
+  const PatchTopology& topo = facts.context().all;
+  check_shared_edges(topo, samples, sv);
+  for (const auto& [a, b] : topo.shared_pairs) {
+    const float x = single_edge_value(samples[std::size_t(a / 3)], a % 3), y = single_edge_value(samples[std::size_t(b / 3)], b % 3);
+    s.shared_zero_edges += topo.opposite(a, b) && x == 0.0f && y == 0.0f && !std::signbit(x) && !std::signbit(y);
+  }
   if (sv.anticommutative + sv.shared_sign_mismatch > before) note(s, kAnticommutative, index);
   if (sv.shared_sign_mismatch > mismatches) note(s, kSharedSignMismatch, index);
   s.sign += sv;
@@ -283,9 +296,10 @@ std::vector<Claim> check_pair_claims(const PairClaimsConfig& cfg) {
                   "decide the same side.",
                   on + " (every bitwise-shared edge of a case)", true);
   verdict(c2, tot.sign.anticommutative + tot.sign.shared_sign_mismatch,
-          fmt::format("{} values not negated, {} sign disagreements; a zero edge is +0 from both triangles "
-                      "(equal as numbers, not bitwise negations)",
-                      tot.sign.anticommutative, tot.sign.shared_sign_mismatch));
+          fmt::format("{} values not negated, {} sign disagreements; {} opposite shared edges were +0 from both "
+                      "triangles (equal as numbers, not bitwise negations)",
+                      tot.sign.anticommutative, tot.sign.shared_sign_mismatch, tot.shared_zero_edges));
+  c2.data["shared_zero_edges"] = tot.shared_zero_edges;
   c2.counterexample = counterexample(kAnticommutative, "anticommutativity");
   // No crack needs the values to be negations bit for bit, only the two triangles' edge
   // tests to take the same side.

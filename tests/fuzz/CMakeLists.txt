@@ -28,11 +28,11 @@ if(WTCHECK_FDP_HEADER)
 endif()
 
 set(_fuzz_sources_differential fuzz_differential.cpp fuzz_kernels.cpp)
-set(_fuzz_libs_differential wtcheck::campaign wtcheck::verify)
+set(_fuzz_libs_differential wtcheck::campaign wtcheck::judge)
 set(_fuzz_libs_case_file wtcheck::io)
 set(_fuzz_libs_scene_file wtcheck::scene)
 set(_fuzz_libs_report_file wtcheck::reports wtcheck::io)
-set(_fuzz_libs_mesh_file wtcheck::oracle)
+set(_fuzz_libs_mesh_file wtcheck::mesh_files)
 
 function(wtcheck_fuzz_executable exe name)
   set(sources ${_fuzz_sources_${name}})

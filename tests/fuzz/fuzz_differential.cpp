@@ -1,6 +1,6 @@
 // The differential fuzz target: bytes -> a ray and a small patch (case_codec.h), skipped
 // when outside the kernels' contract (fuzz_contract.h), else judged for every gated kernel
-// (fuzz_kernels.h) against the exact oracle by `find_failures`, the function campaigns,
+// (fuzz_kernels.h) against the exact oracle by the judge (judge/judge.h) that campaigns,
 // `replay` and the shrinker use, and checked by the sign checks of `wtcheck verify`
 // (claims 1-3). A crack or a false negative outside the band and inside the paper's premise
 // (no underflow, no overflow: oracle/premise.h), or a sign violation of a gated kernel (but
@@ -11,13 +11,14 @@
 #include <string>
 #include <vector>
 
-#include "campaign/failure_kinds.h"
+#include "judge/gate_rule.h"
+#include "judge/judge.h"
 #include "case_codec.h"
 #include "fuzz_contract.h"
 #include "fuzz_finding.h"
 #include "fuzz_kernels.h"
 #include "oracle/oracle.h"
-#include "verify/sign_checks.h"
+#include "judge/sign_checks.h"
 
 namespace {
 
@@ -59,15 +60,12 @@ SignViolations sign_violations(const Case& c, const std::vector<EdgeSample>& sam
   return sv;
 }
 
-void judge(const KernelInfo& kernel, const Case& c, const CaseContext& ctx) {
-  static MetamorphicChecker checker;
-  std::vector<std::optional<KernelHit>> hits(c.triangles.size());
-  KernelStats stats;
-  kernel.impl->intersect(c.ray, c.triangles, hits, stats);
-  const KernelOutcome o = find_failures(kernel, c, ctx, hits, checker);
+void judge_kernel(const KernelInfo& kernel, const Case& c, const CaseFacts& facts) {
+  static Judge judge;
+  const Judgement o = judge.run(kernel, c, facts);
   // The paper's guarantee: the gate rule restricted to the paper's premise (a failure that
   // an underflow causes is counted by campaigns, but it is not a bug of these kernels).
-  const GatedFailures g = gated_failures(o.verdicts.counts, GatePremise::paper);
+  const GatedFailures g = gated_failures(o.counts, GatePremise::paper);
   if (g.total() > 0) {
     std::string kinds;
     if (g.false_negatives) kinds = failure_kind_name(int(Verdict::false_negative));
@@ -88,10 +86,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Case c = fuzz::decode_case(data, size);
   if (fuzz::outside_contract(c)) return -1;  // not kept in the corpus
   oracle::Stats stats;
-  std::vector<oracle::PairResult> o;
-  o.reserve(c.triangles.size());
-  for (const Triangle& t : c.triangles) o.push_back(oracle::classify(c.ray, t, stats));
-  const CaseContext ctx = make_case_context(c.triangles, o);
-  for (const KernelInfo* k : fuzz::gated_kernels()) judge(*k, c, ctx);
+  CaseFacts facts;
+  facts.establish(c, stats);
+  for (const KernelInfo* k : fuzz::gated_kernels()) judge_kernel(*k, c, facts);
   return 0;
 }

@@ -13,7 +13,7 @@
 #include <string_view>
 
 #include "fuzz_finding.h"
-#include "oracle/mesh_files.h"
+#include "mesh_files/mesh_files.h"
 
 namespace {
 

@@ -1,8 +1,8 @@
 // The second translation unit with CGAL: reading mesh files and checking the closed-mesh
 // premise with Polygon Mesh Processing.
-#include "oracle/mesh_files.h"
+#include "mesh_files/mesh_files.h"
 
-#include "oracle/mesh_file_checks.h"
+#include "mesh_files/mesh_file_checks.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>

@@ -1,6 +1,6 @@
 // Gating a kernel from a user's own test suite: `find_package(wtcheck)`, link
 // `wtcheck::wtcheck`, and run the harness's campaign on a kernel written to the plugin
-// ABI (include/wtcheck/plugin.h). See include/wtcheck/gtest.h for GoogleTest macros.
+// ABI (include/wtcheck/plugin.h). See include/wtcheck/cxx/gtest.h for GoogleTest macros.
 #pragma once
 
 #include <cstdint>

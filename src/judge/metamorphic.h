@@ -35,7 +35,7 @@ struct MetamorphicResult {
 class MetamorphicChecker {
  public:
   // `in_band[i]`: whether triangle i's pair is in band for this kernel.
-  MetamorphicResult check(const KernelInfo& kernel, const Case& c, std::span<const std::optional<KernelHit>> hits,
+  MetamorphicResult check_relations(const KernelInfo& kernel, const Case& c, std::span<const std::optional<KernelHit>> hits,
                           std::span<const char> in_band);
 
  private:

@@ -1,12 +1,6 @@
-#include "verify/sign_checks.h"
+#include "judge/sign_checks.h"
 
-#include <algorithm>
-#include <array>
-#include <bit>
-#include <cstdint>
-#include <vector>
-
-#include "verify/exact_sign.h"
+#include "judge/exact_sign.h"
 
 namespace wtcheck {
 namespace {
@@ -44,11 +38,10 @@ void check_edge_signs(const EdgeSample& s, SignViolations& out) {
 }
 
 void check_shared_edge(const EdgeSample& a, int ka, const EdgeSample& b, int kb, bool opposite, SignViolations& out) {
-  auto single = [](const EdgeSample& s, int k) { return k == 0 ? s.U0 : k == 1 ? s.V0 : s.W0; };
   auto used = [](const EdgeSample& s, int k) { return k == 0 ? s.U : k == 1 ? s.V : s.W; };
   // The single-precision values, compared as numbers: x - x rounds to +0 in both
   // triangles, so a zero edge is +0 on both sides, equal but not bitwise negated.
-  const float x = single(a, ka), y = single(b, kb);
+  const float x = single_edge_value(a, ka), y = single_edge_value(b, kb);
   if (opposite ? x != -y : x != y) ++out.anticommutative;
   // The values the tests use: one triangle may have fallen back (for another edge) and
   // the other not, so only their signs must agree.
@@ -56,49 +49,16 @@ void check_shared_edge(const EdgeSample& a, int ka, const EdgeSample& b, int kb,
   if (opposite ? sx != -sy : sx != sy) ++out.shared_sign_mismatch;
 }
 
+void check_shared_edges(const PatchTopology& topo, std::span<const EdgeSample> samples, SignViolations& out) {
+  for (const auto& [a, b] : topo.shared_pairs)
+    check_shared_edge(samples[std::size_t(a / 3)], a % 3, samples[std::size_t(b / 3)], b % 3, topo.opposite(a, b), out);
+}
+
 void check_anticommutativity(std::span<const Triangle> tris, std::span<const EdgeSample> samples,
                              SignViolations& out) {
-  // Edge k of triangle i, directed from vertex k+1 to vertex k+2, keyed by its two
-  // endpoints' bits (smaller key first) so that the two uses of an edge meet: O(n log n).
-  struct Use {
-    std::array<std::uint32_t, 6> key;  // the endpoints' bits, the smaller endpoint first
-    bool forward;                      // traversed from the smaller endpoint
-    std::uint32_t tri;
-    int k;
-  };
-  auto bits = [](const Vec3f& v) {
-    return std::array<std::uint32_t, 3>{std::bit_cast<std::uint32_t>(v[0]), std::bit_cast<std::uint32_t>(v[1]),
-                                        std::bit_cast<std::uint32_t>(v[2])};
-  };
-  thread_local std::vector<Use> uses;  // reused: campaigns call this once per case
-  uses.clear();
-  if (tris.size() < 2) return;
-  for (std::uint32_t i = 0; i < tris.size(); ++i)
-    for (int k = 0; k < 3; ++k) {
-      const auto p = bits(tris[i][(k + 1) % 3]), q = bits(tris[i][(k + 2) % 3]);
-      if (p == q) continue;  // a degenerate edge
-      Use u;
-      const bool forward = p < q;
-      const auto& a = forward ? p : q;
-      const auto& b = forward ? q : p;
-      for (int c = 0; c < 3; ++c) u.key[c] = a[c], u.key[3 + c] = b[c];
-      u.forward = forward;
-      u.tri = i;
-      u.k = k;
-      uses.push_back(u);
-    }
-  std::sort(uses.begin(), uses.end(), [](const Use& x, const Use& y) { return x.key < y.key; });
-  for (std::size_t a = 0; a < uses.size();) {
-    std::size_t b = a;
-    while (b < uses.size() && uses[b].key == uses[a].key) ++b;
-    // Every pair of uses of the same edge (two for a manifold patch).
-    for (std::size_t i = a; i < b; ++i)
-      for (std::size_t j = i + 1; j < b; ++j)
-        if (uses[i].tri != uses[j].tri)
-          check_shared_edge(samples[uses[i].tri], uses[i].k, samples[uses[j].tri], uses[j].k,
-                            uses[i].forward != uses[j].forward, out);
-    a = b;
-  }
+  thread_local PatchTopology topo;  // reused: the verifier calls this once per case
+  analyze_patch(tris, {}, topo);
+  check_shared_edges(topo, samples, out);
 }
 
 }  // namespace wtcheck

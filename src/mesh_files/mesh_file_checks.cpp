@@ -1,4 +1,4 @@
-#include "oracle/mesh_file_checks.h"
+#include "mesh_files/mesh_file_checks.h"
 
 #include <charconv>
 #include <fstream>

@@ -1,4 +1,4 @@
-// GoogleTest assertions over wtcheck's campaign (include/wtcheck/gate.h):
+// GoogleTest assertions over wtcheck's campaign (include/wtcheck/cxx/gate.h):
 //   EXPECT_NO_CRACKS(my_kernel_v1(), "shared_edges", 20000);
 // fails, with the counts and the folder of saved failing cases, when the kernel has a
 // false negative or a crack against the exact oracle. Replay a saved case with
@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "wtcheck/gate.h"
+#include "wtcheck/cxx/gate.h"
 
 namespace wtcheck::testing {
 

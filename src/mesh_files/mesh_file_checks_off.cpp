@@ -6,7 +6,7 @@
 // for negative or huge values). So the file is walked here line by line the way the scanner
 // reads it, and handed on only when every line holds exactly what the scanner will take
 // from it.
-#include "oracle/mesh_file_checks.h"
+#include "mesh_files/mesh_file_checks.h"
 
 #include <cmath>
 #include <fstream>

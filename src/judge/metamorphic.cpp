@@ -1,4 +1,4 @@
-#include "campaign/metamorphic.h"
+#include "judge/metamorphic.h"
 
 #include <bit>
 #include <cmath>
@@ -34,7 +34,7 @@ std::string_view to_string(Relation r) {
   return names[int(r)];
 }
 
-MetamorphicResult MetamorphicChecker::check(const KernelInfo& kernel, const Case& c,
+MetamorphicResult MetamorphicChecker::check_relations(const KernelInfo& kernel, const Case& c,
                                             std::span<const std::optional<KernelHit>> hits,
                                             std::span<const char> in_band) {
   const std::size_t n = c.triangles.size();

@@ -1,4 +1,4 @@
-#include "campaign/verdicts.h"
+#include "judge/verdicts.h"
 
 #include <cmath>
 #include <vector>
@@ -136,7 +136,7 @@ void make_case_context(std::span<const Triangle> tris, std::span<const oracle::P
     ctx.front = ctx.all;
     ctx.open_front = ctx.open_all;
   } else {
-    analyze_patch(tris, ctx.front_flags, ctx.front);
+    restrict_patch(ctx.all, ctx.front_flags, ctx.front);
     open_edges(ctx.front, oracle, ctx.open_front);
   }
 }
@@ -148,7 +148,7 @@ CaseContext make_case_context(std::span<const Triangle> tris,
   return ctx;
 }
 
-CaseOutcome judge_case(const CaseContext& ctx, bool cull,
+CaseOutcome decide_verdicts(const CaseContext& ctx, bool cull,
                        std::span<const std::optional<KernelHit>> hits) {
   CaseOutcome out;
   Counts& c = out.counts;

@@ -1,6 +1,6 @@
 // Mesh files (OBJ, PLY, OFF) through CGAL's polygon-soup reader, and the premise check
 // every leak test needs: a closed, consistently oriented 2-manifold without degenerate
-// faces. CGAL stays in oracle/; this header has none of it.
+// faces. CGAL stays in the .cpp files of this folder; this header has none of it.
 #pragma once
 
 #include <cstdint>

@@ -8,8 +8,8 @@
 #include <span>
 #include <string_view>
 
-#include "campaign/patch_topology.h"
-#include "campaign/results.h"
+#include "judge/patch_topology.h"
+#include "judge/counts.h"
 #include "geometry/triangle.h"
 #include "kernels/kernel.h"
 #include "oracle/oracle.h"
@@ -43,7 +43,7 @@ struct CaseOutcome {
   std::array<bool, kVerdictCount> failed{};  // which failure verdicts occurred
 };
 
-CaseOutcome judge_case(const CaseContext& ctx, bool culls_backfaces,
+CaseOutcome decide_verdicts(const CaseContext& ctx, bool culls_backfaces,
                        std::span<const std::optional<KernelHit>> hits);
 
 }  // namespace wtcheck

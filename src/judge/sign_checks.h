@@ -13,6 +13,7 @@
 #include <span>
 
 #include "geometry/triangle.h"
+#include "judge/patch_topology.h"
 #include "kernels/edge_probe.h"
 
 namespace wtcheck {
@@ -39,6 +40,9 @@ struct SignViolations {
   bool operator==(const SignViolations&) const = default;
 };
 
+// The single-precision value of edge k (0, 1, 2: U, V, W) before any fallback.
+inline float single_edge_value(const EdgeSample& s, int k) { return k == 0 ? s.U0 : k == 1 ? s.V0 : s.W0; }
+
 // Claims 1 and 3 on one pair.
 void check_edge_signs(const EdgeSample& s, SignViolations& out);
 
@@ -47,7 +51,11 @@ void check_edge_signs(const EdgeSample& s, SignViolations& out);
 // or not.
 void check_shared_edge(const EdgeSample& a, int ka, const EdgeSample& b, int kb, bool opposite, SignViolations& out);
 
-// Claim 2 on a case: every edge shared by two triangles (vertices equal bit for bit).
+// Claim 2 on every pair of uses of a shared edge of `topo` (its shared_pairs),
+// `samples` indexed by triangle.
+void check_shared_edges(const PatchTopology& topo, std::span<const EdgeSample> samples, SignViolations& out);
+
+// The same on the patch of `tris` (vertices equal bit for bit).
 void check_anticommutativity(std::span<const Triangle> tris, std::span<const EdgeSample> samples,
                              SignViolations& out);
 

@@ -1,0 +1,74 @@
+// The judge: the one place where a kernel's answers on a case become verdicts. Given a
+// case, it classifies every triangle once with the exact oracle and builds the patch
+// context (CaseFacts); given a kernel's hits on it, it decides every verdict
+// (verdicts.h), re-runs the metamorphic relations (metamorphic.h) and, for an
+// instrumented kernel, checks the edge signs (sign_checks.h). Campaigns, replay, the
+// shrinker, the benchmarks, the verifier and the tests all judge through here.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "geometry/case.h"
+#include "judge/counts.h"
+#include "judge/failure_kinds.h"
+#include "judge/metamorphic.h"
+#include "judge/verdicts.h"
+#include "kernels/registry.h"
+#include "oracle/oracle.h"
+
+namespace wtcheck {
+
+// Everything about a case that does not depend on the kernel: the oracle's result for
+// each triangle and the patch context built on them. It refers to the case's triangles,
+// so it lives no longer than the case, and is neither copied nor moved (the context
+// points into it); a campaign keeps one per case slot and reuses its storage.
+class CaseFacts {
+ public:
+  CaseFacts() = default;
+  CaseFacts(const CaseFacts&) = delete;
+  CaseFacts& operator=(const CaseFacts&) = delete;
+
+  // Classifies every triangle of `c` once and builds the context.
+  void establish(const Case& c, oracle::Stats& stats);
+
+  std::span<const oracle::PairResult> oracle() const { return oracle_; }
+  const CaseContext& context() const { return context_; }
+
+ private:
+  std::vector<oracle::PairResult> oracle_;
+  CaseContext context_;
+};
+
+// One kernel on one case.
+struct Judgement {
+  // The case's contribution to the kernel's counts (cases = 1): verdicts, metamorphic
+  // relations and, for instrumented kernels, sign checks. `fallbacks` only from run().
+  Counts counts;
+  FailureMask failures = 0;  // the failure kinds (failure_kinds.h) that occurred
+  MetamorphicResult metamorphic;  // which relations failed, and which outside the band
+  bool fails(int kind) const { return (failures >> kind) & 1u; }
+};
+
+// Holds the scratch space of the metamorphic re-runs and sign checks: one per thread.
+class Judge {
+ public:
+  // Judges `hits`, the kernel's answers on `c` (one per triangle), against `facts`.
+  Judgement judge(const KernelInfo& kernel, const Case& c, const CaseFacts& facts,
+                  std::span<const std::optional<KernelHit>> hits);
+  // Runs the kernel on `c` and judges its answers; `hits_out` (if given) receives them.
+  Judgement run(const KernelInfo& kernel, const Case& c, const CaseFacts& facts,
+                std::vector<std::optional<KernelHit>>* hits_out = nullptr);
+
+ private:
+  MetamorphicChecker metamorphic_;
+  std::vector<EdgeSample> samples_;
+  std::vector<std::optional<KernelHit>> hits_;
+  std::vector<char> band_;
+};
+
+// From the case alone: oracle, kernel, judgement (replay, the shrinker, the corpus).
+Judgement judge_case(const KernelInfo& kernel, const Case& c);
+
+}  // namespace wtcheck

@@ -1,0 +1,176 @@
+#include "judge/patch_topology.h"
+
+#include <algorithm>
+#include <bit>
+
+namespace wtcheck {
+namespace {
+
+// A vertex key: the coordinates' bits.
+struct Key {
+  std::uint32_t x, y, z;
+  bool operator==(const Key&) const = default;
+};
+
+Key key_of(const Vec3f& v) {
+  return {std::bit_cast<std::uint32_t>(v[0]), std::bit_cast<std::uint32_t>(v[1]), std::bit_cast<std::uint32_t>(v[2])};
+}
+
+std::uint64_t mix(std::uint64_t h) {
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdull;
+  h ^= h >> 33;
+  return h;
+}
+
+// Assigns dense ids to keys in order of first appearance: a linear scan for the few keys
+// of a small patch, an open-addressing table for large ones (fans, closed meshes).
+template <class K, class Hash>
+class IdTable {
+ public:
+  void reset(std::size_t expected) {
+    keys_.clear();
+    hashed_ = expected > kLinearLimit;
+    if (!hashed_) return;
+    std::size_t cap = 16;
+    while (cap < 2 * expected) cap *= 2;
+    slots_.assign(cap, -1);
+    mask_ = cap - 1;
+  }
+  // The id of `k`, new or not.
+  int find_or_add(const K& k, bool& added) {
+    added = false;
+    if (!hashed_) {
+      for (std::size_t i = 0; i < keys_.size(); ++i)
+        if (keys_[i] == k) return int(i);
+    } else {
+      for (std::size_t s = Hash{}(k) & mask_;; s = (s + 1) & mask_) {
+        if (slots_[s] < 0) {
+          slots_[s] = int(keys_.size());
+          break;
+        }
+        if (keys_[std::size_t(slots_[s])] == k) return slots_[s];
+      }
+    }
+    added = true;
+    keys_.push_back(k);
+    return int(keys_.size() - 1);
+  }
+
+ private:
+  static constexpr std::size_t kLinearLimit = 24;
+  std::vector<K> keys_;
+  std::vector<int> slots_;
+  std::size_t mask_ = 0;
+  bool hashed_ = false;
+};
+
+struct HashKey {
+  std::size_t operator()(const Key& k) const {
+    return std::size_t(mix((std::uint64_t(k.x) << 32 | k.y) ^ mix(k.z + 0x9e3779b97f4a7c15ull)));
+  }
+};
+struct HashEdge {
+  std::size_t operator()(std::uint64_t e) const { return std::size_t(mix(e)); }
+};
+
+// Scratch space reused across calls on the same thread.
+struct Scratch {
+  IdTable<Key, HashKey> vertices;
+  IdTable<std::uint64_t, HashEdge> edges;
+  std::vector<int> fill;
+};
+thread_local Scratch scratch;
+
+// Every slot of each edge, grouped by edge (a counting sort keeps slot order).
+void group_edge_uses(PatchTopology& p) {
+  const std::size_t n = p.edge_id.size();
+  const std::size_t E = p.edge_use.size();
+  p.edge_begin.assign(E + 1, 0);
+  for (std::size_t e = 0; e < E; ++e) p.edge_begin[e + 1] = p.edge_begin[e] + p.edge_use[e];
+  p.edge_uses.resize(std::size_t(p.edge_begin[E]));
+  scratch.fill.assign(p.edge_begin.begin(), p.edge_begin.end() - 1);
+  for (std::size_t t = 0; t < n; ++t)
+    for (int k = 0; k < 3; ++k)
+      if (p.edge_id[t][k] >= 0) p.edge_uses[std::size_t(scratch.fill[std::size_t(p.edge_id[t][k])]++)] = int(3 * t + std::size_t(k));
+  // The shared-edge matching: every pair of uses of a proper edge by two triangles.
+  p.shared_pairs.clear();
+  for (std::size_t e = 0; e < E; ++e) {
+    if (p.edge_use[e] < 2) continue;
+    const int* first = p.edge_uses.data() + p.edge_begin[e];
+    const int* last = p.edge_uses.data() + p.edge_begin[e + 1];
+    if (!p.proper(*first)) continue;
+    for (const int* a = first; a != last; ++a)
+      for (const int* b = a + 1; b != last; ++b)
+        if (*a / 3 != *b / 3) p.shared_pairs.push_back({*a, *b});
+  }
+}
+
+}  // namespace
+
+void analyze_patch(std::span<const Triangle> tris, std::span<const char> include, PatchTopology& p) {
+  const std::size_t n = tris.size();
+  auto included = [&](std::size_t t) { return include.empty() || include[t]; };
+  p.vertex_id.assign(n, {-1, -1, -1});
+  p.edge_id.assign(n, {-1, -1, -1});
+  p.edge_use.clear();
+  p.vertex_use.clear();
+  p.edge_slots.clear();
+  std::size_t corners = 0;
+  for (std::size_t t = 0; t < n; ++t) corners += included(t) ? 3 : 0;
+  // Vertex ids: equal coordinate bits share an id.
+  scratch.vertices.reset(corners);
+  for (std::size_t t = 0; t < n; ++t) {
+    if (!included(t)) continue;
+    for (int c = 0; c < 3; ++c) {
+      bool added = false;
+      const int id = scratch.vertices.find_or_add(key_of(tris[t][c]), added);
+      if (added) p.vertex_use.push_back(0);
+      p.vertex_id[t][c] = id;
+      ++p.vertex_use[std::size_t(id)];
+    }
+  }
+  // Edge ids: equal (lower id, higher id) pairs share an id; slots are visited in order.
+  scratch.edges.reset(corners);
+  for (std::size_t t = 0; t < n; ++t) {
+    if (!included(t)) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int a = p.vertex_id[t][(k + 1) % 3], b = p.vertex_id[t][(k + 2) % 3];
+      const std::uint64_t key = std::uint64_t(std::uint32_t(std::min(a, b))) << 32 | std::uint32_t(std::max(a, b));
+      bool added = false;
+      const int e = scratch.edges.find_or_add(key, added);
+      if (added) {
+        p.edge_use.push_back(0);
+        p.edge_slots.push_back({-1, -1});
+      }
+      p.edge_id[t][k] = e;
+      int& use = p.edge_use[std::size_t(e)];
+      if (use < 2) p.edge_slots[std::size_t(e)][std::size_t(use)] = int(3 * t + std::size_t(k));
+      ++use;
+    }
+  }
+  group_edge_uses(p);
+}
+
+void restrict_patch(const PatchTopology& all, std::span<const char> include, PatchTopology& p) {
+  const std::size_t n = all.vertex_id.size();
+  p.vertex_id.assign(n, {-1, -1, -1});
+  p.edge_id.assign(n, {-1, -1, -1});
+  p.vertex_use.assign(all.vertex_use.size(), 0);
+  p.edge_use.assign(all.edge_use.size(), 0);
+  p.edge_slots.assign(all.edge_slots.size(), {-1, -1});
+  for (std::size_t t = 0; t < n; ++t) {
+    if (!include[t] || all.vertex_id[t][0] < 0) continue;
+    p.vertex_id[t] = all.vertex_id[t];
+    p.edge_id[t] = all.edge_id[t];
+    for (int c = 0; c < 3; ++c) ++p.vertex_use[std::size_t(p.vertex_id[t][c])];
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t e = std::size_t(p.edge_id[t][k]);
+      if (p.edge_use[e] < 2) p.edge_slots[e][std::size_t(p.edge_use[e])] = int(3 * t + std::size_t(k));
+      ++p.edge_use[e];
+    }
+  }
+  group_edge_uses(p);
+}
+
+}  // namespace wtcheck
