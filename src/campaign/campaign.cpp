@@ -104,26 +104,28 @@ struct CampaignTally {
 struct ChunkScratch {
   std::vector<Case> cases;
   std::vector<CaseFacts> facts{kChunk};  // never resized: a CaseFacts does not move
-  std::vector<std::vector<std::optional<KernelHit>>> hits;
+  std::vector<std::vector<std::vector<std::optional<KernelHit>>>> hits;  // [kernel][case]
   Judge judge;
 };
 
 // Judges cases [first, first + n) of generator g with every kernel into `a`: the oracle
-// once per case, each kernel timed alone over the whole chunk, then the judge.
+// once per case, each kernel timed alone over the whole chunk, then the judge, case by
+// case (what the kernels share of a case is made once).
 void judge_chunk(const CampaignConfig& cfg, std::size_t g, std::uint64_t first, std::uint64_t n, ChunkScratch& w,
                  ChunkTally& a) {
   const std::size_t NK = cfg.kernels.size();
   a.reset(g, NK);
   w.cases.resize(n);
-  w.hits.resize(n);
+  w.hits.resize(NK);
   const auto g0 = Clock::now();
   for (std::uint64_t i = 0; i < n; ++i) cfg.generators[g]->fill(cfg.seed, first + i, w.cases[i]);
   const auto t0 = Clock::now();
   a.timing.generation_seconds += seconds(t0 - g0);
-  for (std::uint64_t i = 0; i < n; ++i) w.facts[i].establish(w.cases[i], a.oracle_stats);
+  for (std::uint64_t i = 0; i < n; ++i) w.facts[i].classify(w.cases[i], a.oracle_stats);
   const double oracle_s = seconds(Clock::now() - t0);
   a.oracle_time += oracle_s;
   a.timing.oracle_seconds += oracle_s;
+  for (std::uint64_t i = 0; i < n; ++i) w.facts[i].build_context(w.cases[i]);
   for (std::uint64_t i = 0; i < n; ++i) {
     ++a.gen.cases;
     for (const oracle::PairResult& r : w.facts[i].oracle()) {
@@ -135,16 +137,20 @@ void judge_chunk(const CampaignConfig& cfg, std::size_t g, std::uint64_t first, 
   }
   for (std::size_t k = 0; k < NK; ++k) {
     const KernelInfo& kern = *cfg.kernels[k];
+    std::vector<std::vector<std::optional<KernelHit>>>& hits = w.hits[k];
+    hits.resize(n);
     KernelStats stats;
-    for (std::uint64_t i = 0; i < n; ++i) w.hits[i].resize(w.cases[i].triangles.size());
+    for (std::uint64_t i = 0; i < n; ++i) hits[i].resize(w.cases[i].triangles.size());
     const auto k0 = Clock::now();
-    for (std::uint64_t i = 0; i < n; ++i) kern.impl->intersect(w.cases[i].ray, w.cases[i].triangles, w.hits[i], stats);
+    for (std::uint64_t i = 0; i < n; ++i) kern.impl->intersect(w.cases[i].ray, w.cases[i].triangles, hits[i], stats);
     a.kernel_time[k] += seconds(Clock::now() - k0);
-    Counts& cnt = a.counts[k];
-    cnt.fallbacks += stats.fallbacks;
-    for (std::uint64_t i = 0; i < n; ++i) {
-      const Judgement j = w.judge.judge(kern, w.cases[i], w.facts[i], w.hits[i]);
-      cnt += j.counts;
+    a.counts[k].fallbacks += stats.fallbacks;
+  }
+  for (std::uint64_t i = 0; i < n; ++i) {
+    w.judge.start(w.cases[i], w.facts[i]);
+    for (std::size_t k = 0; k < NK; ++k) {
+      const Judgement j = w.judge.judge(*cfg.kernels[k], w.hits[k][i]);
+      a.counts[k] += j.counts;
       for (int kind = 0; kind < kFailureKinds; ++kind)
         if (j.fails(kind)) keep_smallest(a.failures[k * kFailureKinds + kind], {g, first + i}, cfg.max_failures);
     }

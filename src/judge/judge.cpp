@@ -1,19 +1,41 @@
 #include "judge/judge.h"
 
-#include "judge/sign_checks.h"
 
 namespace wtcheck {
 
-void CaseFacts::establish(const Case& c, oracle::Stats& stats) {
+void CaseFacts::classify(const Case& c, oracle::Stats& stats) {
   oracle_.resize(c.triangles.size());
   for (std::size_t t = 0; t < c.triangles.size(); ++t) oracle_[t] = oracle::classify(c.ray, c.triangles[t], stats);
-  make_case_context(c.triangles, oracle_, context_);
 }
 
-Judgement Judge::judge(const KernelInfo& kernel, const Case& c, const CaseFacts& facts,
-                       std::span<const std::optional<KernelHit>> hits) {
-  const std::size_t n = c.triangles.size();
-  const CaseContext& ctx = facts.context();
+void CaseFacts::build_context(const Case& c) { make_case_context(c.triangles, oracle_, context_); }
+
+void Judge::start(const Case& c, const CaseFacts& facts) {
+  case_ = &c;
+  facts_ = &facts;
+  metamorphic_.start(c);
+  signs_.clear();
+}
+
+const SignViolations& Judge::sign_checks(EdgeProbe probe) {
+  for (const auto& [p, sv] : signs_)
+    if (p == probe) return sv;
+  // Claims 1-3 on the instrumented 2D stage: every pair, then every shared edge.
+  const Case& c = *case_;
+  SignViolations sv;
+  samples_.resize(c.triangles.size());
+  for (std::size_t t = 0; t < c.triangles.size(); ++t) {
+    samples_[t] = probe(c.ray, c.triangles[t]);
+    check_edge_signs(samples_[t], sv);
+  }
+  check_shared_edges(facts_->context().all, samples_, sv);
+  signs_.emplace_back(probe, sv);
+  return signs_.back().second;
+}
+
+Judgement Judge::judge(const KernelInfo& kernel, std::span<const std::optional<KernelHit>> hits) {
+  const std::size_t n = case_->triangles.size();
+  const CaseContext& ctx = facts_->context();
   Judgement out;
   // The verdicts.
   const CaseOutcome verdicts = decide_verdicts(ctx, kernel.culls_backfaces, hits);
@@ -23,22 +45,23 @@ Judgement Judge::judge(const KernelInfo& kernel, const Case& c, const CaseFacts&
   // The metamorphic relations, forgiven where the pair is in this kernel's band.
   band_.resize(n);
   for (std::size_t t = 0; t < n; ++t) band_[t] = kernel.culls_backfaces ? ctx.oracle[t].in_band_cull : ctx.oracle[t].in_band;
-  const MetamorphicResult m = out.metamorphic = metamorphic_.check_relations(kernel, c, hits, band_);
+  const MetamorphicResult m = out.metamorphic = metamorphic_.check_relations(kernel, hits, band_);
   out.counts.metamorphic_outside_band += m.outside_band != 0;
   out.counts.metamorphic_violations += m.violated != 0;
   for (int rel = 0; rel < kRelationCount; ++rel) out.counts.metamorphic_by_relation[std::size_t(rel)] += (m.violated >> rel) & 1u;
   out.failures |= m.violated << kVerdictCount;
-  // Claims 1-3 on the instrumented 2D stage: every pair, then every shared edge.
+  // The sign checks, for an instrumented kernel.
   if (kernel.edges) {
-    samples_.resize(n);
-    for (std::size_t t = 0; t < n; ++t) {
-      samples_[t] = kernel.edges(c.ray, c.triangles[t]);
-      check_edge_signs(samples_[t], out.counts.sign);
-    }
-    check_shared_edges(ctx.all, samples_, out.counts.sign);
+    out.counts.sign += sign_checks(kernel.edges);
     out.counts.sign_checked_pairs += n;
   }
   return out;
+}
+
+Judgement Judge::judge(const KernelInfo& kernel, const Case& c, const CaseFacts& facts,
+                       std::span<const std::optional<KernelHit>> hits) {
+  start(c, facts);
+  return judge(kernel, hits);
 }
 
 Judgement Judge::run(const KernelInfo& kernel, const Case& c, const CaseFacts& facts,

@@ -14,6 +14,7 @@
 #include "judge/counts.h"
 #include "judge/failure_kinds.h"
 #include "judge/metamorphic.h"
+#include "judge/sign_checks.h"
 #include "judge/verdicts.h"
 #include "kernels/registry.h"
 #include "oracle/oracle.h"
@@ -31,7 +32,13 @@ class CaseFacts {
   CaseFacts& operator=(const CaseFacts&) = delete;
 
   // Classifies every triangle of `c` once and builds the context.
-  void establish(const Case& c, oracle::Stats& stats);
+  void establish(const Case& c, oracle::Stats& stats) {
+    classify(c, stats);
+    build_context(c);
+  }
+  // The two steps apart (the campaign times the oracle alone).
+  void classify(const Case& c, oracle::Stats& stats);
+  void build_context(const Case& c);
 
   std::span<const oracle::PairResult> oracle() const { return oracle_; }
   const CaseContext& context() const { return context_; }
@@ -51,10 +58,17 @@ struct Judgement {
   bool fails(int kind) const { return (failures >> kind) & 1u; }
 };
 
-// Holds the scratch space of the metamorphic re-runs and sign checks: one per thread.
+// Judges kernels on cases: start() once per case, then judge() for each kernel's answers on
+// it. It keeps what the kernels share (the transformed copies of the metamorphic
+// relations, the sign checks of an instrumented 2D stage several kernels use) and the
+// scratch space: one per thread.
 class Judge {
  public:
-  // Judges `hits`, the kernel's answers on `c` (one per triangle), against `facts`.
+  // The case the next judge() calls are about; `c` and `facts` must outlive them.
+  void start(const Case& c, const CaseFacts& facts);
+  // Judges `hits`, the kernel's answers on the started case (one per triangle).
+  Judgement judge(const KernelInfo& kernel, std::span<const std::optional<KernelHit>> hits);
+  // start(c, facts), then judge(kernel, hits).
   Judgement judge(const KernelInfo& kernel, const Case& c, const CaseFacts& facts,
                   std::span<const std::optional<KernelHit>> hits);
   // Runs the kernel on `c` and judges its answers; `hits_out` (if given) receives them.
@@ -62,7 +76,13 @@ class Judge {
                 std::vector<std::optional<KernelHit>>* hits_out = nullptr);
 
  private:
+  const SignViolations& sign_checks(EdgeProbe probe);
+
+  const Case* case_ = nullptr;
+  const CaseFacts* facts_ = nullptr;
   MetamorphicChecker metamorphic_;
+  // The sign checks of this case, per instrumented 2D stage (kernels may share one).
+  std::vector<std::pair<EdgeProbe, SignViolations>> signs_;
   std::vector<EdgeSample> samples_;
   std::vector<std::optional<KernelHit>> hits_;
   std::vector<char> band_;

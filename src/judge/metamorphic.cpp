@@ -34,34 +34,26 @@ std::string_view to_string(Relation r) {
   return names[int(r)];
 }
 
-MetamorphicResult MetamorphicChecker::check_relations(const KernelInfo& kernel, const Case& c,
-                                            std::span<const std::optional<KernelHit>> hits,
-                                            std::span<const char> in_band) {
+void MetamorphicChecker::start(const Case& c) {
+  case_ = &c;
   const std::size_t n = c.triangles.size();
-  MetamorphicResult res;
-  auto record = [&](Relation rel, const Diff& d) {
-    if (d.any) res.violated |= 1u << int(rel);
-    if (d.outside) res.outside_band |= 1u << int(rel);
-  };
-  out_.resize(n);
-  tris_.resize(n);
-  KernelStats stats;
-  auto run = [&](const Ray& ray) { kernel.impl->intersect(ray, tris_, out_, stats); };
-
-  // Cyclic permutation of every triangle's vertices.
-  for (std::size_t i = 0; i < n; ++i) tris_[i] = Triangle{{c.triangles[i][1], c.triangles[i][2], c.triangles[i][0]}};
-  run(c.ray);
-  record(Relation::cyclic, decisions(hits, out_, in_band));
-
-  // Reversed winding (two-sided kernels only).
-  if (!kernel.culls_backfaces) {
-    for (std::size_t i = 0; i < n; ++i) tris_[i] = Triangle{{c.triangles[i][0], c.triangles[i][2], c.triangles[i][1]}};
-    run(c.ray);
-    record(Relation::winding, decisions(hits, out_, in_band));
+  cyclic_.resize(n);
+  winding_.resize(n);
+  relabel_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Triangle& t = c.triangles[i];
+    // Cyclic permutation of every triangle's vertices.
+    cyclic_[i] = Triangle{{t[1], t[2], t[0]}};
+    // Reversed winding (two-sided kernels only).
+    winding_[i] = Triangle{{t[0], t[2], t[1]}};
+    // Axes relabelled x -> y -> z (an even permutation: windings are kept).
+    relabel_[i] = Triangle{{relabel(t[0]), relabel(t[1]), relabel(t[2])}};
   }
-
+  relabel_ray_ = c.ray;
+  relabel_ray_.org = relabel(c.ray.org);
+  relabel_ray_.dir = relabel(c.ray.dir);
   // Direction scaled by a power of two, when the scaled direction is exact.
-  for (std::size_t i = 0; i < n; ++i) tris_[i] = c.triangles[i];
+  scaled_ray_.reset();
   for (const float s : {2.0f, 0.5f}) {
     Ray r = c.ray;
     r.dir = s * c.ray.dir;
@@ -72,7 +64,37 @@ MetamorphicResult MetamorphicChecker::check_relations(const KernelInfo& kernel, 
     r.tfar = c.ray.tfar / s;
     exact = exact && r.tnear * s == c.ray.tnear && (std::isinf(c.ray.tfar) || r.tfar * s == c.ray.tfar);
     if (!exact) continue;
-    run(r);
+    scaled_ray_ = r;
+    scale_ = s;
+    break;
+  }
+}
+
+MetamorphicResult MetamorphicChecker::check_relations(const KernelInfo& kernel,
+                                                      std::span<const std::optional<KernelHit>> hits,
+                                                      std::span<const char> in_band) {
+  const Case& c = *case_;
+  const std::size_t n = c.triangles.size();
+  MetamorphicResult res;
+  auto record = [&](Relation rel, const Diff& d) {
+    if (d.any) res.violated |= 1u << int(rel);
+    if (d.outside) res.outside_band |= 1u << int(rel);
+  };
+  out_.resize(n);
+  KernelStats stats;
+  auto run = [&](const Ray& ray, const std::vector<Triangle>& tris) { kernel.impl->intersect(ray, tris, out_, stats); };
+
+  run(c.ray, cyclic_);
+  record(Relation::cyclic, decisions(hits, out_, in_band));
+
+  if (!kernel.culls_backfaces) {
+    run(c.ray, winding_);
+    record(Relation::winding, decisions(hits, out_, in_band));
+  }
+
+  if (scaled_ray_) {
+    const float s = scale_;
+    kernel.impl->intersect(*scaled_ray_, c.triangles, out_, stats);
     Diff d;
     for (std::size_t i = 0; i < n; ++i) {
       bool differs = hits[i].has_value() != out_[i].has_value();
@@ -81,16 +103,9 @@ MetamorphicResult MetamorphicChecker::check_relations(const KernelInfo& kernel, 
       d.add(differs, in_band[i] != 0);
     }
     record(Relation::scale, d);
-    break;
   }
 
-  // Axes relabelled x -> y -> z (an even permutation: windings are kept).
-  Ray r = c.ray;
-  r.org = relabel(c.ray.org);
-  r.dir = relabel(c.ray.dir);
-  for (std::size_t i = 0; i < n; ++i)
-    tris_[i] = Triangle{{relabel(c.triangles[i][0]), relabel(c.triangles[i][1]), relabel(c.triangles[i][2])}};
-  run(r);
+  run(relabel_ray_, relabel_);
   Diff d;
   for (std::size_t i = 0; i < n; ++i) {
     bool differs = hits[i].has_value() != out_[i].has_value();

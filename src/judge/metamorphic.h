@@ -32,14 +32,24 @@ struct MetamorphicResult {
   RelationMask outside_band = 0;
 };
 
+// The transformed copies of one case are made once (start) and run through every kernel
+// judged on it (check_relations).
 class MetamorphicChecker {
  public:
-  // `in_band[i]`: whether triangle i's pair is in band for this kernel.
-  MetamorphicResult check_relations(const KernelInfo& kernel, const Case& c, std::span<const std::optional<KernelHit>> hits,
-                          std::span<const char> in_band);
+  // Makes the transformed copies of `c`, which must outlive the calls that follow.
+  void start(const Case& c);
+  // `hits`: the kernel's answers on the case; `in_band[i]`: whether triangle i's pair is in
+  // band for this kernel.
+  MetamorphicResult check_relations(const KernelInfo& kernel, std::span<const std::optional<KernelHit>> hits,
+                                    std::span<const char> in_band);
 
  private:
-  std::vector<Triangle> tris_;
+  const Case* case_ = nullptr;
+  std::vector<Triangle> cyclic_, winding_, relabel_;
+  Ray relabel_ray_;
+  // The direction scaled by a power of two when the scaled ray is exact (the range scaled too).
+  std::optional<Ray> scaled_ray_;
+  float scale_ = 1.0f;
   std::vector<std::optional<KernelHit>> out_;
 };
 

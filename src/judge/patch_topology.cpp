@@ -78,31 +78,31 @@ struct HashEdge {
 struct Scratch {
   IdTable<Key, HashKey> vertices;
   IdTable<std::uint64_t, HashEdge> edges;
-  std::vector<int> fill;
+  std::vector<int> uses;  // the slots of one edge used three or more times
 };
 thread_local Scratch scratch;
 
-// Every slot of each edge, grouped by edge (a counting sort keeps slot order).
-void group_edge_uses(PatchTopology& p) {
-  const std::size_t n = p.edge_id.size();
-  const std::size_t E = p.edge_use.size();
-  p.edge_begin.assign(E + 1, 0);
-  for (std::size_t e = 0; e < E; ++e) p.edge_begin[e + 1] = p.edge_begin[e] + p.edge_use[e];
-  p.edge_uses.resize(std::size_t(p.edge_begin[E]));
-  scratch.fill.assign(p.edge_begin.begin(), p.edge_begin.end() - 1);
-  for (std::size_t t = 0; t < n; ++t)
-    for (int k = 0; k < 3; ++k)
-      if (p.edge_id[t][k] >= 0) p.edge_uses[std::size_t(scratch.fill[std::size_t(p.edge_id[t][k])]++)] = int(3 * t + std::size_t(k));
-  // The shared-edge matching: every pair of uses of a proper edge by two triangles.
+// The shared-edge matching: every pair of uses of a proper edge by two triangles. A
+// manifold edge's two uses are its edge_slots; the rare edge used three or more times
+// has its uses collected in slot order.
+void match_shared_edges(PatchTopology& p) {
   p.shared_pairs.clear();
-  for (std::size_t e = 0; e < E; ++e) {
-    if (p.edge_use[e] < 2) continue;
-    const int* first = p.edge_uses.data() + p.edge_begin[e];
-    const int* last = p.edge_uses.data() + p.edge_begin[e + 1];
-    if (!p.proper(*first)) continue;
-    for (const int* a = first; a != last; ++a)
-      for (const int* b = a + 1; b != last; ++b)
-        if (*a / 3 != *b / 3) p.shared_pairs.push_back({*a, *b});
+  std::vector<int>& uses = scratch.uses;
+  for (std::size_t e = 0; e < p.edge_use.size(); ++e) {
+    const int use = p.edge_use[e];
+    if (use < 2 || !p.proper(p.edge_slots[e][0])) continue;
+    if (use == 2) {
+      const auto [a, b] = p.edge_slots[e];
+      if (a / 3 != b / 3) p.shared_pairs.push_back({a, b});
+      continue;
+    }
+    uses.clear();
+    for (std::size_t t = 0; t < p.edge_id.size(); ++t)
+      for (int k = 0; k < 3; ++k)
+        if (p.edge_id[t][k] == int(e)) uses.push_back(int(3 * t + std::size_t(k)));
+    for (std::size_t i = 0; i < uses.size(); ++i)
+      for (std::size_t j = i + 1; j < uses.size(); ++j)
+        if (uses[i] / 3 != uses[j] / 3) p.shared_pairs.push_back({uses[i], uses[j]});
   }
 }
 
@@ -149,7 +149,7 @@ void analyze_patch(std::span<const Triangle> tris, std::span<const char> include
       ++use;
     }
   }
-  group_edge_uses(p);
+  match_shared_edges(p);
 }
 
 void restrict_patch(const PatchTopology& all, std::span<const char> include, PatchTopology& p) {
@@ -170,7 +170,7 @@ void restrict_patch(const PatchTopology& all, std::span<const char> include, Pat
       ++p.edge_use[e];
     }
   }
-  group_edge_uses(p);
+  match_shared_edges(p);
 }
 
 }  // namespace wtcheck

@@ -20,8 +20,6 @@ struct PatchTopology {
   std::vector<int> vertex_use;                // corners at each vertex
   // For each edge, the first two slots (in slot order) that use it; -1 when fewer.
   std::vector<std::array<int, 2>> edge_slots;
-  // Every slot of edge e, in slot order: edge_uses[edge_begin[e] .. edge_begin[e + 1]).
-  std::vector<int> edge_begin, edge_uses;
   // The shared-edge matching: every pair of uses {a, b} (a < b) of one proper edge by two
   // different triangles; one pair for a manifold edge, every pair for an edge used three
   // or more times.
@@ -45,7 +43,7 @@ void analyze_patch(std::span<const Triangle> tris, std::span<const char> include
 
 // The topology of the triangles of `all`'s patch whose `include` flag is set, from `all`
 // (no vertex is compared again): the same ids, uses counted over the included triangles
-// only; the others get id -1.
+// only (and shared_pairs among them); the others get id -1.
 void restrict_patch(const PatchTopology& all, std::span<const char> include, PatchTopology& out);
 
 }  // namespace wtcheck

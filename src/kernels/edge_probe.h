@@ -1,6 +1,6 @@
 // What an instrumented watertight-family float kernel exposes for one ray/triangle pair:
 // the transformed vertices and the edge functions U, V, W before and after the double
-// fallback. Claims 1-3 of the paper are checked on these values (src/verify/).
+// fallback. Claims 1-3 of the paper are checked on these values (src/judge/sign_checks.h).
 #pragma once
 
 #include <cstddef>
@@ -30,6 +30,8 @@ class EdgeProbe {
   constexpr EdgeProbe(Plain f) : plain_(f) {}
   constexpr EdgeProbe(Bound f, const void* ctx) : bound_(f), ctx_(ctx) {}
   explicit operator bool() const { return plain_ != nullptr || bound_ != nullptr; }
+  // The same probe: kernels that share a 2D stage (watertight and watertight_cull) share it.
+  bool operator==(const EdgeProbe&) const = default;
   EdgeSample operator()(const Ray& ray, const Triangle& tri) const {
     if (plain_) return plain_(ray, tri);
     EdgeSample s;
