@@ -1,10 +1,12 @@
-// Shared by the scene tests: a double point as float, rays just above a UV sphere's pole,
+// Shared by the scene tests: observations printed, double/float points, rays just above a UV sphere's pole,
 // and our kernels as BVH tracers.
 #pragma once
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
+#include <string>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -19,6 +21,11 @@
 #include "geometry/vec3.h"
 
 namespace wtcheck::scene_test {
+
+// Numbers the tests observe, printed so a run documents them.
+inline void observe(const std::string& what) { std::cout << "[ observed ] " << what << "\n"; }
+inline Vec3d d(const Vec3f& v) { return Vec3d(v); }
+inline double norm(const Vec3d& v) { return std::sqrt(dot(v, v)); }
 
 inline Vec3f f(const Vec3d& v) { return Vec3f(float(v[0]), float(v[1]), float(v[2])); }
 

@@ -32,20 +32,14 @@
 #include "scene/ray_oracle.h"
 #include "scene/scene_cases.h"
 #include "scene/tracer.h"
+#include "scene_test_helpers.h"
 
 namespace wtcheck {
 namespace {
 
-namespace fs = std::filesystem;
-using nlohmann::json;
-using testing::read_file;
-using testing::RunResult;
-
-// Numbers the tests observe, printed so a run documents them.
-[[maybe_unused]] void observe(const std::string& what) { std::cout << "[ observed ] " << what << "\n"; }
-
-[[maybe_unused]] Vec3d d(const Vec3f& v) { return Vec3d(v); }
-[[maybe_unused]] double norm(const Vec3d& v) { return std::sqrt(dot(v, v)); }
+using scene_test::observe;
+using scene_test::d;
+using scene_test::norm;
 
 
 // ---------------------------------------------------------------------------
