@@ -15,7 +15,7 @@
 namespace wtcheck {
 
 // The campaign report's gate premise (`gate.premise`), and what the gate rule
-// (gated_failures in campaign/results.h) counts of one of its results rows.
+// (gated_failures in judge/gate_rule.h) counts of one of its results rows.
 GatePremise gate_premise_of(const nlohmann::json& report);
 GatedFailures row_gated_failures(const nlohmann::json& row, GatePremise premise);
 // How a gate's premise reads in a report: "" for all failures.

@@ -36,7 +36,7 @@ struct Counts {
   std::array<std::uint64_t, 4> metamorphic_by_relation{};
   // Of those, cases where a differing triangle's pair is outside the tolerance band.
   std::uint64_t metamorphic_outside_band = 0;
-  // Instrumented watertight-family kernels only (src/verify/sign_checks.h): pairs whose
+  // Instrumented watertight-family kernels only (src/judge/sign_checks.h): pairs whose
   // edge functions were checked, and what the checks found (claims 1-3 by kind, and the
   // edge signs lost by the fallback's cast to float, which the claims do not cover).
   std::uint64_t sign_checked_pairs = 0;

@@ -1,4 +1,4 @@
-// Parser target: mesh files through CGAL's polygon-soup readers (oracle/mesh_files.h).
+// Parser target: mesh files through CGAL's polygon-soup readers (src/mesh_files/mesh_files.h).
 // The reader takes a path, so the input is written to a file of this process, named by
 // what the input looks like (.ply for "ply...", .off when "OFF" is in its first line, else
 // .obj). Reading must return a mesh or an error message and never crash or throw; a mesh
