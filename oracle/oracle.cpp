@@ -243,7 +243,7 @@ PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
     }
   }
 
-  for (int k = 0; k < 3; ++k) r.edge_robust[k] = std::int8_t(b.robust[k]);
+  for (int k = 0; k < 3; ++k) r.edge_robust[k] = robust_sign_of(b.robust[k]);
   r.range_robust = b.range != RangeState::uncertain;
   r.facing_robust = r.facing != 0 && b.det_sign == r.facing;
   r.t_bounded = b.t_bounded;

@@ -30,14 +30,24 @@ inline constexpr int kCategoryCount = 7;
 std::string_view to_string(Category c);
 inline bool is_hit(Category c) { return c <= Category::vertex; }
 
+// The sign a value keeps for every vertex perturbation inside the band, or `undecided`
+// when the band's enclosure of it contains zero: a type of its own, not a magic zero.
+enum class RobustSign : std::int8_t { negative = -1, undecided = 0, positive = 1 };
+inline RobustSign robust_sign_of(int s) {
+  return s > 0 ? RobustSign::positive : s < 0 ? RobustSign::negative : RobustSign::undecided;
+}
+// Whether the value robustly has sign `s` (+1 or -1); never for an undecided one.
+inline bool robustly(RobustSign r, int s) { return r != RobustSign::undecided && int(r) == s; }
+// -1, 0 or +1 (0: undecided), for files and messages.
+inline int to_int(RobustSign r) { return int(r); }
+
 struct PairResult {
   Category category = Category::outside;
   // Exact signs of the paper's edge functions U, V, W (the edges opposite
   // vertices 0, 1, 2); their sum has the sign of `facing`.
   std::int8_t edge_sign[3] = {0, 0, 0};
-  // Sign of each edge function over every vertex perturbation inside the band,
-  // 0 when the enclosure contains zero.
-  std::int8_t edge_robust[3] = {0, 0, 0};
+  // Sign of each edge function over every vertex perturbation inside the band.
+  RobustSign edge_robust[3] = {RobustSign::undecided, RobustSign::undecided, RobustSign::undecided};
   // +1: the ray meets the front face (U + V + W > 0); -1: the back face; 0: parallel/degenerate.
   std::int8_t facing = 0;
   bool facing_robust = false;  // no perturbation inside the band flips `facing`

@@ -166,8 +166,8 @@ TEST(Oracle, BandIsConsistentWithExactDecision) {
     for (const Triangle& t : c.triangles) {
       const auto r = oracle::classify(c.ray, t, st);
       for (int k = 0; k < 3; ++k) {
-        if (r.edge_robust[k] != 0) {
-          ASSERT_EQ(r.edge_robust[k], r.edge_sign[k]) << "case " << i;
+        if (r.edge_robust[k] != oracle::RobustSign::undecided) {
+          ASSERT_EQ(to_int(r.edge_robust[k]), r.edge_sign[k]) << "case " << i;
         }
       }
       const bool robust_hit = !r.in_band && oracle::is_hit(r.category);

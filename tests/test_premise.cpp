@@ -81,7 +81,7 @@ TEST(Premise, CentroidRayOfSubnormalLatticeTriangleIsRobust) {
     EXPECT_FALSE(r.in_band);
     EXPECT_FALSE(r.in_band_cull);
     ASSERT_NE(r.facing, 0);
-    for (int k = 0; k < 3; ++k) EXPECT_EQ(r.edge_robust[k], r.facing) << k;
+    for (int k = 0; k < 3; ++k) EXPECT_TRUE(oracle::robustly(r.edge_robust[k], r.facing)) << k;
     // The paper's kernel misses it (every edge product is 0 in float; the double fallback
     // is exact, and 0 again once cast back to float); the wide fallback hits it.
     EXPECT_FALSE(run("watertight", c.ray, c.tri).has_value());

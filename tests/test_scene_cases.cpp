@@ -123,7 +123,7 @@ TEST(JudgeRay, LeaksFalseHitsAndWrongClosestByEffect) {
   hit.t = 2.0f;
   oracle::PairResult miss;  // a robust miss on candidate 1
   miss.category = oracle::Category::outside;
-  for (int k = 0; k < 3; ++k) hit.edge_robust[k] = 1, miss.edge_robust[k] = -1;
+  for (int k = 0; k < 3; ++k) hit.edge_robust[k] = oracle::RobustSign::positive, miss.edge_robust[k] = oracle::RobustSign::negative;
   hit.range_robust = miss.range_robust = true;
   a.triangles = {0, 1};
   a.results = {hit, miss};

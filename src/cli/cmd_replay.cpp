@@ -50,7 +50,7 @@ int run(const ReplayOptions& o) {
          {"facing", r.facing},
          {"facing_robust", r.facing_robust},
          {"edge_sign", {r.edge_sign[0], r.edge_sign[1], r.edge_sign[2]}},
-         {"edge_robust", {r.edge_robust[0], r.edge_robust[1], r.edge_robust[2]}},
+         {"edge_robust", {to_int(r.edge_robust[0]), to_int(r.edge_robust[1]), to_int(r.edge_robust[2])}},
          {"range_robust", r.range_robust},
          {"t_exact", t_exact[i] ? nlohmann::json(*t_exact[i]) : nlohmann::json(nullptr)},
          {"t_exact_float", oracle::is_hit(r.category) ? nlohmann::json(hex_float(r.t)) : nlohmann::json(nullptr)}});

@@ -61,7 +61,7 @@ bool must_hit(const CaseContext& ctx, const std::vector<std::array<bool, 3>>& op
     if (cull && r.facing <= 0) continue;
     if (!(cull ? r.in_band_cull : r.in_band)) continue;
     for (int k = 0; k < 3; ++k)
-      if (open[j][k] && r.edge_robust[k] == 0) return false;
+      if (open[j][k] && r.edge_robust[k] == oracle::RobustSign::undecided) return false;
   }
   for (std::size_t i = 0; i < n; ++i) {
     const oracle::PairResult& r = ctx.oracle[i];
@@ -70,7 +70,7 @@ bool must_hit(const CaseContext& ctx, const std::vector<std::array<bool, 3>>& op
     const int side = r.facing;  // the sign every edge function has on the inside
     bool robust = side != 0;
     for (int k = 0; k < 3 && robust; ++k)
-      if (open[i][k] && r.edge_robust[k] != side) robust = false;
+      if (open[i][k] && !oracle::robustly(r.edge_robust[k], side)) robust = false;
     if (robust) return true;
   }
   return false;
