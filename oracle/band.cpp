@@ -8,24 +8,6 @@
 namespace wtcheck::oracle {
 namespace {
 
-constexpr double kEps = 0x1p-24;   // unit roundoff of float
-constexpr double kEta = 0x1p-149;  // smallest subnormal float: bounds two half-ulp floors
-constexpr double kU = 0x1p-53;     // unit roundoff of double
-// Absorbs the rounding of every radius computation below (each is a short sum of
-// products of non-negative doubles, relative error a few u << 2^-48).
-constexpr double kGrow = 1.0 + 0x1p-48;
-
-// Midpoint-radius enclosure: the exact value lies in [m - r, m + r].
-struct Enc {
-  double m = 0.0, r = 0.0;
-};
-
-// +1 / -1 when the whole enclosure is positive / negative; fl(m - r) > 0 implies m > r
-// because rounding is monotone and fl(0) = 0.
-int sign(const Enc& e) { return e.m - e.r > 0.0 ? 1 : e.m + e.r < 0.0 ? -1 : 0; }
-double lower(const Enc& e) { return e.m - (e.r + 2 * kU * (std::fabs(e.m) + e.r)) * kGrow; }
-double upper(const Enc& e) { return e.m + (e.r + 2 * kU * (std::fabs(e.m) + e.r)) * kGrow; }
-
 // The range of x1 * y1 - x2 * y2 over the boxes, the four variables independent
 // (each occurs once, so this is the exact range up to rounding). The computed
 // midpoint fl(fl(x1 y1) - fl(x2 y2)) is within 2u (1 + u) (|x1 y1| + |x2 y2|) of the
@@ -40,40 +22,59 @@ Enc cross2(const Enc& x1, const Enc& y1, const Enc& x2, const Enc& y2, double& m
 
 }  // namespace
 
-Band compute_band(const Ray& ray, const Triangle& tri, bool premise) {
-  const ShearAxes ax = shear_axes(ray.dir);
+BandRay band_ray(const Ray& ray, const ShearAxes& ax) {
   // One reciprocal: rz = fl(1/Dz) errs by u relative, so the shear constants
   // sx = fl(Dx rz) err by at most 2u (1 + u) |Dx/Dz| <= 2.01u (kz is dominant) and
   // z midpoints fl(Z rz) by 2.01u of the exact z'.
-  const double rz = 1.0 / double(ray.dir[ax.kz]);
-  const double sx = double(ray.dir[ax.kx]) * rz, sy = double(ray.dir[ax.ky]) * rz;
-  Enc x[3], y[3], z[3];
-  for (int v = 0; v < 3; ++v) {
-    // Float differences in double: exact or within u of the result.
-    const double X = double(tri[v][ax.kx]) - double(ray.org[ax.kx]);
-    const double Y = double(tri[v][ax.ky]) - double(ray.org[ax.ky]);
-    const double Z = double(tri[v][ax.kz]) - double(ray.org[ax.kz]);
-    const double aX = std::fabs(X), aY = std::fabs(Y), aZ = std::fabs(Z);
-    // Section 3.3: the kernel's float x' is within 5 eps (|x - Px| + |z - Pz|) of the exact
-    // x'; subnormal results of its two rounded products add at most 2^-150 each (scaled by
-    // |z - Pz| for the first). The double midpoint below is within 6.1u (|X| + |Z|) of the
-    // exact x' (rounded differences u each, shear constant 2.01u, product and difference u
-    // each), so 5 eps + 8u covers both.
-    const double floor_xy = kEta * (1.0 + 2.0 * aZ);
-    x[v] = {X - sx * Z, ((5 * kEps + 8 * kU) * (aX + aZ) + floor_xy) * kGrow};
-    y[v] = {Y - sy * Z, ((5 * kEps + 8 * kU) * (aY + aZ) + floor_xy) * kGrow};
-    // z' = Sz (z - Pz): the kernel rounds three times, (1 + eps)^3 - 1 < 4 eps; the double
-    // midpoint Z rz is within 3.1u of the exact z' (Z itself may be rounded by u).
-    const double zm = Z * rz;
-    z[v] = {zm, ((4 * kEps + 4 * kU) * std::fabs(zm) + kEta * (1.0 + 2.0 * aZ)) * kGrow};
-  }
+  BandRay r;
+  r.rz = 1.0 / double(ray.dir[ax.kz]);
+  r.sx = double(ray.dir[ax.kx]) * r.rz;
+  r.sy = double(ray.dir[ax.ky]) * r.rz;
+  return r;
+}
+
+BandVertex band_vertex(const Ray& ray, const ShearAxes& ax, const BandRay& s, const Vec3f& p) {
+  // Float differences in double: exact or within u of the result.
+  const double X = double(p[ax.kx]) - double(ray.org[ax.kx]);
+  const double Y = double(p[ax.ky]) - double(ray.org[ax.ky]);
+  const double Z = double(p[ax.kz]) - double(ray.org[ax.kz]);
+  const double aX = std::fabs(X), aY = std::fabs(Y), aZ = std::fabs(Z);
+  // Section 3.3: the kernel's float x' is within 5 eps (|x - Px| + |z - Pz|) of the exact
+  // x'; subnormal results of its two rounded products add at most 2^-150 each (scaled by
+  // |z - Pz| for the first). The double midpoint below is within 6.1u (|X| + |Z|) of the
+  // exact x' (rounded differences u each, shear constant 2.01u, product and difference u
+  // each), so 5 eps + 8u covers both.
+  const double floor_xy = kEta * (1.0 + 2.0 * aZ);
+  BandVertex v;
+  v.x = {X - s.sx * Z, ((5 * kEps + 8 * kU) * (aX + aZ) + floor_xy) * kGrow};
+  v.y = {Y - s.sy * Z, ((5 * kEps + 8 * kU) * (aY + aZ) + floor_xy) * kGrow};
+  // z' = Sz (z - Pz): the kernel rounds three times, (1 + eps)^3 - 1 < 4 eps; the double
+  // midpoint Z rz is within 3.1u of the exact z' (Z itself may be rounded by u).
+  const double zm = Z * s.rz;
+  v.z = {zm, ((4 * kEps + 4 * kU) * std::fabs(zm) + kEta * (1.0 + 2.0 * aZ)) * kGrow};
+  v.box[0] = lower(v.x);
+  v.box[1] = upper(v.x);
+  v.box[2] = lower(v.y);
+  v.box[3] = upper(v.y);
+  return v;
+}
+
+Band compute_band(const Ray& ray, const Triangle& tri, bool premise) {
+  const ShearAxes ax = shear_axes(ray.dir);
+  const BandRay s = band_ray(ray, ax);
+  BandVertex v[3];
+  for (int i = 0; i < 3; ++i) v[i] = band_vertex(ray, ax, s, tri[i]);
+  const BandVertex* const pv[3] = {&v[0], &v[1], &v[2]};
+  return compute_band(ray, pv, premise);
+}
+
+Band compute_band(const Ray& ray, const BandVertex* const v[3], bool premise) {
+  const Enc x[3] = {v[0]->x, v[1]->x, v[2]->x};
+  const Enc y[3] = {v[0]->y, v[1]->y, v[2]->y};
+  const Enc z[3] = {v[0]->z, v[1]->z, v[2]->z};
   Band b;
-  for (int v = 0; v < 3; ++v) {
-    b.box[v][0] = lower(x[v]);
-    b.box[v][1] = upper(x[v]);
-    b.box[v][2] = lower(y[v]);
-    b.box[v][3] = upper(y[v]);
-  }
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 4; ++j) b.box[i][j] = v[i]->box[j];
   // U, V, W on the perturbed boxes (edges opposite vertices 0, 1, 2), and the magnitude
   // M_k of each one's two products.
   double m[3];

@@ -4,7 +4,9 @@
 #pragma once
 
 #include "geometry/ray.h"
+#include "geometry/shear_axes.h"
 #include "geometry/triangle.h"
+#include "oracle/enclosure.h"
 
 namespace wtcheck::oracle {
 
@@ -28,5 +30,18 @@ struct Band {
 // `premise`: the pair is inside the paper's premise (oracle/premise.h); only then does
 // the depth decision include the kernel's float evaluation error.
 Band compute_band(const Ray& ray, const Triangle& tri, bool premise);
+
+// The same band in stages, for callers that share the ray's and each vertex's part
+// between triangles (oracle/frame.h).
+struct BandRay {
+  double rz = 0, sx = 0, sy = 0;  // 1/Dz and the shear constants, in double
+};
+struct BandVertex {
+  Enc x, y, z;      // the sheared vertex widened by Section 3.3's bound
+  double box[4] = {};  // outward x lo, x hi, y lo, y hi
+};
+BandRay band_ray(const Ray& ray, const ShearAxes& ax);
+BandVertex band_vertex(const Ray& ray, const ShearAxes& ax, const BandRay& s, const Vec3f& p);
+Band compute_band(const Ray& ray, const BandVertex* const v[3], bool premise);
 
 }  // namespace wtcheck::oracle

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "oracle/band.h"
+#include "oracle/frame.h"
 #include "oracle/premise.h"
 
 namespace wtcheck::oracle {
@@ -30,15 +31,6 @@ using I = CGAL::Interval_nt_advanced;  // needs upward rounding: see t_interval
 
 constexpr std::string_view kNames[kCategoryCount] = {
     "interior", "edge", "vertex", "outside", "parallel", "degenerate", "out_of_range"};
-
-// a - b, and whether the double result is exact (TwoSum error term is zero).
-bool exact_diff(double a, double b, double& out) {
-  const double s = a - b;
-  const double bv = s - a;
-  const double av = s - bv;
-  out = s;
-  return (a - av) + (-b - bv) == 0.0;
-}
 
 int sgn(CGAL::Orientation o) { return int(o); }
 int sgn(const Q& q) { return int(CGAL::sign(q)); }
@@ -79,15 +71,15 @@ Signs signs_exact(const Ray& ray, const Triangle& tri) {
 // unperturbed sheared values, whose signs are those of the world-space predicates
 // (U = |1/Dz| det[d, c, b], and U + V + W = -|1/Dz| d.n). Only undecided signs cost a
 // CGAL predicate.
-bool signs_filtered(const Ray& ray, const Triangle& tri, const Band& band, Signs& s) {
-  double a[3], b[3], c[3], e1[3], e2[3];
+bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* const v[3], const Band& band, Signs& s) {
+  if (!v[0]->offset_exact || !v[1]->offset_exact || !v[2]->offset_exact) return false;
+  double e1[3], e2[3];
+  bool exact = true;
   for (int k = 0; k < 3; ++k) {
-    const double ok = ray.org[k];
-    if (!exact_diff(tri[0][k], ok, a[k]) || !exact_diff(tri[1][k], ok, b[k]) ||
-        !exact_diff(tri[2][k], ok, c[k]) || !exact_diff(tri[1][k], tri[0][k], e1[k]) ||
-        !exact_diff(tri[2][k], tri[0][k], e2[k]))
-      return false;
+    exact &= exact_difference(tri[1][k], tri[0][k], e1[k]);
+    exact &= exact_difference(tri[2][k], tri[0][k], e2[k]);
   }
+  if (!exact) return false;
   const P3 O(0, 0, 0), D(ray.dir[0], ray.dir[1], ray.dir[2]);
   // orientation(p, q, r, s) is the sign of det[q - p, r - p, s - p].
   s.dn = band.det_sign != 0
@@ -97,11 +89,17 @@ bool signs_filtered(const Ray& ray, const Triangle& tri, const Band& band, Signs
   s.degenerate = s.dn == 0 && CGAL::collinear(P3(tri[0][0], tri[0][1], tri[0][2]),
                                               P3(tri[1][0], tri[1][1], tri[1][2]),
                                               P3(tri[2][0], tri[2][1], tri[2][2]));
-  const P3 Pa(a[0], a[1], a[2]), Pb(b[0], b[1], b[2]), Pc(c[0], c[1], c[2]);
-  const P3* edge_points[3][2] = {{&Pc, &Pb}, {&Pa, &Pc}, {&Pb, &Pa}};
-  for (int k = 0; k < 3; ++k)
-    s.e[k] = band.robust[k] != 0 ? band.robust[k]
-                                 : sgn(CGAL::orientation(O, D, *edge_points[k][0], *edge_points[k][1]));
+  // The edge opposite vertex k runs between the other two (U: C to B).
+  constexpr int kEnds[3][2] = {{2, 1}, {0, 2}, {1, 0}};
+  for (int k = 0; k < 3; ++k) {
+    if (band.robust[k] != 0) {
+      s.e[k] = band.robust[k];
+      continue;
+    }
+    const double* p = v[kEnds[k][0]]->offset;
+    const double* q = v[kEnds[k][1]]->offset;
+    s.e[k] = sgn(CGAL::orientation(O, D, P3(p[0], p[1], p[2]), P3(q[0], q[1], q[2])));
+  }
   return true;
 }
 
@@ -156,9 +154,13 @@ std::pair<double, double> t_interval(const Ray& ray, const Triangle& tri) {
 
 // The union of all perturbed triangles is the convex hull of the three vertex boxes
 // (a convex combination of points of convex boxes). The ray (the origin of the sheared
-// plane) robustly misses when it lies strictly outside that hull: some corner a has every
-// other corner counter-clockwise of it within less than a half turn. Exact predicates on
-// the outward-rounded double corners.
+// plane) robustly misses when it lies strictly outside that hull: then every corner lies
+// in the closed half-plane left of the line from the origin through some corner e, the
+// ones on that line on e's side. Within that half-plane "q is clockwise of p" orders the
+// corners by angle, so one scan that keeps the most clockwise corner finds such an e
+// whenever one exists, and a second scan checks it (an origin inside the hull fails the
+// check). Exact predicates on the outward-rounded double corners; a corner at the origin
+// puts the origin on the hull.
 bool origin_outside_boxes_hull(const Band& b) {
   P2 pts[12];
   int n = 0;
@@ -166,17 +168,17 @@ bool origin_outside_boxes_hull(const Band& b) {
     for (int cx = 0; cx < 2; ++cx)
       for (int cy = 2; cy < 4; ++cy) pts[n++] = P2(b.box[v][cx], b.box[v][cy]);
   const P2 O(0, 0);
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < n; ++i)
     if (pts[i] == O) return false;
-    bool extreme = true;
-    for (int j = 0; j < n && extreme; ++j) {
-      const CGAL::Orientation o = CGAL::orientation(O, pts[i], pts[j]);
-      if (o == CGAL::RIGHT_TURN) extreme = false;
-      if (o == CGAL::COLLINEAR && CGAL::angle(pts[i], O, pts[j]) == CGAL::OBTUSE) extreme = false;
-    }
-    if (extreme) return true;
+  int e = 0;
+  for (int j = 1; j < n; ++j)
+    if (CGAL::orientation(O, pts[e], pts[j]) == CGAL::RIGHT_TURN) e = j;
+  for (int j = 0; j < n; ++j) {
+    const CGAL::Orientation o = CGAL::orientation(O, pts[e], pts[j]);
+    if (o == CGAL::RIGHT_TURN) return false;
+    if (o == CGAL::COLLINEAR && CGAL::angle(pts[e], O, pts[j]) == CGAL::OBTUSE) return false;
   }
-  return false;
+  return true;
 }
 
 }  // namespace
@@ -184,11 +186,22 @@ bool origin_outside_boxes_hull(const Band& b) {
 std::string_view to_string(Category c) { return kNames[int(c)]; }
 
 PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
+  const RayFrame frame = make_ray_frame(ray);
+  VertexFrame v[3];
+  for (int i = 0; i < 3; ++i) v[i] = make_vertex_frame(ray, frame, tri[i]);
+  const VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
+  return classify(ray, tri, frame, pv, stats);
+}
+
+PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
+                    Stats& stats) {
   ++stats.pairs;
-  const Premise premise = paper_premise(ray, tri);
-  const Band b = compute_band(ray, tri, premise.holds());
+  const PremiseVertex* const pv[3] = {&v[0]->premise, &v[1]->premise, &v[2]->premise};
+  const Premise premise = paper_premise(ray, tri, frame.premise, pv);
+  const BandVertex* const bv[3] = {&v[0]->band, &v[1]->band, &v[2]->band};
+  const Band b = compute_band(ray, bv, premise.holds());
   Signs s;
-  if (!signs_filtered(ray, tri, b, s)) {
+  if (!signs_filtered(ray, tri, v, b, s)) {
     ++stats.exact_path;
     s = signs_exact(ray, tri);
   }

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -79,6 +80,17 @@ struct Stats {
 };
 
 PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats);
+
+// The same decision from the ray's frame and the frames of the triangle's three vertices
+// (oracle/frame.h), which triangles sharing a ray or a vertex share.
+struct RayFrame;
+struct VertexFrame;
+PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
+                    Stats& stats);
+
+// Every triangle against one ray, `out[i]` for `tris[i]`: the ray's frame is made once
+// and each distinct vertex's (equal bits) once. Equal to `classify` pair by pair.
+void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<PairResult> out, Stats& stats);
 
 // The exact parameter t where the ray's line meets the triangle's plane, as a
 // rational "p/q", or nullopt when the triangle is degenerate or parallel.

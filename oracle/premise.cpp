@@ -56,25 +56,40 @@ struct Exact {
   static bool tiny(float x) { return std::fabs(x) < FLT_MIN; }
 };
 
-// Appendix A's float computation of the pair through the operations of `Ops`; returns
-// whether every value that an overflow would reach is finite.
+// Appendix A's float computation of the pair through the operations of `Ops`, in the
+// three stages that depend on the ray alone, on one vertex and on the whole triangle.
+
+// The shear constants.
 template <class Ops>
-bool replay(const Ray& ray, const Triangle& tri, Ops& f) {
-  const ShearAxes ax = shear_axes(ray.dir);
-  const Vec3f& o = ray.org;
+PremiseRay shear_stage(const Ray& ray, const ShearAxes& ax, Ops& f) {
   const Vec3f& d = ray.dir;
-  // Shear constants.
-  const float Sx = f.div(d[ax.kx], d[ax.kz]);
-  const float Sy = f.div(d[ax.ky], d[ax.kz]);
-  const float Sz = f.div(1.0f, d[ax.kz]);
-  // Vertices relative to the origin, sheared and scaled (differences are exact when subnormal).
-  float x[3], y[3], z[3];
-  for (int v = 0; v < 3; ++v) {
-    const float Z = tri[v][ax.kz] - o[ax.kz];
-    x[v] = (tri[v][ax.kx] - o[ax.kx]) - f.mul(Sx, Z);
-    y[v] = (tri[v][ax.ky] - o[ax.ky]) - f.mul(Sy, Z);
-    z[v] = f.mul(Sz, Z);
-  }
+  PremiseRay r;
+  r.Sx = f.div(d[ax.kx], d[ax.kz]);
+  r.Sy = f.div(d[ax.ky], d[ax.kz]);
+  r.Sz = f.div(1.0f, d[ax.kz]);
+  return r;
+}
+
+// One vertex relative to the origin, sheared and scaled (differences are exact when
+// subnormal).
+template <class Ops>
+PremiseVertex vertex_stage(const Ray& ray, const ShearAxes& ax, const PremiseRay& s, const Vec3f& p, Ops& f) {
+  const Vec3f& o = ray.org;
+  const float Z = p[ax.kz] - o[ax.kz];
+  PremiseVertex v;
+  v.x = (p[ax.kx] - o[ax.kx]) - f.mul(s.Sx, Z);
+  v.y = (p[ax.ky] - o[ax.ky]) - f.mul(s.Sy, Z);
+  v.z = f.mul(s.Sz, Z);
+  return v;
+}
+
+// The edge functions, the fallback, the determinant and the depth test; returns whether
+// every value that an overflow would reach is finite.
+template <class Ops>
+bool triangle_stage(const Ray& ray, const PremiseVertex* const pv[3], Ops& f) {
+  const float x[3] = {pv[0]->x, pv[1]->x, pv[2]->x};
+  const float y[3] = {pv[0]->y, pv[1]->y, pv[2]->y};
+  const float z[3] = {pv[0]->z, pv[1]->z, pv[2]->z};
   // Edge functions U, V, W (opposite vertices 0, 1, 2), each the difference of two products.
   float e[3];
   for (int k = 0; k < 3; ++k) {
@@ -102,17 +117,70 @@ bool replay(const Ray& ray, const Triangle& tri, Ops& f) {
   return finite;
 }
 
+// Whether some operation of the whole replay underflowed, exactly (the slow path).
+bool exact_underflow(const Ray& ray, const Triangle& tri) {
+  const ShearAxes ax = shear_axes(ray.dir);
+  Exact f;
+  const PremiseRay s = shear_stage(ray, ax, f);
+  PremiseVertex v[3];
+  for (int i = 0; i < 3; ++i) v[i] = vertex_stage(ray, ax, s, tri[i], f);
+  const PremiseVertex* const pv[3] = {&v[0], &v[1], &v[2]};
+  triangle_stage(ray, pv, f);
+  return f.underflow;
+}
+
+// The moderate range of the triangle stage's inputs: a nonzero magnitude in
+// [2^-16, 2^16] (docs/band.md, "A moderate triangle"). When every sheared coordinate of
+// the three vertices and the ray's tnear and finite tfar are zero or moderate, no
+// operation of the triangle stage can underflow or overflow.
+bool moderate(float v) {
+  const float a = std::fabs(v);
+  return a == 0.0f || (a >= 0x1p-16f && a <= 0x1p16f);
+}
+
 }  // namespace
 
-Premise paper_premise(const Ray& ray, const Triangle& tri) {
+PremiseRay premise_ray(const Ray& ray, const ShearAxes& ax) {
   Screen screen;
+  PremiseRay r = shear_stage(ray, ax, screen);
+  r.tiny = screen.tiny;
+  r.moderate_range = moderate(ray.tnear) && (std::isinf(ray.tfar) || moderate(ray.tfar));
+  return r;
+}
+
+PremiseVertex premise_vertex(const Ray& ray, const ShearAxes& ax, const PremiseRay& s, const Vec3f& p) {
+  Screen screen;
+  PremiseVertex v = vertex_stage(ray, ax, s, p, screen);
+  v.tiny = screen.tiny;
+  v.moderate = moderate(v.x) && moderate(v.y) && moderate(v.z);
+  return v;
+}
+
+Premise paper_premise(const Ray& ray, const Triangle& tri, const PremiseRay& s, const PremiseVertex* const v[3]) {
   Premise p;
-  p.overflow = !replay(ray, tri, screen);
-  if (screen.tiny) {
-    Exact exact;
-    replay(ray, tri, exact);
-    p.underflow = exact.underflow;
+  if (s.moderate_range && v[0]->moderate && v[1]->moderate && v[2]->moderate) {
+    // The triangle stage cannot leave the normal range; only the earlier stages can.
+    if (s.tiny || v[0]->tiny || v[1]->tiny || v[2]->tiny) p.underflow = exact_underflow(ray, tri);
+    return p;
   }
+  Screen screen;
+  p.overflow = !triangle_stage(ray, v, screen);
+  if (screen.tiny || s.tiny || v[0]->tiny || v[1]->tiny || v[2]->tiny) p.underflow = exact_underflow(ray, tri);
+  return p;
+}
+
+Premise paper_premise(const Ray& ray, const Triangle& tri) {
+  // Every stage through the screen, with no shortcut: the reference the staged version
+  // with its moderate-range shortcut is tested against.
+  const ShearAxes ax = shear_axes(ray.dir);
+  Screen screen;
+  const PremiseRay s = shear_stage(ray, ax, screen);
+  PremiseVertex v[3];
+  for (int i = 0; i < 3; ++i) v[i] = vertex_stage(ray, ax, s, tri[i], screen);
+  const PremiseVertex* const pv[3] = {&v[0], &v[1], &v[2]};
+  Premise p;
+  p.overflow = !triangle_stage(ray, pv, screen);
+  if (screen.tiny) p.underflow = exact_underflow(ray, tri);
   return p;
 }
 

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "geometry/ray.h"
+#include "geometry/shear_axes.h"
 #include "geometry/triangle.h"
 
 namespace wtcheck::oracle {
@@ -25,5 +26,24 @@ struct Premise {
 };
 
 Premise paper_premise(const Ray& ray, const Triangle& tri);
+
+// The same replay in stages, for callers that share the ray's and each vertex's part
+// between triangles (oracle/frame.h). Each stage screens its own operations for a tiny
+// result; where any stage's screen fires, the whole replay is checked exactly. The
+// triangle stage is skipped when its inputs are all of moderate magnitude, where it cannot
+// leave the normal range (docs/band.md); the result equals `paper_premise(ray, tri)`.
+struct PremiseRay {
+  float Sx = 0, Sy = 0, Sz = 0;  // the kernel's float shear constants
+  bool tiny = false;
+  bool moderate_range = false;  // tnear and a finite tfar are 0 or of magnitude in [2^-16, 2^16]
+};
+struct PremiseVertex {
+  float x = 0, y = 0, z = 0;  // the kernel's float sheared vertex
+  bool tiny = false;
+  bool moderate = false;  // x, y and z are each 0 or of magnitude in [2^-16, 2^16]
+};
+PremiseRay premise_ray(const Ray& ray, const ShearAxes& ax);
+PremiseVertex premise_vertex(const Ray& ray, const ShearAxes& ax, const PremiseRay& s, const Vec3f& p);
+Premise paper_premise(const Ray& ray, const Triangle& tri, const PremiseRay& s, const PremiseVertex* const v[3]);
 
 }  // namespace wtcheck::oracle

@@ -5,7 +5,7 @@ namespace wtcheck {
 
 void CaseFacts::classify(const Case& c, oracle::Stats& stats) {
   oracle_.resize(c.triangles.size());
-  for (std::size_t t = 0; t < c.triangles.size(); ++t) oracle_[t] = oracle::classify(c.ray, c.triangles[t], stats);
+  oracle::classify_each(c.ray, c.triangles, oracle_, stats);
 }
 
 void CaseFacts::build_context(const Case& c) { make_case_context(c.triangles, oracle_, context_); }

@@ -1,0 +1,27 @@
+// Midpoint-radius enclosures in double under the default rounding mode, and the unit
+// roundoffs the tolerance band's radii are built from (docs/band.md).
+#pragma once
+
+#include <cmath>
+
+namespace wtcheck::oracle {
+
+constexpr double kEps = 0x1p-24;   // unit roundoff of float
+constexpr double kEta = 0x1p-149;  // smallest subnormal float: bounds two half-ulp floors
+constexpr double kU = 0x1p-53;     // unit roundoff of double
+// Absorbs the rounding of every radius computation below (each is a short sum of
+// products of non-negative doubles, relative error a few u << 2^-48).
+constexpr double kGrow = 1.0 + 0x1p-48;
+
+// Midpoint-radius enclosure: the exact value lies in [m - r, m + r].
+struct Enc {
+  double m = 0.0, r = 0.0;
+};
+
+// +1 / -1 when the whole enclosure is positive / negative; fl(m - r) > 0 implies m > r
+// because rounding is monotone and fl(0) = 0.
+inline int sign(const Enc& e) { return e.m - e.r > 0.0 ? 1 : e.m + e.r < 0.0 ? -1 : 0; }
+inline double lower(const Enc& e) { return e.m - (e.r + 2 * kU * (std::fabs(e.m) + e.r)) * kGrow; }
+inline double upper(const Enc& e) { return e.m + (e.r + 2 * kU * (std::fabs(e.m) + e.r)) * kGrow; }
+
+}  // namespace wtcheck::oracle

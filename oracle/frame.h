@@ -1,0 +1,57 @@
+// The parts of the oracle's work that depend on the ray alone or on one vertex (the
+// per-ray precalculation apart from the per-triangle decision): the shear axes and
+// constants, each vertex's band enclosure and float sheared coordinates, and its
+// difference from the origin. Triangles of one case that share a vertex share its frame;
+// the decision made from frames is the one `classify` makes from the pair.
+#pragma once
+
+#include "geometry/ray.h"
+#include "geometry/shear_axes.h"
+#include "geometry/vec3.h"
+#include "oracle/band.h"
+#include "oracle/premise.h"
+
+namespace wtcheck::oracle {
+
+struct RayFrame {
+  ShearAxes ax;
+  BandRay band;
+  PremiseRay premise;
+};
+
+struct VertexFrame {
+  BandVertex band;
+  PremiseVertex premise;
+  // The vertex minus the origin in double, world axes; exact when `offset_exact`.
+  double offset[3] = {};
+  bool offset_exact = false;
+};
+
+// a - b in double, and whether that double is exact (the TwoSum error term is zero).
+inline bool exact_difference(double a, double b, double& out) {
+  const double s = a - b;
+  const double bv = s - a;
+  const double av = s - bv;
+  out = s;
+  return (a - av) + (-b - bv) == 0.0;
+}
+
+inline RayFrame make_ray_frame(const Ray& ray) {
+  RayFrame f;
+  f.ax = shear_axes(ray.dir);
+  f.band = band_ray(ray, f.ax);
+  f.premise = premise_ray(ray, f.ax);
+  return f;
+}
+
+inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Vec3f& p) {
+  VertexFrame v;
+  v.band = band_vertex(ray, f.ax, f.band, p);
+  v.premise = premise_vertex(ray, f.ax, f.premise, p);
+  bool exact = true;
+  for (int k = 0; k < 3; ++k) exact &= exact_difference(p[k], ray.org[k], v.offset[k]);
+  v.offset_exact = exact;
+  return v;
+}
+
+}  // namespace wtcheck::oracle

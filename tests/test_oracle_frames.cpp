@@ -1,0 +1,114 @@
+// The oracle's shared work: a pair decided from the ray's frame and its vertices' frames
+// (shared between the triangles of a case) is decided as it is alone, and the premise's
+// moderate-range shortcut never changes the premise.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "generators/generator.h"
+#include "oracle/frame.h"
+#include "oracle/oracle.h"
+#include "oracle/premise.h"
+
+namespace wtcheck {
+namespace {
+
+void expect_same(const oracle::PairResult& a, const oracle::PairResult& b, const std::string& where) {
+  EXPECT_EQ(a.category, b.category) << where;
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(a.edge_sign[k], b.edge_sign[k]) << where;
+    EXPECT_EQ(a.edge_robust[k], b.edge_robust[k]) << where;
+  }
+  EXPECT_EQ(a.facing, b.facing) << where;
+  EXPECT_EQ(a.facing_robust, b.facing_robust) << where;
+  EXPECT_EQ(a.range_robust, b.range_robust) << where;
+  EXPECT_EQ(a.premise, b.premise) << where;
+  EXPECT_EQ(a.in_band, b.in_band) << where;
+  EXPECT_EQ(a.in_band_cull, b.in_band_cull) << where;
+  EXPECT_EQ(std::bit_cast<std::uint32_t>(a.t), std::bit_cast<std::uint32_t>(b.t)) << where;
+  EXPECT_EQ(a.t_bounded, b.t_bounded) << where;
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(a.t_lo), std::bit_cast<std::uint64_t>(b.t_lo)) << where;
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(a.t_hi), std::bit_cast<std::uint64_t>(b.t_hi)) << where;
+}
+
+// Premise by the staged replay with its shortcut, as `classify` computes it.
+oracle::Premise staged_premise(const Ray& ray, const Triangle& tri) {
+  const oracle::RayFrame f = oracle::make_ray_frame(ray);
+  oracle::PremiseVertex v[3];
+  for (int i = 0; i < 3; ++i) v[i] = oracle::make_vertex_frame(ray, f, tri[i]).premise;
+  const oracle::PremiseVertex* const pv[3] = {&v[0], &v[1], &v[2]};
+  return oracle::paper_premise(ray, tri, f.premise, pv);
+}
+
+TEST(OracleFrames, SharedVertexFramesDecideEveryPairAsAlone) {
+  std::uint64_t shared = 0;
+  for (const GeneratorInfo& g : all_generators()) {
+    for (std::uint64_t i = 0; i < 300; ++i) {
+      const Case c = g.make(7, i);
+      std::vector<oracle::PairResult> each(c.triangles.size());
+      oracle::Stats s1, s2;
+      oracle::classify_each(c.ray, c.triangles, each, s1);
+      for (std::size_t t = 0; t < c.triangles.size(); ++t)
+        expect_same(each[t], oracle::classify(c.ray, c.triangles[t], s2),
+                    std::string(g.name) + " case " + std::to_string(i) + " triangle " + std::to_string(t));
+      EXPECT_EQ(s1.pairs, s2.pairs);
+      EXPECT_EQ(s1.exact_path, s2.exact_path);
+      EXPECT_EQ(s1.exact_t, s2.exact_t);
+      shared += c.triangles.size() > 1;
+    }
+  }
+  EXPECT_GT(shared, 0u);  // some cases have vertices to share
+}
+
+TEST(OracleFrames, StagedPremiseEqualsTheFullReplayOnEveryGenerator) {
+  std::uint64_t outside = 0;
+  for (const GeneratorInfo& g : all_generators())
+    for (std::uint64_t i = 0; i < 300; ++i) {
+      const Case c = g.make(3, i);
+      for (const Triangle& t : c.triangles) {
+        const oracle::Premise full = oracle::paper_premise(c.ray, t);
+        EXPECT_EQ(staged_premise(c.ray, t), full) << g.name << " case " << i;
+        outside += !full.holds();
+      }
+    }
+  EXPECT_GT(outside, 0u);  // the subnormal generator leaves the premise
+}
+
+// Sheared coordinates and ray limits at the ends of the moderate range [2^-16, 2^16]: the
+// shortcut applies and the full replay agrees that nothing leaves the normal range. Just
+// below the range the triangle stage can underflow, and the shortcut must not apply.
+TEST(OracleFrames, ModerateRangeShortcutHoldsAtItsEnds) {
+  std::mt19937_64 rng(11);
+  const float ends[] = {0x1p-16f, 0x1.000002p-16f, 0x1.fffffep15f, 0x1p16f, 0.0f};
+  std::uniform_int_distribution<int> pick(0, 4), sign(0, 1);
+  auto coord = [&] { return (sign(rng) ? -1.0f : 1.0f) * ends[pick(rng)]; };
+  int applied = 0;
+  for (int n = 0; n < 20000; ++n) {
+    // Ray along +z from the origin: the sheared coordinates are the world ones.
+    const float tnear = sign(rng) ? 0.0f : ends[pick(rng) % 4];
+    const Ray ray{Vec3f(0, 0, 0), Vec3f(0, 0, 1), tnear, sign(rng) ? INFINITY : 0x1p16f};
+    Triangle t;
+    for (int v = 0; v < 3; ++v) t[v] = Vec3f(coord(), coord(), coord());
+    const oracle::RayFrame f = oracle::make_ray_frame(ray);
+    bool all_moderate = f.premise.moderate_range;
+    for (int v = 0; v < 3; ++v) all_moderate &= oracle::make_vertex_frame(ray, f, t[v]).premise.moderate;
+    ASSERT_TRUE(all_moderate);
+    applied += all_moderate;
+    EXPECT_TRUE(oracle::paper_premise(ray, t).holds()) << n;
+    EXPECT_EQ(staged_premise(ray, t), oracle::paper_premise(ray, t)) << n;
+  }
+  EXPECT_EQ(applied, 20000);
+  // Below the range: edge products near 2^-140 (24 significant bits, so inexact as
+  // subnormals) underflow; the staged replay flags it too.
+  const float s = 0x1.555556p-70f;
+  const Triangle tiny{{Vec3f(s, 0, 1), Vec3f(0, s, 1), Vec3f(-s, -s, 1)}};
+  const Ray ray{Vec3f(0, 0, 0), Vec3f(0, 0, 1), 0.0f, INFINITY};
+  EXPECT_FALSE(oracle::make_vertex_frame(ray, oracle::make_ray_frame(ray), tiny[0]).premise.moderate);
+  EXPECT_TRUE(oracle::paper_premise(ray, tiny).underflow);
+  EXPECT_TRUE(staged_premise(ray, tiny).underflow);
+}
+
+}  // namespace
+}  // namespace wtcheck
