@@ -12,7 +12,7 @@ namespace {
 // (each occurs once, so this is the exact range up to rounding). The computed
 // midpoint fl(fl(x1 y1) - fl(x2 y2)) is within 2u (1 + u) (|x1 y1| + |x2 y2|) of the
 // exact midpoint value.
-Enc cross2(const Enc& x1, const Enc& y1, const Enc& x2, const Enc& y2, double& magnitude) {
+[[gnu::always_inline]] inline Enc cross2(const Enc& x1, const Enc& y1, const Enc& x2, const Enc& y2, double& magnitude) {
   const double p1 = x1.m * y1.m, p2 = x2.m * y2.m;
   const double ax1 = std::fabs(x1.m), ay1 = std::fabs(y1.m), ax2 = std::fabs(x2.m), ay2 = std::fabs(y2.m);
   const double spread = ax1 * y1.r + ay1 * x1.r + x1.r * y1.r + ax2 * y2.r + ay2 * x2.r + x2.r * y2.r;
@@ -73,8 +73,6 @@ Band compute_band(const Ray& ray, const BandVertex* const v[3], bool premise) {
   const Enc y[3] = {v[0]->y, v[1]->y, v[2]->y};
   const Enc z[3] = {v[0]->z, v[1]->z, v[2]->z};
   Band b;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 4; ++j) b.box[i][j] = v[i]->box[j];
   // U, V, W on the perturbed boxes (edges opposite vertices 0, 1, 2), and the magnitude
   // M_k of each one's two products.
   double m[3];

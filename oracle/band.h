@@ -19,7 +19,6 @@ struct Band {
   // The depth test over all perturbations; left uncertain (and t unbounded) when two edge
   // signs are robustly opposite, since no perturbation is then hit.
   RangeState range = RangeState::uncertain;
-  double box[3][4] = {};  // per vertex: outward x lo, x hi, y lo, y hi of its perturbation box
   // An enclosure of the t a watertight-family kernel computes (Section 3.3's vertex
   // perturbation, plus its float evaluation of T and det inside the paper's premise, plus
   // the rounding of T / det); set when det is bounded away from 0.

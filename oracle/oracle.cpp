@@ -161,12 +161,12 @@ std::pair<double, double> t_interval(const Ray& ray, const Triangle& tri) {
 // whenever one exists, and a second scan checks it (an origin inside the hull fails the
 // check). Exact predicates on the outward-rounded double corners; a corner at the origin
 // puts the origin on the hull.
-bool origin_outside_boxes_hull(const Band& b) {
+bool origin_outside_boxes_hull(const VertexFrame* const v[3]) {
   P2 pts[12];
   int n = 0;
-  for (int v = 0; v < 3; ++v)
+  for (int i = 0; i < 3; ++i)
     for (int cx = 0; cx < 2; ++cx)
-      for (int cy = 2; cy < 4; ++cy) pts[n++] = P2(b.box[v][cx], b.box[v][cy]);
+      for (int cy = 2; cy < 4; ++cy) pts[n++] = P2(v[i]->band.box[cx], v[i]->band.box[cy]);
   const P2 O(0, 0);
   for (int i = 0; i < n; ++i)
     if (pts[i] == O) return false;
@@ -272,7 +272,7 @@ PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, 
   // runs where it can help: with two or three undecided edges (a triangle small
   // against its band, e.g. tiny and far). Skipping it only widens the band.
   const bool line_miss =
-      (any_pos && any_neg) || (b.zero_count >= 2 && origin_outside_boxes_hull(b));
+      (any_pos && any_neg) || (b.zero_count >= 2 && origin_outside_boxes_hull(v));
   // Two-sided: a robust hit has all three edge signs fixed and equal; a robust miss
   // misses the line for every perturbation or has a fixed out-of-range depth.
   const bool hit2 = (all_pos || all_neg) && range_in;
