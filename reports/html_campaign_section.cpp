@@ -18,16 +18,16 @@ std::uint64_t u(const json& row, const char* key) { return row.at(key).get<std::
 std::string failures_chart(const ReportDoc& d, std::size_t n, const std::vector<std::string>& kernels) {
   std::vector<svg::BarPanel> panels;
   std::uint64_t max_pairs = 1;
-  const GatePremise premise = gate_premise_of(d.json);
+  const GateRule rule = gate_rule_of(d.json);
   for (const std::string& g : campaign_generators(d.json)) {
     svg::BarPanel p{g, {}};
     for (std::size_t k = 0; k < kernels.size(); ++k) {
       const json* row = find_result(d.json, kernels[k], g);
       if (!row) continue;
-      const GatedFailures gf = row_gated_failures(*row, premise);
+      const GatedFailures gf = row_gated_failures(*row, rule);
       const std::uint64_t pairs = u(*row, "pairs"), fn = gf.false_negatives, cr = gf.cracks;
       max_pairs = std::max(max_pairs, pairs);
-      const double rate = per_million(fn + cr, pairs);
+      const double rate = per_million(gf.total(), pairs);
       p.bars.push_back({kernels[k], rate, short_number(rate), svg::series_color(k),
                         fmt::format("{} on {}: {} false negatives + {} cracks in {} pairs = {} per million pairs", kernels[k],
                                     g, group_digits(fn), group_digits(cr), group_digits(pairs), short_number(rate)),
@@ -87,17 +87,18 @@ std::string rows_table(const ReportDoc& d) {
   std::string h = "<details><summary>Every kernel x generator row</summary><table class=\"num\"><thead><tr>"
                   "<th>kernel</th><th>generator</th><th>pairs</th><th>pairs outside the premise</th>"
                   "<th>false negatives</th><th>of them outside</th><th>cracks</th><th>of them outside</th>"
-                  "<th>false positives</th><th>double hits</th><th>ns / pair</th></tr></thead><tbody>";
-  const GatePremise premise = gate_premise_of(d.json);
+                  "<th>false positives</th><th>double hits</th><th>single-hit violations</th><th>ns / pair</th></tr></thead><tbody>";
+  const GateRule rule = gate_rule_of(d.json);
   for (const json& row : d.json.at("results"))
     h += fmt::format("<tr{}><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
-                     "<td>{}</td><td>{}</td><td>{}</td></tr>",
-                     row_gated_failures(row, premise).total() > 0 ? " class=\"nonzero\"" : "",
+                     "<td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                     row_gated_failures(row, rule).total() > 0 ? " class=\"nonzero\"" : "",
                      code(row.at("kernel").get<std::string>()), xml_escape(row.at("generator").get<std::string>()),
                      group_digits(u(row, "pairs")), group_digits(u(row, "pairs_outside_premise")),
                      group_digits(u(row, "false_negatives")), group_digits(u(row, "false_negatives_outside_premise")),
                      group_digits(u(row, "cracks")), group_digits(u(row, "cracks_outside_premise")),
                      group_digits(u(row, "false_positives")), group_digits(u(row, "double_hits")),
+                     group_digits(u(row, "single_hit_violations")),
                      short_number(row.at("ns_per_pair").get<double>()));
   h += "</tbody></table></details>";
   const json& failures = d.json.at("failures");

@@ -18,6 +18,11 @@ json report_to_json(const CampaignResult& r) {
                     {"false_positives", c.false_positives},
                     {"cracks", c.cracks},
                     {"double_hits", c.double_hits},
+                    {"double_hits_by_place", {{"inner_edge", c.double_hits_inner_edge},
+                                              {"silhouette_edge", c.double_hits_silhouette_edge},
+                                              {"inner_vertex", c.double_hits_inner_vertex},
+                                              {"boundary_vertex", c.double_hits_boundary_vertex}}},
+                    {"single_hit_violations", c.single_hit_violations},
                     {"boundary_misses", c.boundary_misses},
                     {"boundary_hits", c.boundary_hits},
                     {"pairs_outside_premise", c.pairs_outside_premise},
@@ -102,6 +107,7 @@ json report_to_json(const CampaignResult& r) {
           {"results", rows},
           {"failures", failures},
           {"gate", {{"kernels", r.gate_kernels}, {"premise", to_string(r.gate_premise)},
+                    {"double_hits", r.gate_double_hits},
                     {"passed", r.gate_passed()}, {"failed", r.gate_failed}}}};
 }
 

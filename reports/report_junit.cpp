@@ -70,8 +70,10 @@ std::vector<std::pair<std::string, std::string>> build_properties(const ReportDo
 
 Suite campaign_suite(const ReportDoc& d) {
   Suite s{"campaign " + d.source, build_properties(d), {}};
-  const GatePremise premise = gate_premise_of(d.json);
+  const GateRule rule = gate_rule_of(d.json);
+  const GatePremise premise = rule.premise;
   s.properties.emplace_back("gate.premise", to_string(premise));
+  s.properties.emplace_back("gate.double_hits", rule.double_hits ? "true" : "false");
   const std::string note = premise_note(premise);
   const std::filesystem::path dir = std::filesystem::path(d.source).parent_path();
   for (const json& row : d.json.at("results")) {
@@ -79,26 +81,29 @@ Suite campaign_suite(const ReportDoc& d) {
     const std::string kernel = row.at("kernel").get<std::string>();
     c.classname = "campaign." + kernel;
     c.name = row.at("generator").get<std::string>();
-    const GatedFailures g = row_gated_failures(row, premise);
-    const std::uint64_t fn = g.false_negatives, cr = g.cracks;
+    const GatedFailures g = row_gated_failures(row, rule);
+    const std::uint64_t fn = g.false_negatives, cr = g.cracks, sh = g.single_hit_violations;
     const std::uint64_t pairs = row.at("pairs").get<std::uint64_t>();
     const std::uint64_t out = row.at("false_negatives_outside_premise").get<std::uint64_t>() +
                               row.at("cracks_outside_premise").get<std::uint64_t>();
-    std::string counts = fmt::format("{} false negatives, {} cracks in {} pairs", fn, cr, pairs);
+    std::string counts = rule.double_hits
+                             ? fmt::format("{} false negatives, {} cracks, {} single-hit violations in {} pairs", fn, cr, sh, pairs)
+                             : fmt::format("{} false negatives, {} cracks in {} pairs", fn, cr, pairs);
     counts += note.empty() ? fmt::format(" ({} of them outside the paper's premise)", out)
                            : fmt::format(", {}; {} more outside it", note, out);
     if (!is_gated(d.json, kernel)) {
       c.kind = Case::Kind::skipped;
       c.message = "not gated: " + counts;
-    } else if (fn + cr > 0) {
+    } else if (g.total() > 0) {
       c.kind = Case::Kind::failed;
       c.message = counts;
       c.detail = fmt::format("{} on {}: {} ({} per million pairs); also {} false positives, {} double hits.\n",
-                             kernel, c.name, counts, short_number(per_million(fn + cr, pairs)),
+                             kernel, c.name, counts, short_number(per_million(g.total(), pairs)),
                              row.at("false_positives").get<std::uint64_t>(), row.at("double_hits").get<std::uint64_t>());
       for (const json& f : d.json.at("failures"))
         if (f.at("kernel") == kernel && f.at("generator") == c.name &&
-            (f.at("verdict") == "false_negative" || f.at("verdict") == "crack"))
+            (f.at("verdict") == "false_negative" || f.at("verdict") == "crack" ||
+             (rule.double_hits && f.at("verdict") == "single_hit_violation")))
           c.detail += "saved (wtcheck replay): " + (dir / f.at("file").get<std::string>()).string() + "\n";
     }
     s.cases.push_back(std::move(c));

@@ -20,6 +20,13 @@ Counts read_counts(const Reader& r, const json& row, const std::string& w) {
   c.false_positives = r.count(row, "false_positives", w);
   c.cracks = r.count(row, "cracks", w);
   c.double_hits = r.count(row, "double_hits", w);
+  const json& places = r.field(row, "double_hits_by_place", w);
+  const std::string wp = w + ".double_hits_by_place";
+  c.double_hits_inner_edge = r.count(places, "inner_edge", wp);
+  c.double_hits_silhouette_edge = r.count(places, "silhouette_edge", wp);
+  c.double_hits_inner_vertex = r.count(places, "inner_vertex", wp);
+  c.double_hits_boundary_vertex = r.count(places, "boundary_vertex", wp);
+  c.single_hit_violations = r.count(row, "single_hit_violations", w);
   c.boundary_misses = r.count(row, "boundary_misses", w);
   c.boundary_hits = r.count(row, "boundary_hits", w);
   c.pairs_outside_premise = r.count(row, "pairs_outside_premise", w, c.pairs);
@@ -121,6 +128,7 @@ CampaignResult report_from_json(const json& j, const std::string& file) {
   const std::optional<GatePremise> premise = gate_premise_from(r.text(gate, "premise", "gate"));
   if (!premise) throw InputError(file, "gate.premise", "expected \"all\" or \"paper\"");
   res.gate_premise = *premise;
+  res.gate_double_hits = r.flag(gate, "double_hits", "gate");
   res.gate_failed = r.names(gate, "failed", "gate");
   return res;
 }

@@ -31,13 +31,18 @@ GatePremise gate_premise_of(const json& report) {
   return gate_premise_from(report.at("gate").at("premise").get<std::string>()).value_or(GatePremise::all);
 }
 
-GatedFailures row_gated_failures(const json& row, GatePremise premise) {
+GateRule gate_rule_of(const json& report) {
+  return {gate_premise_of(report), report.at("gate").at("double_hits").get<bool>()};
+}
+
+GatedFailures row_gated_failures(const json& row, const GateRule& rule) {
   Counts c;
   c.false_negatives = u(row, "false_negatives");
   c.cracks = u(row, "cracks");
   c.false_negatives_outside_premise = u(row, "false_negatives_outside_premise");
   c.cracks_outside_premise = u(row, "cracks_outside_premise");
-  return gated_failures(c, premise);
+  c.single_hit_violations = u(row, "single_hit_violations");
+  return gated_failures(c, rule);
 }
 
 std::string premise_note(GatePremise premise) {
@@ -64,7 +69,7 @@ bool is_gated(const json& report, const std::string& name) {
 
 std::vector<KernelTotals> campaign_totals(const json& report) {
   std::vector<KernelTotals> out;
-  const GatePremise premise = gate_premise_of(report);
+  const GateRule rule = gate_rule_of(report);
   for (const std::string& k : campaign_kernels(report)) {
     KernelTotals t;
     t.kernel = k;
@@ -80,9 +85,11 @@ std::vector<KernelTotals> campaign_totals(const json& report) {
       t.false_positives += u(row, "false_positives");
       t.double_hits += u(row, "double_hits");
       t.ns_sum += row.at("ns_per_pair").get<double>() * double(pairs);
-      const GatedFailures g = row_gated_failures(row, premise);
+      t.single_hit_violations += u(row, "single_hit_violations");
+      const GatedFailures g = row_gated_failures(row, rule);
       t.gated_counts.false_negatives += g.false_negatives;
       t.gated_counts.cracks += g.cracks;
+      t.gated_counts.single_hit_violations += g.single_hit_violations;
       const double rate = per_million(g.total(), pairs);
       if (rate > t.worst_per_million) {
         t.worst_per_million = rate;
@@ -119,8 +126,12 @@ Verdict overall_verdict(const ReportInputs& in) {
       if (!t.gated) continue;
       v.gated = true;
       if (t.failures() > 0)
-        v.failures.push_back(fmt::format("{} in {}: {} false negatives + {} cracks in {} pairs{}", t.kernel, d.source,
+        v.failures.push_back(fmt::format("{} in {}: {} false negatives + {} cracks{} in {} pairs{}", t.kernel, d.source,
                                          group_digits(t.gated_counts.false_negatives), group_digits(t.gated_counts.cracks),
+                                         gate_rule_of(d.json).double_hits
+                                             ? " + " + group_digits(t.gated_counts.single_hit_violations) +
+                                                   " single-hit violations"
+                                             : "",
                                          group_digits(t.pairs), note.empty() ? "" : ", " + note));
     }
   }

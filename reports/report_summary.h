@@ -14,10 +14,12 @@
 
 namespace wtcheck {
 
-// The campaign report's gate premise (`gate.premise`), and what the gate rule
-// (gated_failures in judge/gate_rule.h) counts of one of its results rows.
+// The campaign report's gate premise (`gate.premise`), its whole gate rule (with
+// `gate.double_hits`), and what the gate rule (gated_failures in judge/gate_rule.h)
+// counts of one of its results rows.
 GatePremise gate_premise_of(const nlohmann::json& report);
-GatedFailures row_gated_failures(const nlohmann::json& row, GatePremise premise);
+GateRule gate_rule_of(const nlohmann::json& report);
+GatedFailures row_gated_failures(const nlohmann::json& row, const GateRule& rule);
 // How a gate's premise reads in a report: "" for all failures.
 std::string premise_note(GatePremise premise);
 // Failures per million pairs (0 when pairs is 0).
@@ -34,6 +36,7 @@ struct KernelTotals {
   std::string kernel;
   bool gated = false;
   std::uint64_t pairs = 0, false_negatives = 0, cracks = 0, false_positives = 0, double_hits = 0;
+  std::uint64_t single_hit_violations = 0;
   std::uint64_t false_negatives_outside_premise = 0, cracks_outside_premise = 0;
   GatedFailures gated_counts;  // what the gate counts under the report's premise
   double ns_sum = 0;  // sum of ns_per_pair * pairs

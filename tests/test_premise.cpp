@@ -169,7 +169,7 @@ TEST(Premise, NoFailureInsideThePremiseOnAnyGenerator) {
   cfg.cases = 3000;
   const CampaignResult r = run_campaign(cfg, {});
   for (const ResultRow& row : r.rows) {
-    EXPECT_EQ(gated_failures(row.counts, GatePremise::paper).total(), 0u) << row.kernel << " " << row.generator;
+    EXPECT_EQ(gated_failures(row.counts, GateRule{GatePremise::paper}).total(), 0u) << row.kernel << " " << row.generator;
     if (row.kernel == "watertight_widefallback") {
       EXPECT_EQ(row.counts.false_negatives, 0u) << row.generator;
     }

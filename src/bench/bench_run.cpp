@@ -23,7 +23,7 @@ std::optional<double> campaign_failures(const CampaignResult* c, std::string_vie
   if (!c) return std::nullopt;
   for (const ResultRow& r : c->rows)
     if (r.kernel == kernel && r.generator == generator)
-      return per_million(double(gated_failures(r.counts, GatePremise::all).total()), double(r.counts.pairs));
+      return per_million(double(gated_failures(r.counts, GateRule{}).total()), double(r.counts.pairs));
   return std::nullopt;
 }
 

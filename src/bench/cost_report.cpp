@@ -83,9 +83,9 @@ Failures campaign_failures(const CampaignResult& c, const std::string& kernel, c
   Failures f;
   for (const ResultRow& r : c.rows)
     if (r.kernel == kernel && (!generator || r.generator == *generator)) {
-      const std::uint64_t all = gated_failures(r.counts, GatePremise::all).total();
+      const std::uint64_t all = gated_failures(r.counts, GateRule{}).total();
       f.count += all;
-      f.outside += all - gated_failures(r.counts, GatePremise::paper).total();
+      f.outside += all - gated_failures(r.counts, GateRule{GatePremise::paper}).total();
       f.pairs += r.counts.pairs;
     }
   return f;

@@ -192,6 +192,7 @@ CampaignResult assemble(const CampaignConfig& cfg, const CampaignTally& acc, Cas
   }
   for (const KernelInfo* k : cfg.gate) res.gate_kernels.emplace_back(k->name);
   res.gate_premise = cfg.gate_premise;
+  res.gate_double_hits = cfg.gate_double_hits;
   res.gate_failed = failed_gates(res);
   return res;
 }

@@ -30,6 +30,7 @@ struct CampaignConfig {
   unsigned max_failures = 5;  // saved examples per kernel and verdict
   std::vector<const KernelInfo*> gate;
   GatePremise gate_premise = GatePremise::all;  // which failures the gate counts
+  bool gate_double_hits = false;                // single-hit violations fail the gate too
   bool shrink = true;                       // shrink the first failure of each kernel and kind
   std::uint64_t shrink_evaluations = 4000;  // budget per shrink
   // Called from worker threads with (cases done, cases total) after each chunk; may be empty.

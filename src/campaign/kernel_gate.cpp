@@ -34,7 +34,7 @@ KernelGateRun gate_kernel(const KernelInfo& kernel, const std::vector<const Gene
   KernelGateRun run;
   run.campaign = run_campaign(cfg, out);
   for (const ResultRow& row : run.campaign.rows) run.total += row.counts;
-  run.gated = gated_failures(run.total, GatePremise::all);
+  run.gated = gated_failures(run.total, GateRule{});
   return run;
 }
 

@@ -37,6 +37,7 @@ void check_compatible(const CampaignResult& a, const CampaignResult& b, const st
                        a.build.version != b.build.version);
   differs("gate.kernels", a.gate_kernels != b.gate_kernels);
   differs("gate.premise", a.gate_premise != b.gate_premise);
+  differs("gate.double_hits", a.gate_double_hits != b.gate_double_hits);
   differs("results", a.rows.size() != b.rows.size());
 }
 
@@ -54,6 +55,7 @@ CampaignResult combine_results(const std::vector<CampaignResult>& parts) {
   m.kernels = first.kernels;
   m.gate_kernels = first.gate_kernels;
   m.gate_premise = first.gate_premise;
+  m.gate_double_hits = first.gate_double_hits;
   m.generators = first.generators;
   m.generator_timing = first.generator_timing;
   m.rows = first.rows;

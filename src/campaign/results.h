@@ -96,6 +96,7 @@ struct CampaignResult {
   std::vector<FailureRecord> failures;
   std::vector<std::string> gate_kernels;
   GatePremise gate_premise = GatePremise::all;
+  bool gate_double_hits = false;  // single-hit violations fail the gate too
   std::vector<std::string> gate_failed;  // gated kernels with gated_failures(...).total() > 0
   BuildMeta build;
 
@@ -103,6 +104,7 @@ struct CampaignResult {
     return oracle_pairs ? 1e9 * oracle_seconds / double(oracle_pairs) : 0.0;
   }
   bool gate_passed() const { return gate_failed.empty(); }
+  GateRule gate_rule() const { return {gate_premise, gate_double_hits}; }
 };
 
 // The gated kernels of `r` whose rows, summed over its generators, fail the gate rule.
@@ -111,7 +113,7 @@ inline std::vector<std::string> failed_gates(const CampaignResult& r) {
   for (const std::string& k : r.gate_kernels) {
     std::uint64_t bad = 0;
     for (const ResultRow& row : r.rows)
-      if (row.kernel == k) bad += gated_failures(row.counts, r.gate_premise).total();
+      if (row.kernel == k) bad += gated_failures(row.counts, r.gate_rule()).total();
     if (bad > 0) out.push_back(k);
   }
   return out;

@@ -44,6 +44,7 @@ ResumeState load_resume(const std::filesystem::path& dir) {
     cfg.gate.push_back(k);
   }
   cfg.gate_premise = d.gate_premise;
+  cfg.gate_double_hits = d.gate_double_hits;
   cfg.cases = d.cases_per_generator;
   cfg.seed = d.seed;
   cfg.max_failures = d.max_failures;

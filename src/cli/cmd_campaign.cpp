@@ -32,7 +32,8 @@ constexpr const char* kDefaultCases = "250000";
 struct CampaignOptions {
   std::string kernels = "all", generators = "all", cases = kDefaultCases, seed = "1";
   std::string threads, gate, premise = "all", max_failures = "5", out = "wtcheck-out", shard = "0/1", resume;
-  bool full_table = false;  // print the kernel x generator table instead of the per-kernel summary
+  bool full_table = false;
+  bool gate_double_hits = false;  // single-hit violations fail the gate too  // print the kernel x generator table instead of the per-kernel summary
   // Settings that --resume takes from the partial report instead (set when given).
   std::vector<const CLI::Option*> recorded;
 };
@@ -64,6 +65,9 @@ int run(const CampaignOptions& o) {
         throw InputError("--gate", "", "kernel '" + std::string(g->name) + "' is not in --kernels");
   }
   cfg.gate_premise = parse_gate_premise("--premise", o.premise);
+  cfg.gate_double_hits = o.gate_double_hits;
+  if (cfg.gate_double_hits && cfg.gate.empty())
+    throw InputError("--gate-double-hits", "", "needs --gate (the kernels it applies to)");
   if (resume) {
     const unsigned threads = cfg.threads;
     cfg = resume->cfg;
@@ -130,7 +134,8 @@ int run(const CampaignOptions& o) {
   }
   if (!res.gate_passed()) {
     std::cerr << "wtcheck: gate failed: false negatives or cracks"
-              << (res.gate_premise == GatePremise::paper ? " inside the paper's premise" : "") << " in "
+              << (res.gate_premise == GatePremise::paper ? " inside the paper's premise" : "")
+              << (res.gate_double_hits ? ", or single-hit violations," : "") << " in "
               << fmt::format("{}", fmt::join(res.gate_failed, ", ")) << "\n";
     return 1;
   }
@@ -160,9 +165,13 @@ void add_campaign_command(CLI::App& app, Action& action) {
                 "which failures the gate counts: all, or paper (only pairs whose float computation neither "
                 "underflows nor overflows, the paper's premise)")
       ->capture_default_str();
+  c->add_flag("--gate-double-hits", opts->gate_double_hits,
+              "the gated kernels also fail on single-hit violations (a ray exactly through an inner edge or vertex "
+              "not reported exactly once)");
   c->add_option("--max-failures", opts->max_failures, "saved failure cases per kernel and verdict")
       ->capture_default_str();
-  for (const char* name : {"--kernels", "--generators", "--cases", "--seed", "--gate", "--premise", "--shard", "--max-failures", "--out"})
+  for (const char* name : {"--kernels", "--generators", "--cases", "--seed", "--gate", "--premise", "--gate-double-hits",
+                           "--shard", "--max-failures", "--out"})
     opts->recorded.push_back(c->get_option(name));
   c->callback([opts, &action] { action = [opts] { return run(*opts); }; });
 }

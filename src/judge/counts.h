@@ -16,7 +16,15 @@ struct Counts {
   std::uint64_t false_negatives = 0;
   std::uint64_t false_positives = 0;
   std::uint64_t cracks = 0;
+  // Cases where the ray exactly meets a shared edge or vertex and the kernel reports more
+  // than one of its triangles, in total and by where (a case can count in several), and
+  // cases where an inner edge or vertex it meets is not reported exactly once.
   std::uint64_t double_hits = 0;
+  std::uint64_t double_hits_inner_edge = 0;
+  std::uint64_t double_hits_silhouette_edge = 0;
+  std::uint64_t double_hits_inner_vertex = 0;
+  std::uint64_t double_hits_boundary_vertex = 0;
+  std::uint64_t single_hit_violations = 0;
   std::uint64_t boundary_misses = 0;
   std::uint64_t boundary_hits = 0;
   // Pairs outside the paper's premise (their float computation underflows or overflows,
@@ -50,6 +58,11 @@ struct Counts {
     false_positives += o.false_positives;
     cracks += o.cracks;
     double_hits += o.double_hits;
+    double_hits_inner_edge += o.double_hits_inner_edge;
+    double_hits_silhouette_edge += o.double_hits_silhouette_edge;
+    double_hits_inner_vertex += o.double_hits_inner_vertex;
+    double_hits_boundary_vertex += o.double_hits_boundary_vertex;
+    single_hit_violations += o.single_hit_violations;
     boundary_misses += o.boundary_misses;
     boundary_hits += o.boundary_hits;
     pairs_outside_premise += o.pairs_outside_premise;

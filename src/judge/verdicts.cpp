@@ -11,7 +11,7 @@ using oracle::Category;
 
 std::string_view to_string(Verdict v) {
   constexpr std::string_view names[kVerdictCount] = {"false_negative", "false_positive", "crack",
-                                                     "double_hit", "nonfinite_result"};
+                                                     "double_hit", "nonfinite_result", "single_hit_violation"};
   return names[int(v)];
 }
 
@@ -76,11 +76,22 @@ bool must_hit(const CaseContext& ctx, const std::vector<std::array<bool, 3>>& op
   return false;
 }
 
-// The ray exactly meets an inner edge or a shared vertex of the patch, and the
-// kernel reports more than one of the triangles around that feature.
-bool double_hit(const CaseContext& ctx, const PatchTopology& topo,
-                const std::vector<std::array<bool, 3>>& open,
-                std::span<const std::optional<KernelHit>> hits) {
+// Where the ray exactly meets a feature shared by several triangles, how many of them
+// the kernel reports. An inner edge is shared by two triangles that robustly project to
+// opposite sides of it (an edge that is not open); every other shared edge is a
+// silhouette (both on one side, a facing that may flip inside the band, or three or more
+// triangles). An inner vertex is one whose every edge is inner; the others are boundary
+// vertices. At an inner edge or vertex exactly one hit is right (docs/single_hit.md).
+struct SharedFeatureHits {
+  bool inner_edge_double = false, silhouette_double = false, inner_vertex_double = false,
+       boundary_vertex_double = false;
+  bool single_hit_violation = false;
+};
+
+SharedFeatureHits shared_feature_hits(const CaseContext& ctx, const PatchTopology& topo,
+                                      const std::vector<std::array<bool, 3>>& open,
+                                      std::span<const std::optional<KernelHit>> hits) {
+  SharedFeatureHits out;
   const std::size_t n = ctx.triangles.size();
   for (std::size_t i = 0; i < n; ++i) {
     const oracle::PairResult& r = ctx.oracle[i];
@@ -90,21 +101,39 @@ bool double_hit(const CaseContext& ctx, const PatchTopology& topo,
     for (int k = 0; k < 3; ++k)
       if (r.edge_sign[k] == 0 && nz < 2) zero[nz++] = k;
     if (nz == 1) {
-      if (open[i][zero[0]]) continue;
-      const auto [s0, s1] = topo.edge_slots[topo.edge_id[i][zero[0]]];
-      if (hits[s0 / 3] && hits[s1 / 3]) return true;
+      const int e = topo.edge_id[i][zero[0]];
+      if (topo.edge_use[e] < 2) continue;
+      const auto [s0, s1] = topo.edge_slots[e];
+      const int count = int(hits[std::size_t(s0 / 3)].has_value()) + int(hits[std::size_t(s1 / 3)].has_value());
+      if (open[i][zero[0]]) {
+        out.silhouette_double |= count == 2;
+      } else {
+        out.inner_edge_double |= count == 2;
+        out.single_hit_violation |= count != 1;
+      }
     } else if (nz == 2) {
       const int v = topo.vertex_id[i][3 - zero[0] - zero[1]];
       if (topo.vertex_use[v] < 2) continue;
-      int c = 0;
+      int count = 0;
+      bool inner = true;
       for (std::size_t j = 0; j < n; ++j) {
         const auto& ids = topo.vertex_id[j];
-        if (hits[j] && (ids[0] == v || ids[1] == v || ids[2] == v)) ++c;
+        for (int c = 0; c < 3; ++c) {
+          if (ids[c] != v) continue;
+          count += hits[j].has_value();
+          // The two edges of triangle j at corner c are the ones opposite its other corners.
+          inner = inner && !open[j][(c + 1) % 3] && !open[j][(c + 2) % 3];
+        }
       }
-      if (c > 1) return true;
+      if (inner) {
+        out.inner_vertex_double |= count > 1;
+        out.single_hit_violation |= count != 1;
+      } else {
+        out.boundary_vertex_double |= count > 1;
+      }
     }
   }
-  return false;
+  return out;
 }
 
 // A crack lies outside the paper's premise when some triangle the ray may hit (an exact
@@ -187,12 +216,20 @@ CaseOutcome decide_verdicts(const CaseContext& ctx, bool cull,
     c.cracks = 1;
     c.cracks_outside_premise = crack_outside_premise(ctx, cull);
   }
-  if (double_hit(ctx, topo, open, hits)) c.double_hits = 1;
+  const SharedFeatureHits shared = shared_feature_hits(ctx, topo, open, hits);
+  c.double_hits_inner_edge = shared.inner_edge_double;
+  c.double_hits_silhouette_edge = shared.silhouette_double;
+  c.double_hits_inner_vertex = shared.inner_vertex_double;
+  c.double_hits_boundary_vertex = shared.boundary_vertex_double;
+  c.double_hits = shared.inner_edge_double || shared.silhouette_double || shared.inner_vertex_double ||
+                  shared.boundary_vertex_double;
+  c.single_hit_violations = shared.single_hit_violation;
   out.failed[int(Verdict::false_negative)] = c.false_negatives > 0;
   out.failed[int(Verdict::false_positive)] = c.false_positives > 0;
   out.failed[int(Verdict::crack)] = c.cracks > 0;
   out.failed[int(Verdict::double_hit)] = c.double_hits > 0;
   out.failed[int(Verdict::nonfinite_result)] = c.nonfinite_results > 0;
+  out.failed[int(Verdict::single_hit_violation)] = c.single_hit_violations > 0;
   return out;
 }
 

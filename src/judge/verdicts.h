@@ -16,8 +16,8 @@
 
 namespace wtcheck {
 
-enum class Verdict { false_negative, false_positive, crack, double_hit, nonfinite_result };
-inline constexpr int kVerdictCount = 5;
+enum class Verdict { false_negative, false_positive, crack, double_hit, nonfinite_result, single_hit_violation };
+inline constexpr int kVerdictCount = 6;
 std::string_view to_string(Verdict v);
 
 // Everything about a case that does not depend on the kernel.

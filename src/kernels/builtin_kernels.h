@@ -7,6 +7,7 @@
 #include "kernels/plucker.h"
 #include "kernels/watertight.h"
 #include "kernels/watertight_probe.h"
+#include "kernels/watertight_single.h"
 
 namespace wtcheck {
 
@@ -14,6 +15,8 @@ using WatertightTwoSided = Watertight<float, false, FallbackMode::cast>;
 using WatertightCull = Watertight<float, true, FallbackMode::cast>;
 using WatertightNoFallback = Watertight<float, false, FallbackMode::none>;
 using WatertightWideFallback = Watertight<float, false, FallbackMode::wide>;
+using WatertightSingleTwoSided = WatertightSingle<float, false>;
+using WatertightSingleCull = WatertightSingle<float, true>;
 using MollerTrumboreFloat = MollerTrumbore<float>;
 using MollerTrumboreDouble = MollerTrumbore<double>;
 using PluckerFloat = Plucker<float>;
@@ -26,6 +29,8 @@ using PluckerFloat = Plucker<float>;
   X(watertight_cull, WatertightCull, true, &watertight_probe<true>)           \
   X(watertight_nofallback, WatertightNoFallback, false, &watertight_probe<false>) \
   X(watertight_widefallback, WatertightWideFallback, false, nullptr)           \
+  X(watertight_single, WatertightSingleTwoSided, false, nullptr)              \
+  X(watertight_single_cull, WatertightSingleCull, true, nullptr)              \
   X(moller_trumbore, MollerTrumboreFloat, false, nullptr)                     \
   X(moller_trumbore_double, MollerTrumboreDouble, false, nullptr)             \
   X(plucker, PluckerFloat, false, nullptr)

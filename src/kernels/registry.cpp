@@ -40,6 +40,11 @@ constexpr Text kText[] = {
      "two-sided watertight test whose double fallback keeps double through det, depth test and t "
      "(Appendix A casts back to float)",
      kWoop2013},
+    {"watertight_single",
+     "two-sided watertight test with the double fallback kept in double, whose exact-zero edge values take "
+     "their sign at the ray displaced by (eps, eps^2): one hit on shared edges and vertices",
+     kWoop2013},
+    {"watertight_single_cull", "watertight_single with backface culling", kWoop2013},
     {"moller_trumbore", "Moller-Trumbore as published: float, |det| < 1e-6 rejected, u+v <= 1", kMoller1997},
     {"moller_trumbore_double", "Moller-Trumbore as published, in double precision", kMoller1997},
     {"plucker", "Plucker-coordinate world-space edge tests in float (Kin and Choi)", kKinChoi1995},

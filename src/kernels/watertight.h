@@ -104,17 +104,11 @@ WatertightEdges<Real> watertight_edges(const WatertightRay<Real>& r, const Trian
   return e;
 }
 
-// The decision after the 2D stage, in the type `S` of the edge values: the edge tests,
-// the determinant, the depth test and the normalisation. `Az`, `Bz`, `Cz` are the
-// vertices' z relative to the origin, `Sz` the scale 1 / Dz in `S`.
-template <class S, bool Cull, class Real>
-std::optional<KernelHit> watertight_decide(S U, S V, S W, Real Az, Real Bz, Real Cz, S Sz, S tnear, S tfar) {
-  // Edge tests: a zero edge value counts as inside, on both sides of the triangle.
-  if constexpr (Cull) {
-    if (U < S(0) || V < S(0) || W < S(0)) return std::nullopt;
-  } else {
-    if ((U < S(0) || V < S(0) || W < S(0)) && (U > S(0) || V > S(0) || W > S(0))) return std::nullopt;
-  }
+// What follows an accepted edge test, in the type `S` of the edge values: the
+// determinant, the depth test and the normalisation. `Az`, `Bz`, `Cz` are the vertices'
+// z relative to the origin, `Sz` the scale 1 / Dz in `S`.
+template <class S, class Real>
+std::optional<KernelHit> watertight_finish(S U, S V, S W, Real Az, Real Bz, Real Cz, S Sz, S tnear, S tfar) {
   // Determinant; zero when the ray is in the triangle's plane or the triangle is degenerate.
   const S det = U + V + W;
   if (det == S(0)) return std::nullopt;
@@ -128,6 +122,18 @@ std::optional<KernelHit> watertight_decide(S U, S V, S W, Real Az, Real Bz, Real
   // Normalise; u, v and w weight b, c and a.
   const S rcpDet = S(1) / det;
   return KernelHit{float(T * rcpDet), float(V * rcpDet), float(W * rcpDet), float(U * rcpDet)};
+}
+
+// The decision after the 2D stage: the edge tests, then `watertight_finish`.
+template <class S, bool Cull, class Real>
+std::optional<KernelHit> watertight_decide(S U, S V, S W, Real Az, Real Bz, Real Cz, S Sz, S tnear, S tfar) {
+  // Edge tests: a zero edge value counts as inside, on both sides of the triangle.
+  if constexpr (Cull) {
+    if (U < S(0) || V < S(0) || W < S(0)) return std::nullopt;
+  } else {
+    if ((U < S(0) || V < S(0) || W < S(0)) && (U > S(0) || V > S(0) || W > S(0))) return std::nullopt;
+  }
+  return watertight_finish(U, V, W, Az, Bz, Cz, Sz, tnear, tfar);
 }
 
 // What the fallback hands to the decision (Appendix A casts its values back to `Real`).

@@ -65,7 +65,7 @@ void judge_kernel(const KernelInfo& kernel, const Case& c, const CaseFacts& fact
   const Judgement o = judge.run(kernel, c, facts);
   // The paper's guarantee: the gate rule restricted to the paper's premise (a failure that
   // an underflow causes is counted by campaigns, but it is not a bug of these kernels).
-  const GatedFailures g = gated_failures(o.counts, GatePremise::paper);
+  const GatedFailures g = gated_failures(o.counts, GateRule{GatePremise::paper});
   if (g.total() > 0) {
     std::string kinds;
     if (g.false_negatives) kinds = failure_kind_name(int(Verdict::false_negative));
