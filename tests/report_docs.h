@@ -16,6 +16,7 @@ struct RowCounts {
   std::uint64_t pairs = 1000, false_negatives = 0, cracks = 0, false_positives = 0;
   // Of those, outside the paper's premise.
   std::uint64_t pairs_outside_premise = 0, false_negatives_outside_premise = 0, cracks_outside_premise = 0;
+  std::uint64_t single_hit_violations = 0;
   double ns_per_pair = 10;
 };
 
@@ -27,21 +28,22 @@ inline nlohmann::json build_json() {
 inline nlohmann::json campaign_doc(const std::vector<std::string>& kernels, const std::vector<std::string>& generators,
                                    const std::vector<std::string>& gate,
                                    const std::function<RowCounts(const std::string&, const std::string&)>& counts,
-                                   const std::string& premise = "all") {
+                                   const std::string& premise = "all", bool gate_double_hits = false) {
   nlohmann::json rows = nlohmann::json::array();
   for (const std::string& k : kernels)
     for (const std::string& g : generators) {
       const RowCounts c = counts(k, g);
       rows.push_back({{"kernel", k}, {"generator", g}, {"cases", 100}, {"pairs", c.pairs},
                       {"false_negatives", c.false_negatives}, {"false_positives", c.false_positives},
-                      {"cracks", c.cracks}, {"double_hits", 0}, {"pairs_outside_premise", c.pairs_outside_premise},
+                      {"cracks", c.cracks}, {"double_hits", 0}, {"single_hit_violations", c.single_hit_violations},
+                      {"pairs_outside_premise", c.pairs_outside_premise},
                       {"false_negatives_outside_premise", c.false_negatives_outside_premise},
                       {"false_positives_outside_premise", 0}, {"cracks_outside_premise", c.cracks_outside_premise},
                       {"ns_per_pair", c.ns_per_pair}});
     }
   return {{"format", "wtcheck-report/1"}, {"version", "0.1.0"}, {"seed", 1}, {"build", build_json()},
           {"cases_per_generator", 100}, {"wall_seconds", 1.5}, {"results", rows},
-          {"failures", nlohmann::json::array()}, {"gate", {{"kernels", gate}, {"premise", premise}}}};
+          {"failures", nlohmann::json::array()}, {"gate", {{"kernels", gate}, {"premise", premise}, {"double_hits", gate_double_hits}}}};
 }
 
 struct SceneRowSpec {

@@ -16,9 +16,11 @@ struct Counts {
   std::uint64_t false_negatives = 0;
   std::uint64_t false_positives = 0;
   std::uint64_t cracks = 0;
-  // Cases where the ray exactly meets a shared edge or vertex and the kernel reports more
-  // than one of its triangles, in total and by where (a case can count in several), and
-  // cases where an inner edge or vertex it meets is not reported exactly once.
+  // Cases where the ray exactly meets an inner edge or a shared vertex and the kernel
+  // reports more than one of its triangles (one crossing counted twice), in total and by
+  // where (a case can count at several places); beside them the cases with two hits at a
+  // silhouette edge (a touch, where 0 or 2 is right: not in the total); and the cases
+  // where an inner edge or vertex the ray meets is not reported exactly once.
   std::uint64_t double_hits = 0;
   std::uint64_t double_hits_inner_edge = 0;
   std::uint64_t double_hits_silhouette_edge = 0;

@@ -221,8 +221,9 @@ CaseOutcome decide_verdicts(const CaseContext& ctx, bool cull,
   c.double_hits_silhouette_edge = shared.silhouette_double;
   c.double_hits_inner_vertex = shared.inner_vertex_double;
   c.double_hits_boundary_vertex = shared.boundary_vertex_double;
-  c.double_hits = shared.inner_edge_double || shared.silhouette_double || shared.inner_vertex_double ||
-                  shared.boundary_vertex_double;
+  // One crossing counted twice; two hits at a silhouette, where the ray touches the
+  // surface, are reported apart and are not one.
+  c.double_hits = shared.inner_edge_double || shared.inner_vertex_double || shared.boundary_vertex_double;
   c.single_hit_violations = shared.single_hit_violation;
   out.failed[int(Verdict::false_negative)] = c.false_negatives > 0;
   out.failed[int(Verdict::false_positive)] = c.false_positives > 0;
