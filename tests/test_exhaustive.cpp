@@ -238,6 +238,36 @@ ExhaustiveResult run_control(ExhaustiveVariant v, std::vector<int> precisions) {
   return run_exhaustive(o);
 }
 
+// --- Exactly one hit -------------------------------------------------------------------
+
+TEST(ExhaustiveSingleHit, SingleKernelReportsEverySharedEdgeAndCentreOnce) {
+  const ExhaustiveResult r = run_control(ExhaustiveVariant::watertight_single, {6, 8, 11});
+  for (const PrecisionResult& p : r.precisions) {
+    SCOPED_TRACE("P = " + std::to_string(p.precision));
+    EXPECT_TRUE(p.single_hit_claimed);
+    EXPECT_GT(p.single_hit_checked, 1000u);
+    EXPECT_EQ(p.single_hit_violations, 0u) << p.first_single_hit_violation.detail;
+    // Still watertight, its 2D stage unchanged, and every hit the displaced-ray rule's.
+    EXPECT_EQ(p.cracks, 0u);
+    EXPECT_EQ(p.geometric_misses_exact_transform, 0u);
+    EXPECT_EQ(p.decision_mismatches, 0u) << p.first_decision_mismatch.detail;
+    EXPECT_TRUE(p.ok());
+  }
+  EXPECT_TRUE(r.ok());
+}
+
+// The negative control: the paper's kernel counts a zero as inside for both neighbours.
+TEST(ExhaustiveSingleHit, PapersKernelReportsSharedEdgesTwice) {
+  const ExhaustiveResult r = run_control(ExhaustiveVariant::watertight, {6, 8, 11});
+  for (const PrecisionResult& p : r.precisions) {
+    SCOPED_TRACE("P = " + std::to_string(p.precision));
+    EXPECT_FALSE(p.single_hit_claimed);
+    EXPECT_GT(p.single_hit_violations, 0u);
+    ASSERT_TRUE(p.first_single_hit_violation.found);
+    EXPECT_TRUE(p.ok());  // it does not claim a single hit
+  }
+}
+
 TEST(ExhaustiveControls, ZeroCountedAsOutsideCracks) {
   const ExhaustiveResult r = run_control(ExhaustiveVariant::strict_edges, {6});
   const PrecisionResult& p = r.precisions.at(0);

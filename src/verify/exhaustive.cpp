@@ -21,6 +21,7 @@
 
 #include "kernels/moller_trumbore.h"
 #include "kernels/watertight.h"
+#include "kernels/watertight_single.h"
 #include "verify/exhaustive_controls.h"
 #include "verify/exhaustive_lattice.h"
 #include "verify/exhaustive_tally.h"
@@ -30,6 +31,7 @@ namespace wtcheck {
 std::string_view to_string(ExhaustiveVariant v) {
   switch (v) {
     case ExhaustiveVariant::watertight: return "watertight";
+    case ExhaustiveVariant::watertight_single: return "watertight_single";
     case ExhaustiveVariant::watertight_no_fallback: return "watertight_no_fallback";
     case ExhaustiveVariant::strict_edges: return "strict_edges";
     case ExhaustiveVariant::fma_edges: return "fma_edges";
@@ -41,7 +43,8 @@ std::string_view to_string(ExhaustiveVariant v) {
 
 std::optional<ExhaustiveVariant> exhaustive_variant_from_string(std::string_view s) {
   for (ExhaustiveVariant v :
-       {ExhaustiveVariant::watertight, ExhaustiveVariant::watertight_no_fallback, ExhaustiveVariant::strict_edges,
+       {ExhaustiveVariant::watertight, ExhaustiveVariant::watertight_single, ExhaustiveVariant::watertight_no_fallback,
+        ExhaustiveVariant::strict_edges,
         ExhaustiveVariant::fma_edges, ExhaustiveVariant::narrow_fallback, ExhaustiveVariant::moller_trumbore})
     if (to_string(v) == s) return v;
   return std::nullopt;
@@ -65,7 +68,7 @@ bool PrecisionResult::ok() const {
          (fallback_precision == 0 || false_hits_transformed == 0) &&
          claim2_violations == 0 && claim2_final_sign_violations == 0 && claim3_violations == 0 &&
          decision_mismatches == 0 && classification_mismatches == 0 && crosscheck_mismatches == 0 &&
-         unrepresentable_skipped == 0;
+         unrepresentable_skipped == 0 && (!single_hit_claimed || single_hit_violations == 0);
 }
 
 bool ExhaustiveResult::ok() const {
@@ -101,6 +104,7 @@ struct Runner {
   static constexpr bool kFallback = V != ExhaustiveVariant::watertight_no_fallback;
   // Hits from kernels/watertight.h (the others decide themselves).
   static constexpr bool kKernel = V == ExhaustiveVariant::watertight || V == ExhaustiveVariant::watertight_no_fallback;
+  static constexpr bool kSingle = V == ExhaustiveVariant::watertight_single;
   // Edge values from the kernel's watertight_edges (the others compute their own).
   static constexpr bool kKernelEdges = V != ExhaustiveVariant::fma_edges && V != ExhaustiveVariant::narrow_fallback;
   static constexpr EdgeArith kArith = V == ExhaustiveVariant::fma_edges ? EdgeArith::fused : EdgeArith::rounded;
@@ -166,6 +170,7 @@ struct Runner {
     EdgeTrace<R> tr[kMaxTris];
     bool hit[kMaxTris] = {};
     int sigma[kMaxTris][3] = {};
+    bool displaced_in[kMaxTris] = {};  // watertight_single: the displaced origin is inside
     bool exact_transform = true;
   };
 
@@ -254,6 +259,50 @@ struct Runner {
     return exact == w.exact_transform;
   }
 
+  // How many times the exact line crosses the patch, when it meets a shared edge or the
+  // fan's centre and nothing where the count is not one per crossing: every shared edge
+  // it meets has both triangles facing the same way, the centre (if met) has every
+  // triangle facing one way, and it meets no outer edge or vertex. A triangle interior
+  // is one crossing, a shared edge one, the centre one. False when there is no such claim.
+  static bool inner_crossings(const Patch& p, const LineContact& line, int& crossings) {
+    int where[kMaxTris];
+    for (int f = 0; f < p.ntris; ++f) where[f] = containment(line.side[f]);
+    crossings = 0;
+    bool shared_feature = false, center = false;
+    for (int f = 0; f < p.ntris; ++f) {
+      if (where[f] < 0) continue;
+      if (where[f] == 0) {
+        ++crossings;
+        continue;
+      }
+      if (where[f] == 2) {
+        const int k3 = line.side[f][0] != 0 ? 0 : (line.side[f][1] != 0 ? 1 : 2);
+        if (p.faces[f][k3] != p.center) return false;  // an outer vertex
+        center = true;
+        continue;
+      }
+      const int k = line.side[f][0] == 0 ? 0 : (line.side[f][1] == 0 ? 1 : 2);
+      bool found = false;
+      for (int e = 0; e < p.nshared; ++e) {
+        const auto [i, si, j, sj] = p.shared[e];
+        if (!((i == f && si == k) || (j == f && sj == k))) continue;
+        found = true;
+        const int g = i == f ? j : i;
+        if (where[g] != 1 || line.orient[g] != line.orient[f]) return false;  // a fold
+        if (i == f) ++crossings;  // the pair once
+        shared_feature = true;
+      }
+      if (!found) return false;  // an outer edge
+    }
+    if (center) {
+      for (int f = 0; f < p.ntris; ++f)
+        if (line.orient[f] == 0 || line.orient[f] != line.orient[0]) return false;  // a folded centre
+      ++crossings;
+      shared_feature = true;
+    }
+    return shared_feature;
+  }
+
   static void run(const Patch& p, const Triangle* tris, const RayCase& rc, SearchTally& acc) {
     PrecisionResult& res = acc.r;
     for (int k = 0; k < 3; ++k)
@@ -289,6 +338,9 @@ struct Runner {
           ++res.decision_mismatches;
           note(acc, kDecision, p, tris, rc, wr, w, "the kernel's hit disagrees with its own edge values");
         }
+      } else if constexpr (kSingle) {
+        KernelStats st2;
+        w.hit[f] = watertight_single_intersect<R, false>(wr, tris[f], st2).has_value();
       } else if constexpr (V == ExhaustiveVariant::moller_trumbore) {
         w.hit[f] = moller_trumbore_intersect<R>(mtr, tris[f], st).has_value();
       } else {
@@ -315,6 +367,28 @@ struct Runner {
         const int a = slot_p(k), b = slot_q(k);
         w.sigma[f][k] = sgn(I128(X[a]) * Y[b] - I128(Y[a]) * X[b]);
       }
+      if constexpr (kSingle) {
+        // The displaced-ray rule, exactly: a zero sign becomes the sign of
+        // cross(d, (eps, eps^2)) for the edge's direction d from slot_p to slot_q (the
+        // edge function is cross(P, Q) = cross(P, d)); then the three signs must agree,
+        // and the paper's depth test decides the rest.
+        int s[3];
+        for (int k = 0; k < 3; ++k) {
+          const I64 dx = X[slot_q(k)] - X[slot_p(k)], dy = Y[slot_q(k)] - Y[slot_p(k)];
+          s[k] = w.sigma[f][k] != 0 ? w.sigma[f][k] : dy < 0 ? 1 : dy > 0 ? -1 : sgn(dx);
+        }
+        // The depth test as the kernel runs it (in the fallback's type after a fallback).
+        const bool depth_ok =
+            e.fell_back ? watertight_finish(e.Uw, e.Vw, e.Ww, t.z[0], t.z[1], t.z[2], wr.Sz_wide,
+                                            W(wr.tnear), W(wr.tfar)).has_value()
+                        : watertight_finish(e.U, e.V, e.W, t.z[0], t.z[1], t.z[2], wr.Sz, wr.tnear, wr.tfar).has_value();
+        w.displaced_in[f] = s[0] != 0 && s[0] == s[1] && s[0] == s[2];
+        const bool implied_single = w.displaced_in[f] && depth_ok;
+        if (w.hit[f] != implied_single) {
+          ++res.decision_mismatches;
+          note(acc, kDecision, p, tris, rc, wr, w, "the kernel's hit disagrees with the displaced-ray rule");
+        }
+      }
       if constexpr (kKernelEdges) count_misrounded(t, e, rel_double, xd, yd, shear, kx, ky, kz, res);
     }
     if (w.exact_transform) ++res.exact_transform_rays;
@@ -331,8 +405,10 @@ struct Runner {
     }
 
     if constexpr (kJudgeEdges) {
+      // The origin in a closed transformed triangle; for watertight_single the displaced
+      // origin inside one (on the patch's outer boundary it may be outside them all).
       bool expected = false;
-      for (int f = 0; f < p.ntris; ++f) expected = expected || containment(w.sigma[f]) >= 0;
+      for (int f = 0; f < p.ntris; ++f) expected = expected || (kSingle ? w.displaced_in[f] : containment(w.sigma[f]) >= 0);
       if (expected) {
         ++res.expected_hits;
         if (!any_hit) {
@@ -379,7 +455,12 @@ struct Runner {
       }
     }
 
-    if (rc.line.loc != PatchLocation::none) {
+    // watertight_single may miss where the exact line only touches the outer boundary or
+    // a fold (where 0 hits is a right answer): the geometric rule holds it to the rest.
+    const bool geometric_claim = rc.line.loc != PatchLocation::none &&
+                                 (!kSingle || rc.line.loc == PatchLocation::interior ||
+                                  rc.line.loc == PatchLocation::shared_edge || rc.line.loc == PatchLocation::center_vertex);
+    if (geometric_claim) {
       LocationCounts& l = res.location[int(rc.line.loc)];
       ++l.rays;
       if (w.exact_transform) ++l.exact_transform_rays;
@@ -399,6 +480,19 @@ struct Runner {
           }
           note(acc, kGeoMissRounded, p, tris, rc, wr, w, "the exact line meets the patch, rounded transform, no hit");
         }
+      }
+    }
+
+    res.single_hit_claimed = kSingle;
+    if (int expected = 0; inner_crossings(p, rc.line, expected)) {
+      int hits = 0;
+      for (int f = 0; f < p.ntris; ++f) hits += w.hit[f];
+      ++res.single_hit_checked;
+      if (hits != expected && !w.exact_transform) ++res.single_hit_differences_rounded_transform;
+      if (hits != expected && w.exact_transform) {
+        ++res.single_hit_violations;
+        note(acc, kSingleHit, p, tris, rc, wr, w,
+             "single hit: exact transform, a shared edge or the centre not reported once per crossing");
       }
     }
 
@@ -428,6 +522,7 @@ std::pair<CaseRunner, RepresentableCheck> select_precision(int P) {
 std::pair<CaseRunner, RepresentableCheck> select(ExhaustiveVariant v, int P) {
   switch (v) {
     case ExhaustiveVariant::watertight: return select_precision<ExhaustiveVariant::watertight>(P);
+    case ExhaustiveVariant::watertight_single: return select_precision<ExhaustiveVariant::watertight_single>(P);
     case ExhaustiveVariant::watertight_no_fallback:
       return select_precision<ExhaustiveVariant::watertight_no_fallback>(P);
     case ExhaustiveVariant::strict_edges: return select_precision<ExhaustiveVariant::strict_edges>(P);
@@ -556,6 +651,9 @@ std::string format_exhaustive_report(const ExhaustiveResult& res) {
        << "\n";
     os << "  claim 3 (fallback exact): checked " << r.claim3_checked << ", violations " << r.claim3_violations
        << "\n";
+    os << "  single hit (shared edge or centre reported exactly once" << (r.single_hit_claimed ? "" : ", not claimed")
+       << "): checked " << r.single_hit_checked << ", violations with an exact transform " << r.single_hit_violations
+       << ", differences with a rounded transform " << r.single_hit_differences_rounded_transform << "\n";
     os << "  arithmetic: subtractions of the 2D stage redone " << r.subtractions_checked
        << ", rounded differently from IEEE by Boost (boostorg/multiprecision#251) " << r.subtractions_misrounded
        << " (shear " << r.misrounded_in_shear << ", edge functions " << r.misrounded_in_edges << ", fallback "
@@ -576,6 +674,7 @@ std::string format_exhaustive_report(const ExhaustiveResult& res) {
         {"first decision mismatch", &r.first_decision_mismatch},
         {"first classification mismatch", &r.first_classification_mismatch},
         {"first GMP mismatch", &r.first_crosscheck_mismatch},
+        {"first single-hit violation", &r.first_single_hit_violation},
     };
     for (const auto& [name, cx] : cxs)
       if (cx->found) os << "  " << name << " (case " << cx->example.index << "): " << cx->detail;

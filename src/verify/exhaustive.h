@@ -22,6 +22,13 @@
 //    cases where both are zero are counted separately).
 //  * claim 3 (fallback exactness): whenever the fallback runs, its edge values have
 //    exactly the sign of the exact edge values (zero exactly when those are zero).
+//  * single hit: a ray whose exact line meets a shared edge between triangles facing the
+//    same way, or the centre of a fan whose triangles all face the same way, is reported
+//    once per crossing (kernels/watertight_single.h claims it; the paper's kernel is its
+//    negative control). A claim where the transform is exact; where it rounds, the kernel
+//    answers for moved vertices and differences are reported apart, as for misses. For
+//    watertight_single every hit is also checked against the displaced-ray rule evaluated
+//    exactly on the P-bit transformed vertices.
 //
 // Negative controls (ExhaustiveVariant other than watertight*) run the same
 // enumeration with deliberately broken tests, to show that the judge can fail.
@@ -39,6 +46,7 @@ namespace wtcheck {
 
 enum class ExhaustiveVariant {
   watertight,              // the kernel with its wide fallback: the paper's algorithm
+  watertight_single,       // kernels/watertight_single.h: the tie-break for exact zeros
   watertight_no_fallback,  // the kernel without the fallback
   strict_edges,            // control: the kernel's arithmetic, but a zero edge value counts as outside
   fma_edges,               // control: edge values as fma(x, y', -fl(y x')), one product unrounded
@@ -142,6 +150,14 @@ struct PrecisionResult {
   Counterexample first_crack, first_false_hit, first_geometric_miss_exact, first_geometric_miss_rounded,
       first_geometric_inner_miss_rounded, first_claim1, first_claim2, first_claim3, first_decision_mismatch, first_classification_mismatch,
       first_crosscheck_mismatch;
+
+  // Rays whose exact line meets a shared edge of two triangles facing the same way or
+  // the centre of a fan facing one way (and no fold or outer boundary); those with an
+  // exact transform not reported once per crossing (violations: part of ok() only for a
+  // variant that claims a single hit), and those with a rounded transform (reported).
+  bool single_hit_claimed = false;
+  std::uint64_t single_hit_checked = 0, single_hit_violations = 0, single_hit_differences_rounded_transform = 0;
+  Counterexample first_single_hit_violation;
 
   // No crack, no claim violated, no harness self-check failed, nothing skipped, and
   // (with a fallback, whose edge signs are exact) no hit outside the transformed triangles.

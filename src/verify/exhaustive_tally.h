@@ -25,6 +25,7 @@ enum CxKind {
   kDecision,
   kClassification,
   kCrosscheck,
+  kSingleHit,
   kCxKinds
 };
 
@@ -40,6 +41,7 @@ inline Counterexample PrecisionResult::* const kCxMember[kCxKinds] = {
     &PrecisionResult::first_decision_mismatch,
     &PrecisionResult::first_classification_mismatch,
     &PrecisionResult::first_crosscheck_mismatch,
+    &PrecisionResult::first_single_hit_violation,
 };
 
 struct SearchTally {
@@ -82,6 +84,9 @@ inline std::uint64_t PrecisionResult::* const kCounters[] = {
     &PrecisionResult::misrounded_in_shear,
     &PrecisionResult::misrounded_in_edges,
     &PrecisionResult::misrounded_in_fallback,
+    &PrecisionResult::single_hit_checked,
+    &PrecisionResult::single_hit_violations,
+    &PrecisionResult::single_hit_differences_rounded_transform,
 };
 
 inline void merge(SearchTally& into, const SearchTally& from) {
@@ -93,6 +98,7 @@ inline void merge(SearchTally& into, const SearchTally& from) {
     into.r.location[l].exact_transform_rays += from.r.location[l].exact_transform_rays;
   }
   into.r.thread_seconds += from.r.thread_seconds;
+  into.r.single_hit_claimed = into.r.single_hit_claimed || from.r.single_hit_claimed;
   for (int k = 0; k < kCxKinds; ++k)
     if (from.seq[k] < into.seq[k]) {
       into.seq[k] = from.seq[k];
