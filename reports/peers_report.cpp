@@ -52,17 +52,22 @@ json peers_to_json(const PeersResult& r) {
 
 std::string peers_markdown(const PeersResult& r) {
   std::string md = fmt::format("# wtcheck peers\n\nseed {}, {} rays per effect (interior_visibility; half as many for "
-                               "exact_closest_hit and grazing_visibility), {} threads, {:.1f} s; build: {} `{}`\n\n",
+                               "exact_closest_hit, grazing_visibility and hit_parity), {} threads, {:.1f} s; build: {} `{}`\n\n",
                                r.seed, group_digits(r.rays), r.threads, r.wall_seconds, r.build.compiler, r.build.flags);
   for (const std::string& s : r.scenes) md += "- " + s + "\n";
   if (!r.interrupted.empty()) md += "\n**Interrupted**: " + md_cell(r.interrupted) + ". The table holds what was judged before.\n";
-  md += "\n| tracer | scene | effect | rays | leaks | wrong closest | false hits | invalid hits | Mrays/s | library |\n"
-        "|---|---|---|--:|--:|--:|--:|--:|--:|---|\n";
+  md += "\n| tracer | scene | effect | rays | leaks | wrong closest | false hits | parity errors (extra, missing) | "
+        "invalid hits | Mrays/s | library |\n"
+        "|---|---|---|--:|--:|--:|--:|--:|--:|--:|---|\n";
   for (const SceneRow& row : r.rows)
-    md += fmt::format("| {}+{} | {} | {} | {} | {} | {} | {} | {} | {:.2f} | {} |\n", md_cell(row.kernel),
+    md += fmt::format("| {}+{} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2f} | {} |\n", md_cell(row.kernel),
                       md_cell(row.traversal), md_cell(row.scene), row.effect, group_digits(row.rays), group_digits(row.leaks),
                       row.judged_closest ? group_digits(row.wrong_closest) : "-",
-                      row.judged_grazing ? group_digits(row.false_hits) : "-", group_digits(row.invalid_hits),
+                      row.judged_grazing ? group_digits(row.false_hits) : "-",
+                      row.judged_parity ? fmt::format("{} ({}, {})", group_digits(row.parity_errors),
+                                                      group_digits(row.extra_hits), group_digits(row.missing_hits))
+                                        : "-",
+                      group_digits(row.invalid_hits),
                       row.rays_per_second() / 1e6, md_cell(row.library.empty() ? "wtcheck" : row.library));
   md += "\nEvery ray caster here passed the positive control of tests/test_adapters.cpp (right triangle and t on "
         "robust hits, no hit on robust misses, leaks through a hole). Saved failing rays: peers.json, `saved`.\n";

@@ -32,6 +32,10 @@ json scene_row_to_json(const SceneRow& row) {
               {"must_hit", row.judged_grazing ? json(row.must_hit) : json(nullptr)},
               {"must_miss", row.judged_grazing ? json(row.must_miss) : json(nullptr)},
               {"false_hits", row.judged_grazing ? json(row.false_hits) : json(nullptr)},
+              {"parity_judged", row.judged_parity ? json(row.parity_judged) : json(nullptr)},
+              {"parity_errors", row.judged_parity ? json(row.parity_errors) : json(nullptr)},
+              {"extra_hits", row.judged_parity ? json(row.extra_hits) : json(nullptr)},
+              {"missing_hits", row.judged_parity ? json(row.missing_hits) : json(nullptr)},
               {"invalid_hits", row.invalid_hits},
               {"library", row.library},
               {"saved_cases", row.saved_cases},
@@ -85,7 +89,9 @@ std::string scene_summary(const SceneResult& r) {
       out += fmt::format("{}:\n{:<24} {:<13} {:>12} {:>10} {:>12} {:>10} {:>10} {}\n", effect, "kernel", "traversal", "rays",
                          "leaks", "rays/s", "boxes/ray", "tris/ray", row.judged_closest ? "wrong_closest t_err_max(ulp)"
                                                                     : row.judged_grazing ? "must_hit must_miss false_hits"
-                                                                                         : "");
+                                                                    : row.effect == "hit_parity"
+                                                                        ? "judged parity_errors extra_hits missing_hits"
+                                                                        : "");
     }
     const double n = row.rays ? double(row.rays) : 1.0;
     const std::string boxes = row.counted ? fmt::format("{:.1f}", double(row.box_tests) / n) : "-";
@@ -93,6 +99,10 @@ std::string scene_summary(const SceneResult& r) {
     std::string extra;
     if (row.judged_closest) extra = fmt::format("{:>13} {:>16}", row.wrong_closest, row.t_error_max_ulps);
     if (row.judged_grazing) extra = fmt::format("{:>8} {:>9} {:>10}", row.must_hit, row.must_miss, row.false_hits);
+    if (row.judged_parity)
+      extra = fmt::format("{:>6} {:>13} {:>10} {:>12}", row.parity_judged, row.parity_errors, row.extra_hits, row.missing_hits);
+    else if (row.effect == "hit_parity")
+      extra = "(cannot list every hit, or culls: not judged)";
     if (row.invalid_hits) extra += fmt::format(" invalid_hits {}", row.invalid_hits);
     out += fmt::format("{:<24} {:<13} {:>12} {:>10} {:>12.0f} {:>10} {:>10} {}\n", row.kernel, row.traversal, row.rays,
                        row.leaks, row.rays_per_second(), boxes, trist, extra);

@@ -67,6 +67,11 @@ SceneResult scene_report_from_json(const json& j, const std::string& file) {
     row.must_hit = r.count_or_null(x, "must_hit", w);
     row.must_miss = r.count_or_null(x, "must_miss", w);
     row.false_hits = r.count_or_null(x, "false_hits", w);
+    row.judged_parity = !r.field(x, "parity_errors", w).is_null();
+    row.parity_judged = r.count_or_null(x, "parity_judged", w);
+    row.parity_errors = r.count_or_null(x, "parity_errors", w);
+    row.extra_hits = r.count_or_null(x, "extra_hits", w);
+    row.missing_hits = r.count_or_null(x, "missing_hits", w);
     row.invalid_hits = r.count(x, "invalid_hits", w);
     row.library = r.text(x, "library", w);
     row.saved_cases = r.count(x, "saved_cases", w);

@@ -44,7 +44,7 @@ target_link_libraries(wtcheck_mesh_files PUBLIC wtcheck::geometry PRIVATE CGAL::
 target_include_directories(wtcheck_mesh_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Scenes: procedural meshes and the effects they declare.
-add_library(wtcheck_scene STATIC scene/meshes.cpp scene/effects.cpp scene/ray_oracle.cpp scene/scene_cases.cpp scene/scene_file.cpp scene/bvh_tracer.cpp
+add_library(wtcheck_scene STATIC scene/meshes.cpp scene/effects.cpp scene/parity_effect.cpp scene/ray_oracle.cpp scene/scene_cases.cpp scene/scene_file.cpp scene/bvh_tracer.cpp
   scene/embree_tracer.cpp scene/abi_tracer.cpp scene/command_tracer.cpp scene/scene_merge.cpp)
 add_library(wtcheck::scene ALIAS wtcheck_scene)
 target_link_libraries(wtcheck_scene PUBLIC wtcheck::bvh wtcheck::results wtcheck::generators wtcheck::oracle wtcheck::mesh_files wtcheck::io fmt::fmt Threads::Threads

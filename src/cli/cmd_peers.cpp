@@ -78,6 +78,9 @@ int run(const PeersOptions& o) {
     const Bvh bvh = build_bvh(soup);
     std::vector<std::unique_ptr<SceneTracer>> tracers;
     tracers.push_back(make_bvh_tracer(bvh, *find_kernel("watertight"), TraversalKind::conservative));
+    // The kernel that reports a shared edge once, and one that is not watertight.
+    tracers.push_back(make_bvh_tracer(bvh, *find_kernel("watertight_single"), TraversalKind::conservative));
+    tracers.push_back(make_bvh_tracer(bvh, *find_kernel("moller_trumbore"), TraversalKind::standard));
     for (const char* k : kSceneKernels) tracers.push_back(make_scene_kernel(k, soup));
     for (const AdapterInfo& a : adapters()) tracers.push_back(a.make(mesh));
     for (const TracerPlugin* p : tracer_plugins()) tracers.push_back(make_user_tracer(*p, mesh));
@@ -114,6 +117,10 @@ int run(const PeersOptions& o) {
                                  row.kernel + "+" + row.traversal, row.rays, row.leaks)
                   << (row.judged_closest ? fmt::format(" {:>6} wrong closest", row.wrong_closest) : "")
                   << (row.judged_grazing ? fmt::format(" {:>6} false hits", row.false_hits) : "")
+                  << (row.judged_parity ? fmt::format(" {:>6} parity errors ({} extra, {} missing)", row.parity_errors,
+                                                      row.extra_hits, row.missing_hits)
+                                        : "")
+                  << (kind == EffectKind::hit_parity && !row.judged_parity ? " (cannot list every hit: not judged)" : "")
                   << (row.invalid_hits ? fmt::format(" {} invalid hits", row.invalid_hits) : "") << "\n";
         res.rows.push_back(std::move(row));
       }

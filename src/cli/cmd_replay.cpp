@@ -74,7 +74,9 @@ int run(const ReplayOptions& o) {
   const auto kind = c.scene ? traversal_from_string(c.scene->traversal) : std::nullopt;
   const auto effect = c.scene ? effect_from_string(c.scene->effect) : std::nullopt;
   if (c.scene && !effect) throw InputError(o.file, "scene.effect", "unknown effect " + quote_input(c.scene->effect));
-  if (kind) {
+  // A hit_parity case needs every hit on the whole scene (its side comes from the whole
+  // mesh): it replays there only.
+  if (kind && *effect != EffectKind::hit_parity) {
     RayAnalysis a;  // the oracle over the case's triangles, as the scene effect judged it
     for (std::size_t i = 0; i < verdicts.size(); ++i) {
       a.triangles.push_back(std::uint32_t(i));
@@ -149,9 +151,10 @@ int run(const ReplayOptions& o) {
     } else {
       fmt::print("whole scene rebuilt, {}+{}{}: {}{}\n", whole->kernel, whole->traversal,
                  whole->library.empty() ? "" : " (" + whole->library + ")",
-                 whole->hit ? fmt::format("hit triangle {} t={}{}", whole->triangle, hex_float(whole->t),
-                                          whole->invalid ? " (invalid)" : "")
-                            : std::string("miss"),
+                 whole->hits ? fmt::format("{} hits{}", *whole->hits, whole->invalid ? " (and invalid ones)" : "")
+                 : whole->hit ? fmt::format("hit triangle {} t={}{}", whole->triangle, hex_float(whole->t),
+                                            whole->invalid ? " (invalid)" : "")
+                              : std::string("miss"),
                  whole->fails_as_recorded ? "  (" + c.scene->finding + ", as recorded)"
                  : whole->finding.empty() ? "  (correct now: the finding does not reproduce)"
                                           : "  (" + whole->finding + ", recorded " + c.scene->finding + ")");

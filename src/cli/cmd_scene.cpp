@@ -228,7 +228,7 @@ int run(const SceneOptions& o) {
     cfg.mesh_hash = mesh_fingerprint(mesh);
     cfg.keep_partial = true;
     for (const auto& t : tracers) cfg.tracers.push_back(t.get());
-    if (es.kind != EffectKind::grazing_visibility) {
+    if (uses_origins(es.kind)) {
       if (es.origin.kind == OriginSpec::Kind::random)
         cfg.origins = random_origins(bvh, es.origin.count, spec.seed, osource, field);
       else

@@ -10,6 +10,7 @@
 #include "kernels/registry.h"
 #include "scene/abi_tracer.h"
 #include "scene/effects.h"
+#include "scene/parity_effect.h"
 #include "scene/ray_oracle.h"
 #include "scene/scene_file.h"
 
@@ -64,6 +65,33 @@ RebuiltTrace replay_on_whole_scene(const Case& c, const std::string& source) {
   if (!tracer) return r;
   r.rebuilt = true;
   r.library = tracer->library();
+  oracle::Stats stats;
+  RayAnalysis a;
+  analyze_ray(bvh, c.ray, stats, a);
+  if (*effect == EffectKind::hit_parity) {
+    // Every hit, judged as the effect judged it.
+    std::vector<TraceResult> listed;
+    if (!tracer->all_hits(c.ray, listed)) {
+      r.rebuilt = false;
+      r.why = "the tracer cannot list every hit";
+      return r;
+    }
+    std::vector<std::uint32_t> at;
+    for (const TraceResult& h : listed) {
+      if (h.triangle >= soup.size() || !(h.t > c.ray.tnear && h.t < c.ray.tfar)) {
+        r.invalid = true;
+        continue;
+      }
+      for (std::uint32_t i = 0; i < bvh.order.size(); ++i)
+        if (bvh.order[i] == h.triangle) at.push_back(i);
+    }
+    r.hit = !at.empty();
+    r.hits = at.size();
+    const ParityVerdict v = judge_parity(bvh, c.ray, a, at, stats);
+    r.finding = v.parity_error ? "parity_error" : "";
+    r.fails_as_recorded = r.finding == rec.finding;
+    return r;
+  }
   KernelStats ks;
   TraversalStats ts;
   const auto h = tracer->trace(c.ray, ts, ks);
@@ -77,9 +105,6 @@ RebuiltTrace replay_on_whole_scene(const Case& c, const std::string& source) {
       for (std::uint32_t i = 0; i < bvh.order.size(); ++i)
         if (bvh.order[i] == h->triangle) at = i;
   }
-  oracle::Stats stats;
-  RayAnalysis a;
-  analyze_ray(bvh, c.ray, stats, a);
   const char* f = judge_ray(*effect, &a, at, tracer->culls_backfaces());
   r.finding = f ? f : (r.invalid ? "invalid_hit" : "");
   r.fails_as_recorded = r.finding == rec.finding;
@@ -97,6 +122,7 @@ nlohmann::json to_json(const RebuiltTrace& r) {
   j["triangle"] = r.hit ? nlohmann::json(r.triangle) : nlohmann::json(nullptr);
   j["t"] = r.hit ? nlohmann::json(hex_float(r.t)) : nlohmann::json(nullptr);
   j["invalid"] = r.invalid;
+  if (r.hits) j["hits"] = *r.hits;
   j["finding"] = r.finding;
   j["fails_as_recorded"] = r.fails_as_recorded;
   return j;

@@ -20,6 +20,7 @@ struct RebuiltTrace {
   bool hit = false, invalid = false;  // an invalid answer is judged as a miss, as in scenes
   std::uint32_t triangle = 0;         // the input triangle index the tracer reported
   float t = 0;
+  std::optional<std::uint64_t> hits;  // hit_parity: how many valid hits the tracer listed
   std::string finding;  // "" when the answer is correct
   bool fails_as_recorded = false;
 };

@@ -10,6 +10,7 @@
 
 #include "generators/rng.h"
 #include "geometry/float_bits.h"
+#include "scene/parity_effect.h"
 #include "scene/ray_oracle.h"
 #include "scene/scene_cases.h"
 
@@ -78,6 +79,26 @@ Ray grazing_ray(const Bvh& bvh, std::uint64_t seed, std::uint64_t i) {
   return Ray{to_float(p - back * dir), to_float(dir), 0.0f, INFINITY};
 }
 
+// A hit_parity ray: from a uniform point of the scene's box grown by a tenth of its size
+// on every side, in a uniformly random direction, over (0, inf).
+Ray parity_ray(const Bvh& bvh, std::uint64_t seed, std::uint64_t i) {
+  Rng r = case_rng(seed, "hit_parity", i);
+  const Aabb& b = bvh.bounds();
+  Vec3f org;
+  for (int k = 0; k < 3; ++k) {
+    const double lo = b.lo[k], hi = b.hi[k], pad = 0.1 * (hi - lo);
+    org[k] = float(r.uniform(lo - pad, hi + pad));
+  }
+  return Ray{org, to_float(random_direction(r)), 0.0f, INFINITY};
+}
+
+// Whether a tracer takes part in hit_parity: it lists every hit and does not cull (a
+// culling tracer's front-face hits have no parity to keep).
+bool judges_parity(const SceneTracer& t, const Ray& probe) {
+  std::vector<TraceResult> out;
+  return !t.culls_backfaces() && t.all_hits(probe, out);
+}
+
 // interior_visibility needs the oracle only for tracers that cull back faces: from inside
 // a closed outward-facing mesh every face is seen from the back, so such a tracer must hit
 // only where a robust front-face hit exists.
@@ -108,6 +129,7 @@ std::string_view to_string(EffectKind e) {
     case EffectKind::interior_visibility: return "interior_visibility";
     case EffectKind::exact_closest_hit: return "exact_closest_hit";
     case EffectKind::grazing_visibility: return "grazing_visibility";
+    case EffectKind::hit_parity: return "hit_parity";
   }
   return "interior_visibility";
 }
@@ -138,12 +160,15 @@ const char* judge_ray(EffectKind kind, const RayAnalysis* a, std::optional<std::
       if (o.must_hit && !hit) return "leak";
       if (o.must_miss && hit) return "false_hit";
       return nullptr;
+    case EffectKind::hit_parity:
+      throw std::invalid_argument("judge_ray: hit_parity judges every hit of a ray (judge_parity)");
   }
   return nullptr;
 }
 
 Ray effect_ray(const EffectConfig& cfg, std::uint64_t i) {
   if (cfg.kind == EffectKind::grazing_visibility) return grazing_ray(*cfg.bvh, cfg.seed, i);
+  if (cfg.kind == EffectKind::hit_parity) return parity_ray(*cfg.bvh, cfg.seed, i);
   // The interior effects share their ray stream, so exact_closest_hit judges the very
   // rays interior_visibility counts leaks on.
   Rng r = case_rng(cfg.seed, "interior_visibility", i);
@@ -155,7 +180,7 @@ EffectResult run_effect(const EffectConfig& cfg) {
   const bool oracle_needed = needs_oracle(cfg);
   if ((oracle_needed || cfg.max_saved > 0) && (!cfg.bvh || cfg.bvh->triangles.empty()))
     throw std::invalid_argument("run_effect: this effect needs the scene's BVH");
-  if (cfg.kind != EffectKind::grazing_visibility && cfg.origins.empty())
+  if (uses_origins(cfg.kind) && cfg.origins.empty())
     throw std::invalid_argument("run_effect: interior effects need at least one origin");
   const std::size_t nt = cfg.tracers.size();
   // Tracers report indices into the input triangles.
@@ -173,12 +198,17 @@ EffectResult run_effect(const EffectConfig& cfg) {
   std::atomic<std::uint64_t> next{std::min(cfg.ray_begin, ray_end)};
   std::mutex error_mutex;
   std::exception_ptr error;
+  std::vector<char> parity_tracer(nt, 0);
+  if (cfg.kind == EffectKind::hit_parity)
+    for (std::size_t c = 0; c < nt; ++c) parity_tracer[c] = judges_parity(*cfg.tracers[c], effect_ray(cfg, 0));
   auto worker = [&](unsigned tid) {
     try {
       std::vector<Ray> rays;
       std::vector<RayAnalysis> analyses;
       std::vector<std::optional<TraceResult>> hits;
       std::vector<char> invalid;
+      std::vector<TraceResult> listed;
+      std::vector<std::uint32_t> listed_at;
       for (;;) {
         const std::uint64_t first = next.fetch_add(kChunk);
         if (first >= ray_end) break;
@@ -188,6 +218,33 @@ EffectResult run_effect(const EffectConfig& cfg) {
         if (oracle_needed) {
           analyses.resize(n);
           for (std::uint64_t i = 0; i < n; ++i) analyze_ray(*cfg.bvh, rays[i], ostats[tid], analyses[i]);
+        }
+        if (cfg.kind == EffectKind::hit_parity) {
+          for (std::size_t step = 0; step < nt; ++step) {
+            const std::size_t c = (step + first / kChunk) % nt;
+            if (!parity_tracer[c]) continue;
+            Tally& tally = tallies[tid][c];
+            SceneRow& row = tally.row;
+            for (std::uint64_t i = 0; i < n; ++i) {
+              const auto t0 = Clock::now();
+              cfg.tracers[c]->all_hits(rays[i], listed);
+              row.seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+              listed_at.clear();
+              for (const TraceResult& h : listed)
+                if (invalid_hit(h, rays[i], triangles)) ++row.invalid_hits;
+                else listed_at.push_back(bvh_index[h.triangle]);
+              ++row.rays;
+              const ParityVerdict v = judge_parity(*cfg.bvh, rays[i], analyses[i], listed_at, ostats[tid]);
+              if (!v.judged) continue;
+              ++row.parity_judged;
+              row.extra_hits += v.extra;
+              row.missing_hits += v.missing;
+              if (!v.parity_error) continue;
+              ++row.parity_errors;
+              if (tally.failures.size() < cfg.max_saved) tally.failures.emplace_back(first + i, "parity_error");
+            }
+          }
+          continue;
         }
         hits.resize(n);
         // Every tracer traces the same rays, one after the other, timed alone; the
@@ -267,6 +324,7 @@ EffectResult run_effect(const EffectConfig& cfg) {
     r.effect = std::string(to_string(cfg.kind));
     r.judged_closest = cfg.kind == EffectKind::exact_closest_hit;
     r.judged_grazing = cfg.kind == EffectKind::grazing_visibility;
+    r.judged_parity = parity_tracer[c] != 0;
     std::vector<std::pair<std::uint64_t, std::string>> failures;
     for (const auto& per_thread : tallies) {
       const SceneRow& t = per_thread[c].row;

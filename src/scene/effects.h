@@ -8,6 +8,10 @@
 //  - grazing_visibility: rays nearly tangent to the surface at sampled points (interior,
 //    edge or vertex of a face; tilted into or out of it by 0 to 1e-2 radians); a ray
 //    with a robust hit must hit, a ray whose every candidate is a robust miss must miss.
+//  - hit_parity: rays from uniform points of the scene's box (grown by a tenth on every
+//    side) in random directions; each tracer that can list every hit and does not cull
+//    is asked for all of them, and their count's parity must be the point's side
+//    (scene/parity_effect.h): parity errors, extra and missing hits.
 // Every effect counts invalid hits (an index out of range, a NaN t, a t outside the
 // ray's range) and judges them as misses. Ray i comes from its own RNG, so counts do not
 // depend on the thread count.
@@ -28,9 +32,13 @@
 
 namespace wtcheck {
 
-enum class EffectKind { interior_visibility, exact_closest_hit, grazing_visibility };
+enum class EffectKind { interior_visibility, exact_closest_hit, grazing_visibility, hit_parity };
 inline constexpr EffectKind kEffects[] = {EffectKind::interior_visibility, EffectKind::exact_closest_hit,
-                                          EffectKind::grazing_visibility};
+                                          EffectKind::grazing_visibility, EffectKind::hit_parity};
+// Whether the effect's rays start at the scene's interior origins.
+inline bool uses_origins(EffectKind e) {
+  return e == EffectKind::interior_visibility || e == EffectKind::exact_closest_hit;
+}
 std::string_view to_string(EffectKind e);
 std::optional<EffectKind> effect_from_string(std::string_view s);
 

@@ -131,11 +131,13 @@ EffectSpec read_effect(const Reader& r, const json& j, const std::string& f) {
   const std::string name = r.string(j["effect"], f + ".effect");
   const auto kind = effect_from_string(name);
   if (!kind)
-    r.fail(f + ".effect", "unknown effect " + quote_input(name) + "; valid: interior_visibility, exact_closest_hit, grazing_visibility");
+    r.fail(f + ".effect", "unknown effect " + quote_input(name) +
+                              "; valid: interior_visibility, exact_closest_hit, grazing_visibility, hit_parity");
   e.kind = *kind;
   if (j.contains("rays")) e.rays = r.count(j["rays"], f + ".rays", 10'000'000'000ull);
   if (j.contains("origin")) {
     if (e.kind == EffectKind::grazing_visibility) r.fail(f + ".origin", "grazing rays start outside the surface: no origin");
+    if (!uses_origins(e.kind)) r.fail(f + ".origin", "hit_parity rays start anywhere in the scene's box: no origin");
     e.origin = read_origin(r, j["origin"], f + ".origin");
   }
   if (j.contains("save")) e.save = std::size_t(r.count(j["save"], f + ".save", 10000, true));

@@ -33,6 +33,11 @@ struct SceneRow {
   // and hits on rays that must miss.
   bool judged_grazing = false;
   std::uint64_t must_hit = 0, must_miss = 0, false_hits = 0;
+  // hit_parity (`judged_parity`: the tracer lists every hit and does not cull): rays whose
+  // point's side was decided, and of them those whose hit count has the wrong parity, more
+  // hits than exact crossings, fewer (the last two where the ray is in general position).
+  bool judged_parity = false;
+  std::uint64_t parity_judged = 0, parity_errors = 0, extra_hits = 0, missing_hits = 0;
   // Answers that cannot be a hit (a triangle index out of range, a NaN t, a t outside
   // (tnear, tfar)): counted here and judged as misses, never trusted.
   std::uint64_t invalid_hits = 0;
@@ -56,6 +61,10 @@ struct SceneRow {
     must_hit += o.must_hit;
     must_miss += o.must_miss;
     false_hits += o.false_hits;
+    parity_judged += o.parity_judged;
+    parity_errors += o.parity_errors;
+    extra_hits += o.extra_hits;
+    missing_hits += o.missing_hits;
     invalid_hits += o.invalid_hits;
     box_tests += o.box_tests;
     triangle_tests += o.triangle_tests;
