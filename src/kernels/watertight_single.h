@@ -60,8 +60,8 @@ std::optional<KernelHit> watertight_single_intersect(const WatertightRay<Real>& 
     if (!displaced_ray_inside<Cull>(e.Uw, e.Vw, e.Ww, e)) return std::nullopt;
     return watertight_finish(e.Uw, e.Vw, e.Ww, Az, Bz, Cz, r.Sz_wide, Wide(r.tnear), Wide(r.tfar));
   }
-  if (!displaced_ray_inside<Cull>(e.U, e.V, e.W, e)) return std::nullopt;
-  return watertight_finish(e.U, e.V, e.W, Az, Bz, Cz, r.Sz, r.tnear, r.tfar);
+  // No zero edge value: the paper's edge test decides exactly as the displaced ray would.
+  return watertight_decide<Real, Cull>(e.U, e.V, e.W, Az, Bz, Cz, r.Sz, r.tnear, r.tfar);
 }
 
 template <class Real, bool Cull>
