@@ -9,6 +9,7 @@
 
 #include "adapters/adapters.h"
 #include "cli_fixture.h"
+#include "scene/effects.h"
 #include "scene/tracer.h"
 
 namespace wtcheck::testing {
@@ -24,16 +25,18 @@ TEST_F(PeersCli, EveryTracerOnEverySceneAndEffectWithSavedRaysBehindFailures) {
   const json j = json::parse(read_file(dir() / "p" / "peers.json"));
   EXPECT_EQ(j.at("format"), "wtcheck-peers/1");
   EXPECT_EQ(j.at("scenes").size(), 4u);
-  // watertight+conservative, the scene kernels, the adapters and the loaded tracer.
-  const std::size_t tracers = 1 + std::size(kSceneKernels) + adapters().size() + 1;
-  EXPECT_EQ(j.at("results").size(), 4 * 3 * tracers);
+  // watertight+conservative, watertight_single+conservative, moller_trumbore+standard, the
+  // scene kernels, the adapters and the loaded tracer, on 4 scenes and 4 effects.
+  const std::size_t tracers = 3 + std::size(kSceneKernels) + adapters().size() + 1;
+  EXPECT_EQ(j.at("results").size(), 4 * std::size(kEffects) * tracers);
   std::size_t nonzero = 0, replayed = 0;
   for (const json& row : j.at("results")) {
     for (const char* k : {"kernel", "traversal", "scene", "effect", "rays", "leaks", "false_hits", "wrong_closest",
                           "invalid_hits", "rays_per_second", "library", "version"})
       EXPECT_TRUE(row.contains(k)) << k << " in " << row.dump();
     auto count = [&](const char* k) { return row.at(k).is_null() ? 0 : row.at(k).get<std::uint64_t>(); };
-    const std::uint64_t bad = count("leaks") + count("false_hits") + count("wrong_closest") + count("invalid_hits");
+    const std::uint64_t bad =
+        count("leaks") + count("false_hits") + count("wrong_closest") + count("invalid_hits") + count("parity_errors");
     if (bad == 0) continue;
     ++nonzero;
     ASSERT_FALSE(row.at("saved").empty()) << row.dump();

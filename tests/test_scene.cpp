@@ -80,6 +80,10 @@ TEST(Effects, SameRowsAndSavedCasesWhateverTheThreadCount) {
       EXPECT_EQ(a.must_hit, b.must_hit) << what;
       EXPECT_EQ(a.must_miss, b.must_miss) << what;
       EXPECT_EQ(a.false_hits, b.false_hits) << what;
+      EXPECT_EQ(a.parity_judged, b.parity_judged) << what;
+      EXPECT_EQ(a.parity_errors, b.parity_errors) << what;
+      EXPECT_EQ(a.extra_hits, b.extra_hits) << what;
+      EXPECT_EQ(a.missing_hits, b.missing_hits) << what;
       EXPECT_EQ(a.t_error_max_ulps, b.t_error_max_ulps) << what;
       EXPECT_EQ(a.t_error_count, b.t_error_count) << what;
       EXPECT_EQ(a.t_error_sum_ulps, b.t_error_sum_ulps) << what;
@@ -87,7 +91,8 @@ TEST(Effects, SameRowsAndSavedCasesWhateverTheThreadCount) {
       EXPECT_EQ(a.box_tests, b.box_tests) << what;
       EXPECT_EQ(a.saved_cases, b.saved_cases) << what;
       ASSERT_EQ(one.saved[i].size(), three.saved[i].size()) << what;
-      EXPECT_EQ(one.saved[i].size(), std::min<std::uint64_t>(5, a.leaks + a.wrong_closest + a.false_hits)) << what;
+      const std::uint64_t found = a.leaks + a.wrong_closest + a.false_hits + a.parity_errors;
+      EXPECT_EQ(one.saved[i].size(), std::min<std::uint64_t>(5, found)) << what;
       for (std::size_t k = 0; k < one.saved[i].size(); ++k) {
         EXPECT_EQ(case_content_hash(one.saved[i][k]), case_content_hash(three.saved[i][k])) << what << " case " << k;
         EXPECT_EQ(case_to_json(one.saved[i][k]), case_to_json(three.saved[i][k])) << what << " case " << k;
@@ -97,11 +102,12 @@ TEST(Effects, SameRowsAndSavedCasesWhateverTheThreadCount) {
         // A saved case is the ray effect_ray shoots at its index.
         EXPECT_EQ(one.saved[i][k].ray, effect_ray(cfg, one.saved[i][k].scene->ray_index)) << what;
       }
-      failures += a.leaks + a.wrong_closest + a.false_hits;
+      failures += found;
       observe(what + " threads 1|3: leaks " + std::to_string(a.leaks) + "|" + std::to_string(b.leaks) + ", wrong_closest " +
               std::to_string(a.wrong_closest) + ", must_hit " + std::to_string(a.must_hit) + ", must_miss " +
               std::to_string(a.must_miss) + ", false_hits " + std::to_string(a.false_hits) + ", t_err_max " +
-              std::to_string(a.t_error_max_ulps) + ", saved " + std::to_string(a.saved_cases));
+              std::to_string(a.t_error_max_ulps) + ", parity_errors " + std::to_string(a.parity_errors) + ", saved " +
+              std::to_string(a.saved_cases));
     }
     EXPECT_EQ(one.oracle.pairs, three.oracle.pairs) << to_string(kind);
     // Plucker fails on this shifted sphere in every effect, so saved cases are compared.
