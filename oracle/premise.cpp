@@ -117,15 +117,21 @@ bool triangle_stage(const Ray& ray, const PremiseVertex* const pv[3], Ops& f) {
   return finite;
 }
 
-// Whether some operation of the whole replay underflowed, exactly (the slow path).
-bool exact_underflow(const Ray& ray, const Triangle& tri) {
+// The whole replay through `Ops`, stage after stage; returns what triangle_stage does.
+template <class Ops>
+bool full_replay(const Ray& ray, const Triangle& tri, Ops& f) {
   const ShearAxes ax = shear_axes(ray.dir);
-  Exact f;
   const PremiseRay s = shear_stage(ray, ax, f);
   PremiseVertex v[3];
   for (int i = 0; i < 3; ++i) v[i] = vertex_stage(ray, ax, s, tri[i], f);
   const PremiseVertex* const pv[3] = {&v[0], &v[1], &v[2]};
-  triangle_stage(ray, pv, f);
+  return triangle_stage(ray, pv, f);
+}
+
+// Whether some operation of the whole replay underflowed, exactly (the slow path).
+bool exact_underflow(const Ray& ray, const Triangle& tri) {
+  Exact f;
+  full_replay(ray, tri, f);
   return f.underflow;
 }
 
@@ -172,14 +178,9 @@ Premise paper_premise(const Ray& ray, const Triangle& tri, const PremiseRay& s, 
 Premise paper_premise(const Ray& ray, const Triangle& tri) {
   // Every stage through the screen, with no shortcut: the reference the staged version
   // with its moderate-range shortcut is tested against.
-  const ShearAxes ax = shear_axes(ray.dir);
   Screen screen;
-  const PremiseRay s = shear_stage(ray, ax, screen);
-  PremiseVertex v[3];
-  for (int i = 0; i < 3; ++i) v[i] = vertex_stage(ray, ax, s, tri[i], screen);
-  const PremiseVertex* const pv[3] = {&v[0], &v[1], &v[2]};
   Premise p;
-  p.overflow = !triangle_stage(ray, pv, screen);
+  p.overflow = !full_replay(ray, tri, screen);
   if (screen.tiny) p.underflow = exact_underflow(ray, tri);
   return p;
 }
