@@ -132,7 +132,7 @@ target_include_directories(wtcheck_verify_claims PRIVATE ${CMAKE_BINARY_DIR}/gen
 
 # Bounded exhaustive verification at reduced precision: the watertight kernel instantiated
 # with 6-, 8- and 11-bit Boost.Multiprecision binary floats on a grid, judged exactly.
-add_library(wtcheck_verify_exhaustive STATIC verify/exhaustive.cpp verify/exhaustive_lattice.cpp)
+add_library(wtcheck_verify_exhaustive STATIC verify/exhaustive.cpp verify/exhaustive_lattice.cpp verify/exhaustive_report.cpp)
 add_library(wtcheck::verify_exhaustive ALIAS wtcheck_verify_exhaustive)
 target_link_libraries(wtcheck_verify_exhaustive PUBLIC wtcheck::geometry Boost::headers PRIVATE gmp Threads::Threads)
 

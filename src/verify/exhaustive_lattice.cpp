@@ -240,6 +240,50 @@ LineContact classify_line(const Patch& p, const IVec& origin, const IVec& dir) {
   return g;
 }
 
+// How many times the exact line crosses the patch, when it meets a shared edge or the
+// fan's centre and nothing where the count is not one per crossing: every shared edge
+// it meets has both triangles facing the same way, the centre (if met) has every
+// triangle facing one way, and it meets no outer edge or vertex. A triangle interior
+// is one crossing, a shared edge one, the centre one. False when there is no such claim.
+bool inner_crossings(const Patch& p, const LineContact& line, int& crossings) {
+  int where[kMaxTris];
+  for (int f = 0; f < p.ntris; ++f) where[f] = containment(line.side[f]);
+  crossings = 0;
+  bool shared_feature = false, center = false;
+  for (int f = 0; f < p.ntris; ++f) {
+    if (where[f] < 0) continue;
+    if (where[f] == 0) {
+      ++crossings;
+      continue;
+    }
+    if (where[f] == 2) {
+      const int k3 = line.side[f][0] != 0 ? 0 : (line.side[f][1] != 0 ? 1 : 2);
+      if (p.faces[f][k3] != p.center) return false;  // an outer vertex
+      center = true;
+      continue;
+    }
+    const int k = line.side[f][0] == 0 ? 0 : (line.side[f][1] == 0 ? 1 : 2);
+    bool found = false;
+    for (int e = 0; e < p.nshared; ++e) {
+      const auto [i, si, j, sj] = p.shared[e];
+      if (!((i == f && si == k) || (j == f && sj == k))) continue;
+      found = true;
+      const int g = i == f ? j : i;
+      if (where[g] != 1 || line.orient[g] != line.orient[f]) return false;  // a fold
+      if (i == f) ++crossings;  // the pair once
+      shared_feature = true;
+    }
+    if (!found) return false;  // an outer edge
+  }
+  if (center) {
+    for (int f = 0; f < p.ntris; ++f)
+      if (line.orient[f] == 0 || line.orient[f] != line.orient[0]) return false;  // a folded centre
+    ++crossings;
+    shared_feature = true;
+  }
+  return shared_feature;
+}
+
 Triangle patch_triangle(const Patch& p, int f) {
   return Triangle{{to_float(p.verts[p.faces[f][0]]), to_float(p.verts[p.faces[f][1]]), to_float(p.verts[p.faces[f][2]])}};
 }

@@ -133,6 +133,11 @@ int containment(const int s[3]);
 // The line of the ray from `origin` (times kQ) along `dir` against the patch, exactly.
 LineContact classify_line(const Patch& p, const IVec& origin, const IVec& dir);
 
+// How many times the exact line crosses the patch, when it meets a shared edge or the fan's
+// centre and nothing where the count is not one per crossing (a fold, an outer edge or
+// vertex); false when there is no such claim (verify/exhaustive.h, "single hit").
+bool inner_crossings(const Patch& p, const LineContact& line, int& crossings);
+
 // Triangle f of the patch in float (exact: every coordinate is a multiple of 1/kQ).
 Triangle patch_triangle(const Patch& p, int f);
 
