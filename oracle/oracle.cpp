@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "oracle/band.h"
+#include "oracle/exact_q.h"
 #include "oracle/frame.h"
 #include "oracle/premise.h"
 
@@ -26,14 +27,12 @@ namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using P3 = K::Point_3;
 using P2 = K::Point_2;
-using Q = CGAL::Exact_rational;
 using I = CGAL::Interval_nt_advanced;  // needs upward rounding: see t_interval
 
 constexpr std::string_view kNames[kCategoryCount] = {
     "interior", "edge", "vertex", "outside", "parallel", "degenerate", "out_of_range"};
 
 int sgn(CGAL::Orientation o) { return int(o); }
-int sgn(const Q& q) { return int(CGAL::sign(q)); }
 
 // Signs every decision needs: degenerate triangle, sign(d.n) and the edge
 // functions U, V, W, with n = (B-A) x (C-A).
@@ -43,13 +42,7 @@ struct Signs {
   int e[3] = {0, 0, 0};
 };
 
-using V3Q = std::array<Q, 3>;
-V3Q to_q(const Vec3f& v) { return {Q(double(v[0])), Q(double(v[1])), Q(double(v[2]))}; }
-V3Q sub(const V3Q& a, const V3Q& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-V3Q crs(const V3Q& a, const V3Q& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Q dt(const V3Q& a, const V3Q& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
 
 // Exact rationals: used when a float difference is not exact in double.
 Signs signs_exact(const Ray& ray, const Triangle& tri) {

@@ -31,11 +31,19 @@ json scene_row_to_json(const SceneRow& row) {
                                         : json(nullptr)},
               {"must_hit", row.judged_grazing ? json(row.must_hit) : json(nullptr)},
               {"must_miss", row.judged_grazing ? json(row.must_miss) : json(nullptr)},
-              {"false_hits", row.judged_grazing ? json(row.false_hits) : json(nullptr)},
+              {"false_hits", row.judged_grazing || row.judged_secondary ? json(row.false_hits) : json(nullptr)},
               {"parity_judged", row.judged_parity ? json(row.parity_judged) : json(nullptr)},
               {"parity_errors", row.judged_parity ? json(row.parity_errors) : json(nullptr)},
               {"extra_hits", row.judged_parity ? json(row.extra_hits) : json(nullptr)},
               {"missing_hits", row.judged_parity ? json(row.missing_hits) : json(nullptr)},
+              {"policy", row.judged_secondary ? json(row.policy) : json(nullptr)},
+              {"direction", row.judged_secondary ? json(row.direction) : json(nullptr)},
+              {"secondary_rays", row.judged_secondary ? json(row.secondary_rays) : json(nullptr)},
+              {"self_hits", row.judged_secondary ? json(row.self_hits) : json(nullptr)},
+              {"skipped_hits", row.judged_secondary ? json(row.skipped_hits) : json(nullptr)},
+              {"missed_hits", row.judged_secondary ? json(row.missed_hits) : json(nullptr)},
+              {"origins_inside", row.judged_secondary ? json(row.origins_inside) : json(nullptr)},
+              {"unspawned", row.judged_secondary ? json(row.unspawned) : json(nullptr)},
               {"invalid_hits", row.invalid_hits},
               {"library", row.library},
               {"saved_cases", row.saved_cases},
@@ -91,6 +99,8 @@ std::string scene_summary(const SceneResult& r) {
                                                                     : row.judged_grazing ? "must_hit must_miss false_hits"
                                                                     : row.effect == "hit_parity"
                                                                         ? "judged parity_errors extra_hits missing_hits"
+                                                                    : row.judged_secondary
+                                                                        ? "direction  policy             self  skipped missed false inside unspawned"
                                                                         : "");
     }
     const double n = row.rays ? double(row.rays) : 1.0;
@@ -99,6 +109,9 @@ std::string scene_summary(const SceneResult& r) {
     std::string extra;
     if (row.judged_closest) extra = fmt::format("{:>13} {:>16}", row.wrong_closest, row.t_error_max_ulps);
     if (row.judged_grazing) extra = fmt::format("{:>8} {:>9} {:>10}", row.must_hit, row.must_miss, row.false_hits);
+    if (row.judged_secondary)
+      extra = fmt::format("{:<10} {:<17} {:>5} {:>8} {:>6} {:>5} {:>6} {:>9}", row.direction, row.policy, row.self_hits,
+                          row.skipped_hits, row.missed_hits, row.false_hits, row.origins_inside, row.unspawned);
     if (row.judged_parity)
       extra = fmt::format("{:>6} {:>13} {:>10} {:>12}", row.parity_judged, row.parity_errors, row.extra_hits, row.missing_hits);
     else if (row.effect == "hit_parity")

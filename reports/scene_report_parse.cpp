@@ -66,12 +66,23 @@ SceneResult scene_report_from_json(const json& j, const std::string& file) {
     row.judged_grazing = !r.field(x, "must_hit", w).is_null();
     row.must_hit = r.count_or_null(x, "must_hit", w);
     row.must_miss = r.count_or_null(x, "must_miss", w);
-    row.false_hits = r.count_or_null(x, "false_hits", w);
+    row.false_hits = r.count_or_null(x, "false_hits", w);  // grazing and secondary rows
     row.judged_parity = !r.field(x, "parity_errors", w).is_null();
     row.parity_judged = r.count_or_null(x, "parity_judged", w);
     row.parity_errors = r.count_or_null(x, "parity_errors", w);
     row.extra_hits = r.count_or_null(x, "extra_hits", w);
     row.missing_hits = r.count_or_null(x, "missing_hits", w);
+    row.judged_secondary = !r.field(x, "policy", w).is_null();
+    if (row.judged_secondary) {
+      row.policy = r.text(x, "policy", w);
+      row.direction = r.text(x, "direction", w);
+    }
+    row.secondary_rays = r.count_or_null(x, "secondary_rays", w);
+    row.self_hits = r.count_or_null(x, "self_hits", w);
+    row.skipped_hits = r.count_or_null(x, "skipped_hits", w);
+    row.missed_hits = r.count_or_null(x, "missed_hits", w);
+    row.origins_inside = r.count_or_null(x, "origins_inside", w);
+    row.unspawned = r.count_or_null(x, "unspawned", w);
     row.invalid_hits = r.count(x, "invalid_hits", w);
     row.library = r.text(x, "library", w);
     row.saved_cases = r.count(x, "saved_cases", w);

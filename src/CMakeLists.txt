@@ -24,7 +24,7 @@ foreach(variant fma fastmath)
 endforeach()
 
 # Reference kernels and their registry (built-ins, flag variants, plugins).
-add_library(wtcheck_kernels STATIC kernels/registry.cpp kernels/plugin_kernel.cpp kernels/command_kernel.cpp
+add_library(wtcheck_kernels STATIC kernels/registry.cpp kernels/hit_point.cpp kernels/plugin_kernel.cpp kernels/command_kernel.cpp
   $<TARGET_OBJECTS:wtcheck_kernels_fma> $<TARGET_OBJECTS:wtcheck_kernels_fastmath>)
 add_library(wtcheck::kernels ALIAS wtcheck_kernels)
 target_link_libraries(wtcheck_kernels PUBLIC wtcheck::geometry PRIVATE wtcheck_io)
@@ -45,7 +45,7 @@ target_include_directories(wtcheck_mesh_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 
 # Scenes: procedural meshes and the effects they declare.
 add_library(wtcheck_scene STATIC scene/meshes.cpp scene/effects.cpp scene/parity_effect.cpp scene/ray_oracle.cpp scene/scene_cases.cpp scene/scene_file.cpp scene/bvh_tracer.cpp
-  scene/embree_tracer.cpp scene/abi_tracer.cpp scene/command_tracer.cpp scene/scene_merge.cpp)
+  scene/embree_tracer.cpp scene/abi_tracer.cpp scene/command_tracer.cpp scene/scene_merge.cpp scene/spawn.cpp scene/secondary_effect.cpp scene/secondary_run.cpp)
 add_library(wtcheck::scene ALIAS wtcheck_scene)
 target_link_libraries(wtcheck_scene PUBLIC wtcheck::bvh wtcheck::results wtcheck::generators wtcheck::oracle wtcheck::mesh_files wtcheck::io fmt::fmt Threads::Threads
   PRIVATE embree)

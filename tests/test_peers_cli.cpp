@@ -27,16 +27,19 @@ TEST_F(PeersCli, EveryTracerOnEverySceneAndEffectWithSavedRaysBehindFailures) {
   EXPECT_EQ(j.at("scenes").size(), 4u);
   // watertight+conservative, watertight_single+conservative, moller_trumbore+standard, the
   // scene kernels, the adapters and the loaded tracer, on 4 scenes and 4 effects.
+  // secondary_visibility has a row per tracer, direction and policy (no tracer here culls).
   const std::size_t tracers = 3 + std::size(kSceneKernels) + adapters().size() + 1;
-  EXPECT_EQ(j.at("results").size(), 4 * std::size(kEffects) * tracers);
+  const std::size_t secondary = std::size(kDefaultDirections) * std::size(kDefaultPolicies);
+  EXPECT_EQ(j.at("results").size(), 4 * ((std::size(kEffects) - 1) + secondary) * tracers);
   std::size_t nonzero = 0, replayed = 0;
   for (const json& row : j.at("results")) {
     for (const char* k : {"kernel", "traversal", "scene", "effect", "rays", "leaks", "false_hits", "wrong_closest",
                           "invalid_hits", "rays_per_second", "library", "version"})
       EXPECT_TRUE(row.contains(k)) << k << " in " << row.dump();
     auto count = [&](const char* k) { return row.at(k).is_null() ? 0 : row.at(k).get<std::uint64_t>(); };
-    const std::uint64_t bad =
-        count("leaks") + count("false_hits") + count("wrong_closest") + count("invalid_hits") + count("parity_errors");
+    const std::uint64_t bad = count("leaks") + count("false_hits") + count("wrong_closest") + count("invalid_hits") +
+                              count("parity_errors") + count("self_hits") + count("skipped_hits") +
+                              count("missed_hits") + count("origins_inside");
     if (bad == 0) continue;
     ++nonzero;
     ASSERT_FALSE(row.at("saved").empty()) << row.dump();

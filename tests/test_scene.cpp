@@ -50,6 +50,8 @@ TEST(Effects, SameRowsAndSavedCasesWhateverTheThreadCount) {
   const Bvh bvh = build_bvh(m.triangles());
   const Tracers t = tracers(bvh, {{"watertight", TraversalKind::standard}, {"plucker", TraversalKind::standard}});
   for (EffectKind kind : kEffects) {
+    // secondary_visibility has a row per tracer, direction and policy: tests/test_secondary.cpp.
+    if (kind == EffectKind::secondary_visibility) continue;
     EffectConfig cfg;
     cfg.kind = kind;
     cfg.bvh = &bvh;

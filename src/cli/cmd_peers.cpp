@@ -93,7 +93,11 @@ int run(const PeersOptions& o) {
       cfg.kind = kind;
       cfg.bvh = &bvh;
       cfg.origins = {centre};
-      cfg.rays = kind == EffectKind::interior_visibility ? res.rays : std::max<std::uint64_t>(1, res.rays / 2);
+      // A secondary sample costs a primary ray, then directions x policies spawned rays and the
+      // exact side's rationals: a hundredth as many primaries.
+      cfg.rays = kind == EffectKind::interior_visibility    ? res.rays
+                 : kind == EffectKind::secondary_visibility ? std::max<std::uint64_t>(1, res.rays / 100)
+                                                            : std::max<std::uint64_t>(1, res.rays / 2);
       cfg.seed = res.seed;
       cfg.threads = res.threads;
       cfg.max_saved = max_saved;
@@ -121,6 +125,10 @@ int run(const PeersOptions& o) {
                                                       row.extra_hits, row.missing_hits)
                                         : "")
                   << (kind == EffectKind::hit_parity && !row.judged_parity ? " (cannot list every hit: not judged)" : "")
+                  << (row.judged_secondary
+                          ? fmt::format(" [{} {}] {} self, {} skipped, {} missed, {} inside", row.policy, row.direction,
+                                        row.self_hits, row.skipped_hits, row.missed_hits, row.origins_inside)
+                          : "")
                   << (row.invalid_hits ? fmt::format(" {} invalid hits", row.invalid_hits) : "") << "\n";
         res.rows.push_back(std::move(row));
       }

@@ -76,7 +76,8 @@ int run(const ReplayOptions& o) {
   if (c.scene && !effect) throw InputError(o.file, "scene.effect", "unknown effect " + quote_input(c.scene->effect));
   // A hit_parity case needs every hit on the whole scene (its side comes from the whole
   // mesh): it replays there only.
-  if (kind && *effect != EffectKind::hit_parity) {
+  // A secondary_visibility case replays its primary ray first: on the whole scene only.
+  if (kind && *effect != EffectKind::hit_parity && *effect != EffectKind::secondary_visibility) {
     RayAnalysis a;  // the oracle over the case's triangles, as the scene effect judged it
     for (std::size_t i = 0; i < verdicts.size(); ++i) {
       a.triangles.push_back(std::uint32_t(i));

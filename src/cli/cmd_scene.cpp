@@ -220,6 +220,8 @@ int run(const SceneOptions& o) {
     cfg.seed = spec.seed;
     cfg.threads = threads;
     cfg.max_saved = es.save;
+    cfg.policies = es.policies;
+    cfg.directions = es.directions;
     const CaseRange slice = shard_range(es.rays, shard.index, shard.count);
     cfg.ray_begin = slice.begin;
     cfg.ray_end = slice.end;

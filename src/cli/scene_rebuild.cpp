@@ -13,6 +13,7 @@
 #include "scene/parity_effect.h"
 #include "scene/ray_oracle.h"
 #include "scene/scene_file.h"
+#include "scene/secondary_effect.h"
 
 namespace wtcheck::cli {
 namespace {
@@ -68,6 +69,39 @@ RebuiltTrace replay_on_whole_scene(const Case& c, const std::string& source) {
   oracle::Stats stats;
   RayAnalysis a;
   analyze_ray(bvh, c.ray, stats, a);
+  if (*effect == EffectKind::secondary_visibility) {
+    // The primary ray, its hit, the recorded secondary direction, the policy's spawn and
+    // the secondary trace, judged as the effect judged them.
+    if (!rec.primary) throw InputError(source, "scene.secondary", "a secondary_visibility case needs its primary ray");
+    const SpawnPolicy policy = parse_spawn_policy(rec.policy, source, "scene.secondary.policy");
+    const SecondaryDirection dir = parse_secondary_direction(rec.direction, source, "scene.secondary.direction");
+    std::vector<std::uint32_t> bvh_index(bvh.order.size());
+    for (std::size_t i = 0; i < bvh.order.size(); ++i) bvh_index[bvh.order[i]] = std::uint32_t(i);
+    KernelStats ks;
+    TraversalStats ts;
+    const auto primary_hit = tracer->trace(*rec.primary, ts, ks);
+    const SecondaryLine line = secondary_line(bvh, bvh_index, *tracer, *rec.primary, primary_hit, dir, c.seed,
+                                              rec.ray_index, c.ray.dir);
+    if (!line.judged) {
+      r.finding = "";
+      r.fails_as_recorded = false;
+      r.why = "the primary ray's hit is not judged on this rebuild";
+      return r;
+    }
+    const SecondarySample s = judge_spawn(bvh, bvh_index, *tracer, line, policy);
+    r.hit = s.hit && !s.invalid_hit;
+    r.invalid = s.invalid_hit;
+    if (s.hit) {
+      r.triangle = s.hit->triangle;
+      r.t = s.hit->t;
+    }
+    r.finding = s.verdict();
+    // The same spawned ray, bit for bit, and the same verdict.
+    const bool same_ray = s.spawned && s.secondary.org == c.ray.org && s.secondary.dir == c.ray.dir &&
+                          s.secondary.tnear == c.ray.tnear;
+    r.fails_as_recorded = same_ray && r.finding == rec.finding;
+    return r;
+  }
   if (*effect == EffectKind::hit_parity) {
     // Every hit, judged as the effect judged it.
     std::vector<TraceResult> listed;

@@ -57,6 +57,10 @@ struct SceneRecord {
   // as JSON text (empty when not recorded) and the fingerprint of the mesh it makes.
   std::string geometry;
   std::string mesh_hash;
+  // secondary_visibility: the primary ray the case's (secondary) ray was spawned from, and
+  // the policy and direction spec it was spawned with.
+  std::optional<Ray> primary;
+  std::string policy, direction;
 };
 
 struct Case {

@@ -52,6 +52,13 @@ json scene_to_json(const SceneRecord& s) {
     j["geometry"] = json::parse(s.geometry);
     j["mesh_hash"] = s.mesh_hash;
   }
+  if (s.primary)
+    j["secondary"] = {{"primary", {{"org", vec_to_json(s.primary->org)},
+                                   {"dir", vec_to_json(s.primary->dir)},
+                                   {"tnear", hex_float(s.primary->tnear)},
+                                   {"tfar", hex_float(s.primary->tfar)}}},
+                      {"policy", s.policy},
+                      {"direction", s.direction}};
   return j;
 }
 
@@ -104,6 +111,21 @@ SceneRecord scene_from_json(const json& j, const std::string& source, std::size_
       throw InputError(source, f + ".mesh_hash", "expected 16 lowercase hex digits");
   } else if (j.contains("mesh_hash")) {
     throw InputError(source, f + ".mesh_hash", "given without scene.geometry");
+  }
+  if (auto sec = j.find("secondary"); sec != j.end()) {
+    const std::string sf = f + ".secondary";
+    const json& pr = require(*sec, "primary", source, sf);
+    Ray p;
+    p.org = parse_vec(require(pr, "org", source, sf + ".primary"), source, sf + ".primary.org");
+    p.dir = parse_vec(require(pr, "dir", source, sf + ".primary"), source, sf + ".primary.dir");
+    if (p.dir == Vec3f()) throw InputError(source, sf + ".primary.dir", "the direction is the zero vector");
+    p.tnear = parse_float_field(require(pr, "tnear", source, sf + ".primary"), source, sf + ".primary.tnear");
+    p.tfar = parse_float_field(require(pr, "tfar", source, sf + ".primary"), source, sf + ".primary.tfar", true);
+    if (!(p.tnear >= 0.0f) || !(p.tfar > p.tnear))
+      throw InputError(source, sf + ".primary", "needs 0 <= tnear < tfar");
+    s.primary = p;
+    s.policy = string_field(*sec, "policy", source, sf);
+    s.direction = string_field(*sec, "direction", source, sf);
   }
   return s;
 }

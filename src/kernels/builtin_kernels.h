@@ -3,6 +3,7 @@
 // other compiler flags (the NAME@fma and NAME@fastmath kernels).
 #pragma once
 
+#include "kernels/hit_point.h"
 #include "kernels/moller_trumbore.h"
 #include "kernels/plucker.h"
 #include "kernels/watertight.h"
@@ -23,14 +24,14 @@ using PluckerFloat = Plucker<float>;
 
 }  // namespace wtcheck
 
-// X(name, algorithm, culls_backfaces, edge probe or nullptr)
+// X(name, algorithm, culls_backfaces, edge probe or nullptr, hit-point bound or nullptr)
 #define WTCHECK_FOR_EACH_BUILTIN_KERNEL(X)                                    \
-  X(watertight, WatertightTwoSided, false, &watertight_probe<true>)           \
-  X(watertight_cull, WatertightCull, true, &watertight_probe<true>)           \
-  X(watertight_nofallback, WatertightNoFallback, false, &watertight_probe<false>) \
-  X(watertight_widefallback, WatertightWideFallback, false, nullptr)           \
-  X(watertight_single, WatertightSingleTwoSided, false, nullptr)              \
-  X(watertight_single_cull, WatertightSingleCull, true, nullptr)              \
-  X(moller_trumbore, MollerTrumboreFloat, false, nullptr)                     \
-  X(moller_trumbore_double, MollerTrumboreDouble, false, nullptr)             \
-  X(plucker, PluckerFloat, false, nullptr)
+  X(watertight, WatertightTwoSided, false, &watertight_probe<true>, &watertight_hit_point_bound)           \
+  X(watertight_cull, WatertightCull, true, &watertight_probe<true>, &watertight_hit_point_bound)           \
+  X(watertight_nofallback, WatertightNoFallback, false, &watertight_probe<false>, &watertight_hit_point_bound) \
+  X(watertight_widefallback, WatertightWideFallback, false, nullptr, &watertight_hit_point_bound)           \
+  X(watertight_single, WatertightSingleTwoSided, false, nullptr, &watertight_hit_point_bound)              \
+  X(watertight_single_cull, WatertightSingleCull, true, nullptr, &watertight_hit_point_bound)              \
+  X(moller_trumbore, MollerTrumboreFloat, false, nullptr, nullptr)                     \
+  X(moller_trumbore_double, MollerTrumboreDouble, false, nullptr, nullptr)             \
+  X(plucker, PluckerFloat, false, nullptr, nullptr)

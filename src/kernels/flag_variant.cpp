@@ -71,7 +71,7 @@ constexpr auto edges_of() {
     return &edges<Probe>;
 }
 
-#define WTCHECK_VARIANT_OPS(name, Algo, culls, probe) \
+#define WTCHECK_VARIANT_OPS(name, Algo, culls, probe, bound) \
   {#name, &Ops<Algo>::prepare, &Ops<Algo>::test, &Ops<Algo>::set_tfar, edges_of<probe>()},
 const wtcheck_variant_kernel_ops kOps[] = {WTCHECK_FOR_EACH_BUILTIN_KERNEL(WTCHECK_VARIANT_OPS)};
 #undef WTCHECK_VARIANT_OPS

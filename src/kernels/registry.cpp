@@ -50,14 +50,14 @@ constexpr Text kText[] = {
     {"plucker", "Plucker-coordinate world-space edge tests in float (Kin and Choi)", kKinChoi1995},
 };
 
-#define WTCHECK_IMPL(name, Algo, culls, probe) const KernelAdapter<Algo> name##_impl;
+#define WTCHECK_IMPL(name, Algo, culls, probe, bound) const KernelAdapter<Algo> name##_impl;
 WTCHECK_FOR_EACH_BUILTIN_KERNEL(WTCHECK_IMPL)
 #undef WTCHECK_IMPL
 
-#define WTCHECK_INFO(name, Algo, culls, probe) {#name, {}, {}, culls, &name##_impl, probe},
+#define WTCHECK_INFO(name, Algo, culls, probe, bound) {#name, {}, {}, culls, &name##_impl, probe, {}, {}, bound},
 KernelInfo kBuiltins[] = {WTCHECK_FOR_EACH_BUILTIN_KERNEL(WTCHECK_INFO)};
 #undef WTCHECK_INFO
-#define WTCHECK_NAME(name, Algo, culls, probe) std::string_view(#name),
+#define WTCHECK_NAME(name, Algo, culls, probe, bound) std::string_view(#name),
 constexpr std::string_view kBuiltinNames[] = {WTCHECK_FOR_EACH_BUILTIN_KERNEL(WTCHECK_NAME)};
 #undef WTCHECK_NAME
 constexpr bool texts_follow_the_kernels() {

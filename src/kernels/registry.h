@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "kernels/edge_probe.h"
+#include "kernels/hit_point.h"
 #include "kernels/kernel.h"
 #include "wtcheck/plugin.h"
 
@@ -28,6 +29,9 @@ struct KernelInfo {
   // a plugin's are its own and unknown to the harness).
   std::string_view flags = {};
   std::string_view source = {};  // a plugin's shared object, else ""
+  // The kernel's claimed error bound for the hit point o + t d (kernels/hit_point.h);
+  // null when it claims none (then the spawn policy normal_bound does not apply).
+  HitPointBound hit_point_bound = nullptr;
 };
 
 // The flag sets the built-in kernels are built again with; a variant's name is NAME@TAG.

@@ -9,6 +9,7 @@ class BvhTracer final : public SceneTracer {
   std::string kernel() const override { return std::string(kernel_.name); }
   std::string traversal() const override { return std::string(to_string(kind_)); }
   bool culls_backfaces() const override { return kernel_.culls_backfaces; }
+  HitPointBound hit_point_bound() const override { return kernel_.hit_point_bound; }
   std::optional<TraceResult> trace(const Ray& ray, TraversalStats& ts, KernelStats& ks) const override {
     const auto h = wtcheck::trace(bvh_, ray, *kernel_.impl, kind_, ks, ts);
     if (!h) return std::nullopt;

@@ -12,6 +12,7 @@
 #include "geometry/float_bits.h"
 #include "scene/parity_effect.h"
 #include "scene/ray_oracle.h"
+#include "scene/sampling.h"
 #include "scene/scene_cases.h"
 
 namespace wtcheck {
@@ -19,20 +20,6 @@ namespace {
 
 constexpr std::uint64_t kChunk = 4096;
 
-// A uniformly random unit direction (rejection from the cube, in double).
-Vec3d random_direction(Rng& r) {
-  for (;;) {
-    const double x = r.uniform(-1, 1), y = r.uniform(-1, 1), z = r.uniform(-1, 1);
-    const double l2 = x * x + y * y + z * z;
-    if (l2 > 1e-4 && l2 <= 1.0) {
-      const double l = std::sqrt(l2);
-      return Vec3d(x / l, y / l, z / l);
-    }
-  }
-}
-
-Vec3f to_float(const Vec3d& v) { return Vec3f(float(v[0]), float(v[1]), float(v[2])); }
-Vec3d to_double(const Vec3f& v) { return Vec3d(v[0], v[1], v[2]); }
 Vec3d unit(const Vec3d& v) {
   const double l = std::sqrt(dot(v, v));
   return Vec3d(v[0] / l, v[1] / l, v[2] / l);
@@ -130,6 +117,7 @@ std::string_view to_string(EffectKind e) {
     case EffectKind::exact_closest_hit: return "exact_closest_hit";
     case EffectKind::grazing_visibility: return "grazing_visibility";
     case EffectKind::hit_parity: return "hit_parity";
+    case EffectKind::secondary_visibility: return "secondary_visibility";
   }
   return "interior_visibility";
 }
@@ -162,6 +150,8 @@ const char* judge_ray(EffectKind kind, const RayAnalysis* a, std::optional<std::
       return nullptr;
     case EffectKind::hit_parity:
       throw std::invalid_argument("judge_ray: hit_parity judges every hit of a ray (judge_parity)");
+    case EffectKind::secondary_visibility:
+      throw std::invalid_argument("judge_ray: secondary_visibility judges spawned rays (judge_spawn)");
   }
   return nullptr;
 }
@@ -169,6 +159,7 @@ const char* judge_ray(EffectKind kind, const RayAnalysis* a, std::optional<std::
 Ray effect_ray(const EffectConfig& cfg, std::uint64_t i) {
   if (cfg.kind == EffectKind::grazing_visibility) return grazing_ray(*cfg.bvh, cfg.seed, i);
   if (cfg.kind == EffectKind::hit_parity) return parity_ray(*cfg.bvh, cfg.seed, i);
+  if (cfg.kind == EffectKind::secondary_visibility) return secondary_primary_ray(*cfg.bvh, cfg.seed, i);
   // The interior effects share their ray stream, so exact_closest_hit judges the very
   // rays interior_visibility counts leaks on.
   Rng r = case_rng(cfg.seed, "interior_visibility", i);
@@ -176,6 +167,7 @@ Ray effect_ray(const EffectConfig& cfg, std::uint64_t i) {
 }
 
 EffectResult run_effect(const EffectConfig& cfg) {
+  if (cfg.kind == EffectKind::secondary_visibility) return run_secondary_effect(cfg);
   using Clock = std::chrono::steady_clock;
   const bool oracle_needed = needs_oracle(cfg);
   if ((oracle_needed || cfg.max_saved > 0) && (!cfg.bvh || cfg.bvh->triangles.empty()))

@@ -12,6 +12,10 @@
 //    side) in random directions; each tracer that can list every hit and does not cull
 //    is asked for all of them, and their count's parity must be the point's side
 //    (scene/parity_effect.h): parity errors, extra and missing hits.
+//  - secondary_visibility: from each primary hit (rays as hit_parity's, their own
+//    stream), secondary rays in declared directions spawned with declared policies and
+//    traced by the same tracer (scene/secondary_effect.h): self hits, skipped hits, origins
+//    inside. One row per tracer, direction and policy; tracers that cull are not judged.
 // Every effect counts invalid hits (an index out of range, a NaN t, a t outside the
 // ray's range) and judges them as misses. Ray i comes from its own RNG, so counts do not
 // depend on the thread count.
@@ -28,13 +32,16 @@
 #include "oracle/oracle.h"
 #include "scene/ray_oracle.h"
 #include "scene/scene_results.h"
+#include "scene/secondary_effect.h"
+#include "scene/spawn.h"
 #include "scene/tracer.h"
 
 namespace wtcheck {
 
-enum class EffectKind { interior_visibility, exact_closest_hit, grazing_visibility, hit_parity };
+enum class EffectKind { interior_visibility, exact_closest_hit, grazing_visibility, hit_parity, secondary_visibility };
 inline constexpr EffectKind kEffects[] = {EffectKind::interior_visibility, EffectKind::exact_closest_hit,
-                                          EffectKind::grazing_visibility, EffectKind::hit_parity};
+                                          EffectKind::grazing_visibility, EffectKind::hit_parity,
+                                          EffectKind::secondary_visibility};
 // Whether the effect's rays start at the scene's interior origins.
 inline bool uses_origins(EffectKind e) {
   return e == EffectKind::interior_visibility || e == EffectKind::exact_closest_hit;
@@ -64,11 +71,15 @@ struct EffectConfig {
   // false: run_effect rethrows its error. true: run_effect returns the rows of what was
   // judged before (each row counts the rays it judged) with `error` set, and saves nothing.
   bool keep_partial = false;
+  // secondary_visibility: the spawn policies and directions (each at least one).
+  std::vector<SpawnPolicy> policies;
+  std::vector<SecondaryDirection> directions;
 };
 
 struct EffectResult {
-  std::vector<SceneRow> rows;              // in the order of `tracers`
-  std::vector<std::vector<Case>> saved;    // per tracer, by ray index
+  // In the order of `tracers` (secondary_visibility: tracer, then direction, then policy).
+  std::vector<SceneRow> rows;
+  std::vector<std::vector<Case>> saved;    // per row, by ray index
   oracle::Stats oracle;
   std::exception_ptr error;  // set only with EffectConfig::keep_partial
 };
@@ -85,6 +96,8 @@ const char* judge_ray(EffectKind kind, const RayAnalysis* a, std::optional<std::
 Ray effect_ray(const EffectConfig& cfg, std::uint64_t i);
 
 EffectResult run_effect(const EffectConfig& cfg);
+// The secondary_visibility part of run_effect (scene/secondary_run.cpp).
+EffectResult run_secondary_effect(const EffectConfig& cfg);
 
 // The shorthand of the paper-table: one interior point, no oracle, nothing saved.
 struct VisibilityConfig {

@@ -125,22 +125,39 @@ OriginSpec read_origin(const Reader& r, const json& j, const std::string& f) {
 }
 
 EffectSpec read_effect(const Reader& r, const json& j, const std::string& f) {
-  r.only_keys(j, f, {"effect", "rays", "origin", "save"});
+  r.only_keys(j, f, {"effect", "rays", "origin", "save", "policies", "directions"});
   EffectSpec e;
   if (!j.contains("effect")) r.fail(f + ".effect", "missing");
   const std::string name = r.string(j["effect"], f + ".effect");
   const auto kind = effect_from_string(name);
   if (!kind)
     r.fail(f + ".effect", "unknown effect " + quote_input(name) +
-                              "; valid: interior_visibility, exact_closest_hit, grazing_visibility, hit_parity");
+                              "; valid: interior_visibility, exact_closest_hit, grazing_visibility, hit_parity, "
+                              "secondary_visibility");
   e.kind = *kind;
   if (j.contains("rays")) e.rays = r.count(j["rays"], f + ".rays", 10'000'000'000ull);
   if (j.contains("origin")) {
     if (e.kind == EffectKind::grazing_visibility) r.fail(f + ".origin", "grazing rays start outside the surface: no origin");
-    if (!uses_origins(e.kind)) r.fail(f + ".origin", "hit_parity rays start anywhere in the scene's box: no origin");
+    if (!uses_origins(e.kind))
+      r.fail(f + ".origin", std::string(to_string(e.kind)) + " rays start anywhere in the scene's box: no origin");
     e.origin = read_origin(r, j["origin"], f + ".origin");
   }
   if (j.contains("save")) e.save = std::size_t(r.count(j["save"], f + ".save", 10000, true));
+  const bool secondary = e.kind == EffectKind::secondary_visibility;
+  for (const char* key : {"policies", "directions"}) {
+    if (!j.contains(key)) continue;
+    const std::string kf = f + "." + key;
+    if (!secondary) r.fail(kf, "applies to secondary_visibility only");
+    if (!j[key].is_array() || j[key].empty()) r.fail(kf, "expected a non-empty array of names");
+    for (std::size_t i = 0; i < j[key].size(); ++i) {
+      const std::string ef = kf + "[" + std::to_string(i) + "]";
+      const std::string text = r.string(j[key][i], ef);
+      if (std::string(key) == "policies") e.policies.push_back(parse_spawn_policy(text, r.source, ef));
+      else e.directions.push_back(parse_secondary_direction(text, r.source, ef));
+    }
+  }
+  if (secondary && e.policies.empty()) e.policies = default_policies();
+  if (secondary && e.directions.empty()) e.directions = default_directions();
   return e;
 }
 

@@ -43,6 +43,10 @@ struct EffectSpec {
   std::uint64_t rays = 1'000'000;
   OriginSpec origin;       // interior effects
   std::size_t save = 8;    // failing rays saved per kernel and traversal
+  // secondary_visibility: "policies" and "directions" (scene/secondary_effect.h's
+  // kDefaultPolicies and kDefaultDirections when a scene does not say).
+  std::vector<SpawnPolicy> policies;
+  std::vector<SecondaryDirection> directions;
 };
 
 struct SceneSpec {

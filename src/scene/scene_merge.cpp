@@ -30,7 +30,8 @@ SceneResult merge_scene_shards(const std::vector<SceneResult>& shards, const std
     same(s.rows.size() == first.rows.size(), files[i], "results");
     for (std::size_t r = 0; r < s.rows.size(); ++r) {
       const SceneRow &a = s.rows[r], &b = first.rows[r];
-      same(a.kernel == b.kernel && a.traversal == b.traversal && a.effect == b.effect && a.max_saved == b.max_saved,
+      same(a.kernel == b.kernel && a.traversal == b.traversal && a.effect == b.effect && a.max_saved == b.max_saved &&
+               a.policy == b.policy && a.direction == b.direction,
            files[i], "results");
     }
     if (s.shard_index >= n) throw InputError(files[i], "shard.index", "is not below shard.count");
@@ -54,6 +55,8 @@ SceneResult merge_scene_shards(const std::vector<SceneResult>& shards, const std
     SceneRow blank;
     blank.kernel = r.kernel, blank.traversal = r.traversal, blank.scene = r.scene, blank.effect = r.effect;
     blank.judged_closest = r.judged_closest, blank.judged_grazing = r.judged_grazing, blank.counted = r.counted;
+    blank.judged_parity = r.judged_parity, blank.judged_secondary = r.judged_secondary;
+    blank.policy = r.policy, blank.direction = r.direction;
     blank.max_saved = r.max_saved;
     blank.library = r.library;
     r = blank;

@@ -38,6 +38,16 @@ struct SceneRow {
   // hits than exact crossings, fewer (the last two where the ray is in general position).
   bool judged_parity = false;
   std::uint64_t parity_judged = 0, parity_errors = 0, extra_hits = 0, missing_hits = 0;
+  // secondary_visibility (`judged_secondary`), one row per tracer, policy and direction:
+  // secondary rays judged (their primary hit lies on its closed triangle and the direction
+  // leaves the plane), hits on the surface at the spawn point, first hits of the exact line
+  // that the spawned ray cannot reach (skipped) or reaches and the tracer misses, hits where
+  // the line meets nothing, origins on the wrong side of the plane, and hits the policy
+  // could not spawn from (normal_bound where the kernel claims no bound).
+  bool judged_secondary = false;
+  std::string policy, direction;
+  std::uint64_t secondary_rays = 0, self_hits = 0, skipped_hits = 0, missed_hits = 0, origins_inside = 0,
+                unspawned = 0;
   // Answers that cannot be a hit (a triangle index out of range, a NaN t, a t outside
   // (tnear, tfar)): counted here and judged as misses, never trusted.
   std::uint64_t invalid_hits = 0;
@@ -65,6 +75,12 @@ struct SceneRow {
     parity_errors += o.parity_errors;
     extra_hits += o.extra_hits;
     missing_hits += o.missing_hits;
+    secondary_rays += o.secondary_rays;
+    self_hits += o.self_hits;
+    skipped_hits += o.skipped_hits;
+    missed_hits += o.missed_hits;
+    origins_inside += o.origins_inside;
+    unspawned += o.unspawned;
     invalid_hits += o.invalid_hits;
     box_tests += o.box_tests;
     triangle_tests += o.triangle_tests;

@@ -44,6 +44,9 @@ class SceneTracer {
   virtual bool counts_tests() const { return true; }
   // Whether the kernel reports front faces only (the oracle's cull-mode obligations apply).
   virtual bool culls_backfaces() const { return false; }
+  // The kernel's claimed error bound for the hit point o + t d (kernels/hit_point.h), or
+  // null: a tracer whose internals are not ours claims none.
+  virtual HitPointBound hit_point_bound() const { return nullptr; }
 };
 
 // The traversal name of tracers that bring their own (users' ray casters).

@@ -1,0 +1,81 @@
+#include "kernels/hit_point.h"
+
+#include <cmath>
+
+#include "kernels/watertight.h"
+
+namespace wtcheck {
+namespace {
+
+constexpr double kEps = 0x1p-24;     // unit roundoff of float
+constexpr double kU = 0x1p-53;       // unit roundoff of double
+constexpr double kEta = 0x1p-150;    // the absolute error of a float product or quotient that underflows
+constexpr double kGrow = 1 + 0x1p-40;  // absorbs the double rounding of the bound's own arithmetic
+
+constexpr double gamma(int n) { return n * kEps / (1 - n * kEps); }
+
+}  // namespace
+
+std::optional<Vec3d> watertight_hit_point_bound(const Ray& ray, const Triangle& tri, float t) {
+  if (!std::isfinite(t)) return std::nullopt;
+  // The kernel's own float values: the same operations under the same flags.
+  const WatertightRay<float> r = watertight_prepare<float>(ray);
+  if (!std::isfinite(r.Sx) || !std::isfinite(r.Sy) || !std::isfinite(r.Sz)) return std::nullopt;
+  KernelStats unused;
+  const WatertightEdges<float> e = watertight_edges<float, false>(r, tri, unused);
+  const Vec3f* rel[3] = {&e.A, &e.B, &e.C};
+  const double x[3] = {e.Ax, e.Bx, e.Cx}, y[3] = {e.Ay, e.By, e.Cy};
+  // Errors of the sheared coordinates against the exact shear of the exact differences:
+  // x = fl(A_x - fl(Sx A_z)) is within g1 |A_x| + g4 |fl(Sx A_z)| + g1 |x| (plus the
+  // underflow of Sx and of the product) of (a_x - Sx* a_z); z = fl(Sz A_z) within g4 |z|.
+  double ex[3], ey[3], ez[3], zbar[3];
+  for (int i = 0; i < 3; ++i) {
+    const float Az = (*rel[i])[r.kz];
+    const double tiny = 4 * kEta * (1 + std::fabs(double(Az)));
+    const float Px = r.Sx * Az, Py = r.Sy * Az, z = r.Sz * Az;
+    if (!std::isfinite(z) || !std::isfinite(x[i]) || !std::isfinite(y[i])) return std::nullopt;
+    ex[i] = gamma(1) * std::fabs((*rel[i])[r.kx]) + gamma(4) * std::fabs(Px) + gamma(1) * std::fabs(x[i]) + tiny;
+    ey[i] = gamma(1) * std::fabs((*rel[i])[r.ky]) + gamma(4) * std::fabs(Py) + gamma(1) * std::fabs(y[i]) + tiny;
+    ez[i] = gamma(4) * std::fabs(z) + tiny;
+    zbar[i] = std::fabs(z) * (1 + gamma(8)) + tiny;  // bounds |z*| and the kernel's z in float or double
+  }
+  // Edge functions e_k = x_a y_b - y_a x_b, (a, b) = (k + 2, k + 1): the kernel's value is
+  // within r (its rounding, in float or after a fallback) of the exact value on the float
+  // coordinates, which is within p (the coordinates' errors) of the exact edge function.
+  double Ubar[3], eU[3], sum_products = 0, sum_pert = 0, det_d = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int a = (k + 2) % 3, b = (k + 1) % 3;
+    const double p1 = x[a] * y[b], p2 = y[a] * x[b];  // exact in double
+    const double rnd = gamma(2) * (std::fabs(p1) + std::fabs(p2)) + 3 * kEta;
+    const double pert = std::fabs(x[a]) * ey[b] + (std::fabs(y[b]) + ey[b]) * ex[a] + std::fabs(y[a]) * ex[b] +
+                        (std::fabs(x[b]) + ex[b]) * ey[a];
+    const double Ud = p1 - p2;
+    Ubar[k] = std::fabs(Ud) * (1 + 2 * kU) + rnd;
+    eU[k] = rnd + pert;
+    sum_pert += pert;
+    sum_products += std::fabs(p1) + std::fabs(p2);
+    det_d += Ud;
+  }
+  // |det*| from below: the double sum's rounding and the coordinates' errors removed.
+  const double det_lo = std::fabs(det_d) - 4 * kU * sum_products - sum_pert;
+  // The kernel's det and T against the exact det* and T*.
+  const double e_det = eU[0] + eU[1] + eU[2] + gamma(2) * (Ubar[0] + Ubar[1] + Ubar[2]);
+  double e_T = 3 * 4 * kEta;
+  for (int k = 0; k < 3; ++k) e_T += gamma(3) * Ubar[k] * zbar[k] + Ubar[k] * ez[k] + zbar[k] * eU[k];
+  if (!(det_lo > 0) || !std::isfinite(e_T) || !std::isfinite(e_det)) return std::nullopt;
+  // t = fl(T fl(1 / det)): within g3 |t| of T / det, which is within
+  // (|T / det| e_det + e_T) / |det*| of t* = T* / det*.
+  const double tau = (std::fabs(double(t)) + kEta) / (1 - gamma(2));
+  const double dt = gamma(3) * std::fabs(double(t)) + kEta + (tau * e_det + e_T) / det_lo;
+  // p_k = fl(o_k + fl(t d_k)) is within g1 (|fl(t d_k)| + |p_k|) of o_k + t d_k.
+  const Vec3f p = ray_hit_point(ray, t);
+  Vec3d delta;
+  for (int k = 0; k < 3; ++k) {
+    const float m = t * ray.dir[k];
+    delta[k] = (gamma(1) * (std::fabs(double(m)) + std::fabs(double(p[k]))) + 2 * kEta + dt * std::fabs(double(ray.dir[k]))) * kGrow;
+    if (!std::isfinite(delta[k])) return std::nullopt;
+  }
+  return delta;
+}
+
+}  // namespace wtcheck

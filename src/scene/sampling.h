@@ -1,0 +1,26 @@
+// Directions the scene effects sample, from a case RNG.
+#pragma once
+
+#include <cmath>
+
+#include "generators/rng.h"
+#include "geometry/vec3.h"
+
+namespace wtcheck {
+
+// A uniformly random unit direction (rejection from the cube, in double).
+inline Vec3d random_direction(Rng& r) {
+  for (;;) {
+    const double x = r.uniform(-1, 1), y = r.uniform(-1, 1), z = r.uniform(-1, 1);
+    const double l2 = x * x + y * y + z * z;
+    if (l2 > 1e-4 && l2 <= 1.0) {
+      const double l = std::sqrt(l2);
+      return Vec3d(x / l, y / l, z / l);
+    }
+  }
+}
+
+inline Vec3f to_float(const Vec3d& v) { return Vec3f(float(v[0]), float(v[1]), float(v[2])); }
+inline Vec3d to_double(const Vec3f& v) { return Vec3d(v[0], v[1], v[2]); }
+
+}  // namespace wtcheck
