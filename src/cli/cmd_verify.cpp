@@ -19,6 +19,7 @@
 #include "verify/pair_claims.h"
 #include "verify/rounding_claims.h"
 #include "verify/scene_claims.h"
+#include "verify/hit_point_claims.h"
 #include "verify/single_hit_claims.h"
 #include "verify/user_kernel_claims.h"
 
@@ -84,6 +85,8 @@ int run(const VerifyOptions& o) {
   ledger.claims.push_back(exhaustive_claim(ex, o.exhaustive));
   std::cerr << "verify: exactly one hit (watertight_single), campaign and exhaustive search...\n";
   ledger.claims.push_back(check_single_hit_claim(ex, o.exhaustive, cases, seed, threads, stage));
+  std::cerr << "verify: hit-point error bounds, exact hit points...\n";
+  for (Claim& c : check_hit_point_claims(cases, rays, seed, threads, stage)) ledger.claims.push_back(std::move(c));
   ledger.claims.push_back(interval_claim());
 
   // Gappa: a claim is proved only when its script is proved and no counterexample stands.
