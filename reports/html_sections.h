@@ -11,6 +11,7 @@ namespace wtcheck::html {
 std::string campaign_sections(const ReportInputs& in);  // the two charts per campaign, its table
 std::string table2_section(const ReportInputs& in);     // paper-table.json and scene reports
 std::string peers_section(const ReportInputs& in);      // peers.json: the ray casters people ship
+std::string secondary_section(const ReportInputs& in);  // secondary_visibility rows: spawn policies
 std::string claims_section(const ReportInputs& in);
 std::string build_section(const ReportInputs& in);
 

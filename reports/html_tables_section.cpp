@@ -74,6 +74,7 @@ std::string scenes_table(const std::vector<ReportDoc>& scenes) {
   std::vector<std::string> configs;
   for (const ReportDoc& d : scenes)
     for (const json& r : d.json.at("results")) {
+      if (!r.at("policy").is_null()) continue;  // secondary rows: their own section
       bool have = false;
       for (const Column& c : columns) have = have || (c.doc == &d && c.effect == s(r, "effect"));
       if (!have) columns.push_back({&d, s(r, "effect")});
@@ -135,7 +136,7 @@ std::string table2_section(const ReportInputs& in) {
 }
 
 std::string claims_section(const ReportInputs& in) {
-  std::string h = "<section id=\"claims\"><h2>5. Claims ledger</h2>";
+  std::string h = "<section id=\"claims\"><h2>6. Claims ledger</h2>";
   if (in.claims.empty())
     return h + missing("a claims.json (\"wtcheck-claims/1\")", "wtcheck verify --out DIR") + "</section>";
   for (const ReportDoc& d : in.claims) {
@@ -179,7 +180,7 @@ std::string claims_section(const ReportInputs& in) {
 }
 
 std::string build_section(const ReportInputs& in) {
-  std::string h = "<section id=\"build\"><h2>6. Build</h2><table class=\"build\"><thead><tr><th>input</th><th>version</th>"
+  std::string h = "<section id=\"build\"><h2>7. Build</h2><table class=\"build\"><thead><tr><th>input</th><th>version</th>"
                   "<th>compiler</th><th>build type</th><th>floating-point flags</th><th>all flags</th></tr></thead><tbody>";
   auto row = [&](const ReportDoc& d) {
     const std::string version = d.json.contains("version") ? xml_escape(s(d.json, "version")) : "-";

@@ -71,6 +71,7 @@ std::string report_html(const ReportInputs& in) {
   h += html::campaign_sections(in);
   h += html::table2_section(in);
   h += html::peers_section(in);
+  h += html::secondary_section(in);
   h += html::claims_section(in);
   h += html::build_section(in);
   h += "</body></html>\n";

@@ -134,12 +134,15 @@ struct Box {
 
 std::string log_scatter(const std::vector<Point>& points, const ScatterStyle& style) {
   constexpr double kW = 940, kH = 500, kLeft = 74, kRight = 700, kTop = 20, kBottom = 436;
-  double lo_x = 1, hi_x = 10, lo_y = style.min_positive_y, hi_y = style.min_positive_y * 10;
-  bool first_x = true;
+  const bool zero_x = style.min_positive_x > 0;
+  double lo_x = zero_x ? style.min_positive_x : 1, hi_x = zero_x ? style.min_positive_x * 10 : 10;
+  double lo_y = style.min_positive_y, hi_y = style.min_positive_y * 10;
+  bool first_x = !zero_x;
   for (const Point& p : points) {
     if (p.x > 0) {
       lo_x = first_x ? p.x : std::min(lo_x, p.x);
       hi_x = first_x ? p.x : std::max(hi_x, p.x);
+      if (zero_x) lo_x = std::min(lo_x, style.min_positive_x);
       first_x = false;
     }
     if (p.y > 0) {
@@ -147,7 +150,8 @@ std::string log_scatter(const std::vector<Point>& points, const ScatterStyle& st
       hi_y = std::max(hi_y, p.y);
     }
   }
-  const LogAxis xa = log_axis(lo_x, hi_x, kLeft, kLeft + 12, kRight - 12);
+  const LogAxis xa = zero_x ? log_axis(lo_x, hi_x, kLeft + 10, kLeft + 40, kRight - 12)
+                            : log_axis(lo_x, hi_x, kLeft, kLeft + 12, kRight - 12);
   const LogAxis ya = log_axis(lo_y, hi_y, kBottom - 10, kBottom - 38, kTop + 6);
   const double height = std::max(kH, kTop + 30 + 15 * double(points.size()));  // room for the legend
   std::string s = fmt::format(
@@ -178,6 +182,10 @@ std::string log_scatter(const std::vector<Point>& points, const ScatterStyle& st
   s += line(kLeft - 5, ya.zero_px, kLeft, ya.zero_px, "axis");
   s += text(kLeft - 8, ya.zero_px + 4, "0", "tick", "end");
   s += line(kLeft, ya.lo_px + 8, kLeft, kTop, "axis");  // broken below: the 0 baseline is not on the log scale
+  if (zero_x) {
+    s += line(xa.zero_px, kTop, xa.zero_px, kBottom, "zero-line");
+    s += text(xa.zero_px, kBottom + 18, "0", "tick", "middle");
+  }
   s += line(kLeft, kBottom, kRight, kBottom, "axis");
   s += text((kLeft + kRight) / 2, kBottom + 40, style.x_title, "axis-title", "middle");
   s += fmt::format("<text class=\"axis-title\" text-anchor=\"middle\" transform=\"translate(18 {:.1f}) rotate(-90)\">{}</text>",
@@ -187,7 +195,7 @@ std::string log_scatter(const std::vector<Point>& points, const ScatterStyle& st
   std::vector<Box> taken;
   std::vector<std::pair<double, double>> at;
   for (const Point& p : points) {
-    const double x = xa.pos(p.x > 0 ? p.x : std::pow(10.0, xa.lo)), y = ya.pos(p.y);
+    const double x = xa.pos(p.x > 0 || zero_x ? p.x : std::pow(10.0, xa.lo)), y = ya.pos(p.y);
     at.emplace_back(x, y);
     taken.push_back({x - 6, y - 6, x + 6, y + 6});
     s += fmt::format("<circle class=\"mark{}\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"5.5\" fill=\"{}\">{}</circle>",
@@ -216,7 +224,7 @@ std::string log_scatter(const std::vector<Point>& points, const ScatterStyle& st
     }
   }
   // The legend: every point by colour, whether or not its label fitted beside it.
-  s += text(kRight + 24, kTop + 4, "kernels", "ptitle");
+  s += text(kRight + 24, kTop + 4, style.legend_title, "ptitle");
   for (std::size_t i = 0; i < points.size(); ++i) {
     const double y = kTop + 22 + double(i) * 15;
     s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4.5\" fill=\"{}\" stroke=\"#333\" stroke-width=\"0.5\"/>",

@@ -46,6 +46,8 @@ struct Point {
 struct ScatterStyle {
   std::string id, x_title, y_title;
   double min_positive_y = 1;
+  double min_positive_x = 0;  // > 0: x may be 0, drawn on a baseline left of the log range
+  std::string legend_title = "kernels";
 };
 
 std::string log_scatter(const std::vector<Point>& points, const ScatterStyle& style);

@@ -132,7 +132,7 @@ std::vector<Claim> check_hit_point_claims(std::uint64_t cases, std::uint64_t ray
     t.add(scene_tally(k, ico, "icosphere", rays, seed));
     Claim c;
     c.id = "hit_point_bound/" + std::string(k.name);
-    c.section = "(beyond the paper; Section 3.3's error terms carried to the hit point)";
+    c.section = "(beyond the paper)";
     c.claim = fmt::format("for every hit {} reports, the exact point p* where the exact ray meets the triangle's plane "
                           "lies in the box of docs/hit_point.md around the computed o + t d",
                           k.name);
