@@ -18,6 +18,8 @@
 namespace wtcheck::cli {
 namespace {
 
+std::string vec_text(const Vec3f& v) { return fmt::format("({}, {}, {})", hex_float(v[0]), hex_float(v[1]), hex_float(v[2])); }
+
 struct ReplayOptions {
   std::string file, kernels = "all";
   bool json = false;
@@ -75,9 +77,9 @@ int run(const ReplayOptions& o) {
   const auto effect = c.scene ? effect_from_string(c.scene->effect) : std::nullopt;
   if (c.scene && !effect) throw InputError(o.file, "scene.effect", "unknown effect " + quote_input(c.scene->effect));
   // A hit_parity case needs every hit on the whole scene (its side comes from the whole
-  // mesh): it replays there only.
-  // A secondary_visibility case replays its primary ray first: on the whole scene only.
-  if (kind && *effect != EffectKind::hit_parity && *effect != EffectKind::secondary_visibility) {
+  // mesh), a secondary_visibility case its primary ray first: they replay there only.
+  const bool leaf_replay = kind && *effect != EffectKind::hit_parity && *effect != EffectKind::secondary_visibility;
+  if (leaf_replay) {
     RayAnalysis a;  // the oracle over the case's triangles, as the scene effect judged it
     for (std::size_t i = 0; i < verdicts.size(); ++i) {
       a.triangles.push_back(std::uint32_t(i));
@@ -134,8 +136,11 @@ int run(const ReplayOptions& o) {
     fmt::print("from scene {}: effect {}, {} with {} traversal, ray {}: {}\n", c.scene->scene, c.scene->effect,
                c.scene->kernel, c.scene->traversal, c.scene->ray_index, c.scene->finding);
     if (!kind) fmt::print("  ({} brings its own traversal: only the kernel tests above replay)\n", c.scene->traversal);
+    if (c.scene->primary)
+      fmt::print("  secondary ray spawned with {} ({}) from the hit of the primary ray org {} dir {}\n", c.scene->policy,
+                 c.scene->direction, vec_text(c.scene->primary->org), vec_text(c.scene->primary->dir));
   }
-  if (kind) {
+  if (leaf_replay) {
     const auto& st = j["scene_trace"];
     fmt::print("through {} over the {} saved leaves:\n", c.scene->traversal, c.scene->leaves.size());
     for (const KernelInfo* k : kernels) {
