@@ -4,11 +4,11 @@
 // `rayTest(from, to, callback)` with a closest-hit callback that records the triangle index
 // (and, for all hits, a callback that records every hit and its triangle).
 //
-// Bullet's ray is a segment: `to = from + L dir` is computed in btVector3 float arithmetic,
-// as its users do, with L the ray's tfar when finite and otherwise twice the distance from
-// the origin to the farthest corner of the mesh's bounding box over |dir| (every point of
-// the mesh lies within it). The hit's t is Bullet's hit fraction times L, in float; a hit
-// counts when tnear < t < tfar. Bullet tests both faces of a triangle (no
+// Bullet's ray is a segment: `from = o + tnear dir` and `to = o + L dir` are computed in
+// btVector3 float arithmetic, as its users do, with L the ray's tfar when finite and
+// otherwise twice the distance from the origin to the farthest corner of the mesh's bounding
+// box over |dir| (every point of the mesh lies within it). The hit's t is tnear plus Bullet's
+// hit fraction times (L - tnear), in float; a hit counts when tnear < t < tfar. Bullet tests both faces of a triangle (no
 // kF_FilterBackfaces). btCollisionWorld::rayTest walks a broadphase whose ray-test stack is
 // a member of the world: calls are serialised with a mutex.
 #include "adapters/bullet.h"
@@ -50,16 +50,19 @@ class BulletTracer final : public SceneTracer {
            " btBvhTriangleMeshShape, btCollisionWorld::rayTest (single precision)";
   }
   std::optional<TraceResult> trace(const Ray& ray, TraversalStats&, KernelStats&) const override {
-    const btVector3 from(ray.org[0], ray.org[1], ray.org[2]), dir(ray.dir[0], ray.dir[1], ray.dir[2]);
+    const btVector3 org(ray.org[0], ray.org[1], ray.org[2]), dir(ray.dir[0], ray.dir[1], ray.dir[2]);
     const btScalar length = std::isfinite(ray.tfar) ? btScalar(ray.tfar) : reach(ray);
-    const btVector3 to = from + dir * length;
+    // The segment from o + tnear d, so that a surface behind tnear does not hide what lies
+    // beyond it (from = o when tnear is 0).
+    const btScalar near = ray.tnear;
+    const btVector3 from = org + dir * near, to = org + dir * length;
     Closest cb(from, to);
     {
       std::lock_guard<std::mutex> lock(mutex_);
       world_->rayTest(from, to, cb);
     }
     if (!cb.hasHit() || cb.triangle < 0) return std::nullopt;
-    const float t = float(cb.m_closestHitFraction * length);
+    const float t = float(near + cb.m_closestHitFraction * (length - near));
     if (!(t > ray.tnear && t < ray.tfar)) return std::nullopt;
     return TraceResult{t, std::uint32_t(cb.triangle)};
   }
@@ -67,16 +70,19 @@ class BulletTracer final : public SceneTracer {
   // the segment (as btCollisionWorld::AllHitsRayResultCallback does, with the triangle).
   bool all_hits(const Ray& ray, std::vector<TraceResult>& out) const override {
     out.clear();
-    const btVector3 from(ray.org[0], ray.org[1], ray.org[2]), dir(ray.dir[0], ray.dir[1], ray.dir[2]);
+    const btVector3 org(ray.org[0], ray.org[1], ray.org[2]), dir(ray.dir[0], ray.dir[1], ray.dir[2]);
     const btScalar length = std::isfinite(ray.tfar) ? btScalar(ray.tfar) : reach(ray);
-    const btVector3 to = from + dir * length;
+    // The segment from o + tnear d, so that a surface behind tnear does not hide what lies
+    // beyond it (from = o when tnear is 0).
+    const btScalar near = ray.tnear;
+    const btVector3 from = org + dir * near, to = org + dir * length;
     All cb;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       world_->rayTest(from, to, cb);
     }
     for (const auto& [triangle, fraction] : cb.hits) {
-      const float t = float(fraction * length);
+      const float t = float(near + fraction * (length - near));
       if (triangle >= 0 && t > ray.tnear && t < ray.tfar) out.push_back(TraceResult{t, std::uint32_t(triangle)});
     }
     return true;

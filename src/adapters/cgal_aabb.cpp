@@ -4,7 +4,7 @@
 // constructed double point (or a segment when the ray lies in a triangle's plane); t is
 // recovered from it as ((p - o) . d) / (d . d) in double and rounded to float. The ray's
 // range is applied to that t: a hit counts when tnear < t < tfar (CGAL's ray starts at its
-// origin and has no far end).
+// origin and has no far end). The query ray starts at o + tnear d.
 #include "adapters/cgal_aabb.h"
 
 #include <CGAL/AABB_traits.h>
@@ -42,25 +42,28 @@ class CgalAabbTracer final : public SceneTracer {
   bool counts_tests() const override { return false; }
   std::string library() const override { return std::string("CGAL ") + CGAL_VERSION_STR + " AABB_tree (Epick)"; }
   std::optional<TraceResult> trace(const Ray& ray, TraversalStats&, KernelStats&) const override {
-    const K::Point_3 o = point(ray.org);
     const K::Vector_3 d(ray.dir[0], ray.dir[1], ray.dir[2]);
-    const auto hit = tree_.first_intersection(K::Ray_3(o, d));
+    const auto hit = tree_.first_intersection(K::Ray_3(start(ray), d));
     if (!hit) return std::nullopt;
     return judged(ray, hit->first, hit->second);
   }
   // `all_intersections` over the same ray.
   bool all_hits(const Ray& ray, std::vector<TraceResult>& out) const override {
     out.clear();
-    const K::Point_3 o = point(ray.org);
     const K::Vector_3 d(ray.dir[0], ray.dir[1], ray.dir[2]);
     std::vector<Tree::Intersection_and_primitive_id<K::Ray_3>::Type> hits;
-    tree_.all_intersections(K::Ray_3(o, d), std::back_inserter(hits));
+    tree_.all_intersections(K::Ray_3(start(ray), d), std::back_inserter(hits));
     for (const auto& h : hits)
       if (const auto r = judged(ray, h.first, h.second)) out.push_back(*r);
     return true;
   }
 
  private:
+  // Where the query starts: o + tnear d, constructed in double (o itself when tnear is 0),
+  // so that a surface behind tnear does not hide what lies beyond it.
+  K::Point_3 start(const Ray& ray) const {
+    return point(ray.org) + double(ray.tnear) * K::Vector_3(ray.dir[0], ray.dir[1], ray.dir[2]);
+  }
   // The intersection as a hit: a point, or the segment of a ray in the triangle's plane
   // (its nearer end); t from it, in the ray's range.
   template <class Object>

@@ -4,11 +4,11 @@
 // osgUtil::LineSegmentIntersector through an osgUtil::IntersectionVisitor per ray, with the
 // float or the double precision hint.
 //
-// OSG's query is a segment: `end = start + L dir` is computed in osg::Vec3d (double), as its
-// users do, with L the ray's tfar when finite and otherwise twice the distance from the
-// origin to the farthest corner of the mesh's bounding box over |dir|. The first
-// intersection (OSG sorts them by ratio) gives the triangle (`primitiveIndex`) and t = ratio
-// times L, rounded to float; a hit counts when tnear < t < tfar. All hits are every
+// OSG's query is a segment from `o + tnear dir` to `o + L dir`, computed in osg::Vec3d
+// (double), as its users do, with L the ray's tfar when finite and otherwise twice the
+// distance from the origin to the farthest corner of the mesh's bounding box over |dir|. The
+// first intersection (OSG sorts them by ratio) gives the triangle (`primitiveIndex`) and
+// t = tnear + ratio (L - tnear), rounded to float; a hit counts when tnear < t < tfar. All hits are every
 // intersection the intersector collected. Each call builds its own
 // intersector and visitor; the scene graph and its kd-tree are only read.
 #include "adapters/osg.h"
@@ -57,7 +57,7 @@ class OsgTracer final : public SceneTracer {
     const auto line = intersect(ray, length);
     if (!line->containsIntersections()) return std::nullopt;
     const osgUtil::LineSegmentIntersector::Intersection& first = line->getFirstIntersection();
-    const float t = float(first.ratio * length);
+    const float t = float(double(ray.tnear) + first.ratio * (length - double(ray.tnear)));
     if (!(t > ray.tnear && t < ray.tfar)) return std::nullopt;
     return TraceResult{t, first.primitiveIndex};
   }
@@ -67,7 +67,7 @@ class OsgTracer final : public SceneTracer {
     double length;
     const auto line = intersect(ray, length);
     for (const auto& hit : line->getIntersections()) {
-      const float t = float(hit.ratio * length);
+      const float t = float(double(ray.tnear) + hit.ratio * (length - double(ray.tnear)));
       if (t > ray.tnear && t < ray.tfar) out.push_back(TraceResult{t, hit.primitiveIndex});
     }
     return true;
@@ -76,9 +76,12 @@ class OsgTracer final : public SceneTracer {
  private:
   // The segment query of one ray; `length` receives L.
   osg::ref_ptr<osgUtil::LineSegmentIntersector> intersect(const Ray& ray, double& length) const {
-    const osg::Vec3d start(ray.org[0], ray.org[1], ray.org[2]), dir(ray.dir[0], ray.dir[1], ray.dir[2]);
+    const osg::Vec3d org(ray.org[0], ray.org[1], ray.org[2]), dir(ray.dir[0], ray.dir[1], ray.dir[2]);
     length = std::isfinite(ray.tfar) ? double(ray.tfar) : reach(ray);
-    osg::ref_ptr<osgUtil::LineSegmentIntersector> line = new osgUtil::LineSegmentIntersector(start, start + dir * length);
+    // From o + tnear d, so that a surface behind tnear does not hide what lies beyond it.
+    const double near = ray.tnear;
+    osg::ref_ptr<osgUtil::LineSegmentIntersector> line =
+        new osgUtil::LineSegmentIntersector(org + dir * near, org + dir * length);
     line->setPrecisionHint(double_ ? osgUtil::Intersector::USE_DOUBLE_CALCULATIONS
                                    : osgUtil::Intersector::USE_FLOAT_CALCULATIONS);
     osgUtil::IntersectionVisitor visitor(line.get());
