@@ -187,6 +187,30 @@ TEST_P(AdapterControl, AllHitsListsEveryRobustHitOnce) {
   all_hits_control(subject.name, subject.make);
 }
 
+// A ray from outside through the sphere's centre, with tnear past the near crossing: every
+// ray caster must report the far crossing (a query that starts at the origin and drops its
+// first hit for being before tnear reports nothing).
+TEST_P(AdapterControl, ARangeStartingPastTheNearSurfaceHitsTheFarOne) {
+  static const std::vector<Subject> all = subjects();
+  const Subject& subject = all.at(GetParam());
+  SCOPED_TRACE(subject.name);
+  const IndexedMesh mesh = uv_sphere(200, 1.0, Vec3d(3, -2, 1));
+  const auto tracer = subject.make(mesh);
+  TraversalStats ts;
+  KernelStats ks;
+  // From x = 0 along +x through the centre: the sphere spans x in [2, 4].
+  const Ray near_only{Vec3f(0.0f, -2.0f, 1.0f), Vec3f(1, 0, 0), 0.0f, INFINITY};
+  const auto first = tracer->trace(near_only, ts, ks);
+  ASSERT_TRUE(first);
+  EXPECT_LT(first->t, 2.5f);
+  Ray past = near_only;
+  past.tnear = 3.0f;
+  const auto far = tracer->trace(past, ts, ks);
+  ASSERT_TRUE(far) << "the far side was hidden by the near one";
+  EXPECT_GT(far->t, 3.5f);
+  EXPECT_LE(far->t, 4.0f);  // the ray meets the equator vertex at x = 4
+}
+
 TEST(BvhTracerControl, AllHitsListsEveryRobustHitOnce) {
   for (TraversalKind t : kTraversals)
     all_hits_control(std::string("watertight+") + std::string(to_string(t)), [t](const IndexedMesh& m) {
