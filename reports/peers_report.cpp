@@ -52,14 +52,15 @@ json peers_to_json(const PeersResult& r) {
 
 std::string peers_markdown(const PeersResult& r) {
   std::string md = fmt::format("# wtcheck peers\n\nseed {}, {} rays per effect (interior_visibility; half as many for "
-                               "exact_closest_hit, grazing_visibility and hit_parity), {} threads, {:.1f} s; build: {} `{}`\n\n",
+                               "exact_closest_hit, grazing_visibility and hit_parity, a hundredth for secondary_visibility), {} threads, {:.1f} s; build: {} `{}`\n\n",
                                r.seed, group_digits(r.rays), r.threads, r.wall_seconds, r.build.compiler, r.build.flags);
   for (const std::string& s : r.scenes) md += "- " + s + "\n";
   if (!r.interrupted.empty()) md += "\n**Interrupted**: " + md_cell(r.interrupted) + ". The table holds what was judged before.\n";
   md += "\n| tracer | scene | effect | rays | leaks | wrong closest | false hits | parity errors (extra, missing) | "
         "invalid hits | Mrays/s | library |\n"
         "|---|---|---|--:|--:|--:|--:|--:|--:|--:|---|\n";
-  for (const SceneRow& row : r.rows)
+  for (const SceneRow& row : r.rows) {
+    if (row.judged_secondary) continue;  // the table below
     md += fmt::format("| {}+{} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2f} | {} |\n", md_cell(row.kernel),
                       md_cell(row.traversal), md_cell(row.scene), row.effect, group_digits(row.rays), group_digits(row.leaks),
                       row.judged_closest ? group_digits(row.wrong_closest) : "-",
@@ -69,6 +70,18 @@ std::string peers_markdown(const PeersResult& r) {
                                         : "-",
                       group_digits(row.invalid_hits),
                       row.rays_per_second() / 1e6, md_cell(row.library.empty() ? "wtcheck" : row.library));
+  }
+  md += "\n## secondary_visibility\n\nA hundredth as many primary rays; from each hit, a secondary ray per direction "
+        "and spawn policy (docs/secondary.md). normal_bound needs the kernel's hit-point bound: unspawned elsewhere.\n\n"
+        "| tracer | scene | direction | policy | secondary rays | self hits | skipped hits | missed hits | false hits | "
+        "origins inside | unspawned | Mrays/s |\n|---|---|---|---|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+  for (const SceneRow& row : r.rows)
+    if (row.judged_secondary)
+      md += fmt::format("| {}+{} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2f} |\n", md_cell(row.kernel),
+                        md_cell(row.traversal), md_cell(row.scene), md_cell(row.direction), md_cell(row.policy),
+                        group_digits(row.secondary_rays), group_digits(row.self_hits), group_digits(row.skipped_hits),
+                        group_digits(row.missed_hits), group_digits(row.false_hits), group_digits(row.origins_inside),
+                        group_digits(row.unspawned), row.rays_per_second() / 1e6);
   md += "\nEvery ray caster here passed the positive control of tests/test_adapters.cpp (right triangle and t on "
         "robust hits, no hit on robust misses, leaks through a hole). Saved failing rays: peers.json, `saved`.\n";
   return md;
