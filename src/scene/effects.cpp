@@ -10,6 +10,7 @@
 
 #include "generators/rng.h"
 #include "geometry/float_bits.h"
+#include "scene/chunked_run.h"
 #include "scene/parity_effect.h"
 #include "scene/ray_oracle.h"
 #include "scene/sampling.h"
@@ -70,13 +71,7 @@ Ray grazing_ray(const Bvh& bvh, std::uint64_t seed, std::uint64_t i) {
 // on every side, in a uniformly random direction, over (0, inf).
 Ray parity_ray(const Bvh& bvh, std::uint64_t seed, std::uint64_t i) {
   Rng r = case_rng(seed, "hit_parity", i);
-  const Aabb& b = bvh.bounds();
-  Vec3f org;
-  for (int k = 0; k < 3; ++k) {
-    const double lo = b.lo[k], hi = b.hi[k], pad = 0.1 * (hi - lo);
-    org[k] = float(r.uniform(lo - pad, hi + pad));
-  }
-  return Ray{org, to_float(random_direction(r)), 0.0f, INFINITY};
+  return ray_from_grown_box(bvh, r);
 }
 
 // Whether a tracer takes part in hit_parity: it lists every hit and does not cull (a
@@ -187,24 +182,21 @@ EffectResult run_effect(const EffectConfig& cfg) {
   std::vector<std::vector<Tally>> tallies(threads, std::vector<Tally>(nt));
   std::vector<oracle::Stats> ostats(threads);
   const std::uint64_t ray_end = std::min(cfg.ray_end, cfg.rays);
-  std::atomic<std::uint64_t> next{std::min(cfg.ray_begin, ray_end)};
-  std::mutex error_mutex;
-  std::exception_ptr error;
   std::vector<char> parity_tracer(nt, 0);
   if (cfg.kind == EffectKind::hit_parity)
     for (std::size_t c = 0; c < nt; ++c) parity_tracer[c] = judges_parity(*cfg.tracers[c], effect_ray(cfg, 0));
-  auto worker = [&](unsigned tid) {
-    try {
-      std::vector<Ray> rays;
-      std::vector<RayAnalysis> analyses;
-      std::vector<std::optional<TraceResult>> hits;
-      std::vector<char> invalid;
-      std::vector<TraceResult> listed;
-      std::vector<std::uint32_t> listed_at;
-      for (;;) {
-        const std::uint64_t first = next.fetch_add(kChunk);
-        if (first >= ray_end) break;
-        const std::uint64_t n = std::min(kChunk, ray_end - first);
+  // Per thread: the chunk's rays, analyses and answers, reused from chunk to chunk.
+  struct Buffers {
+    std::vector<Ray> rays;
+    std::vector<RayAnalysis> analyses;
+    std::vector<std::optional<TraceResult>> hits;
+    std::vector<char> invalid;
+    std::vector<TraceResult> listed;
+    std::vector<std::uint32_t> listed_at;
+  };
+  std::vector<Buffers> buffers(threads);
+  const std::exception_ptr error = run_chunks(threads, cfg.ray_begin, ray_end, kChunk, [&](unsigned tid, std::uint64_t first, std::uint64_t n) {
+        auto& [rays, analyses, hits, invalid, listed, listed_at] = buffers[tid];
         rays.resize(n);
         for (std::uint64_t i = 0; i < n; ++i) rays[i] = effect_ray(cfg, first + i);
         if (oracle_needed) {
@@ -236,7 +228,7 @@ EffectResult run_effect(const EffectConfig& cfg) {
               if (tally.failures.size() < cfg.max_saved) tally.failures.emplace_back(first + i, "parity_error");
             }
           }
-          continue;
+          return;
         }
         hits.resize(n);
         // Every tracer traces the same rays, one after the other, timed alone; the
@@ -289,17 +281,7 @@ EffectResult run_effect(const EffectConfig& cfg) {
             if (tally.failures.size() < cfg.max_saved) tally.failures.emplace_back(first + i, f);
           }
         }
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(error_mutex);
-      if (!error) error = std::current_exception();
-      next = ray_end;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-  worker(0);
-  for (auto& t : pool) t.join();
+      });
   if (error && !cfg.keep_partial) std::rethrow_exception(error);
 
   EffectResult res;

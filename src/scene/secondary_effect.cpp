@@ -154,13 +154,7 @@ std::string SecondarySample::verdict() const {
 
 Ray secondary_primary_ray(const Bvh& bvh, std::uint64_t seed, std::uint64_t i) {
   Rng r = case_rng(seed, "secondary_visibility", i);
-  const Aabb& b = bvh.bounds();
-  Vec3f org;
-  for (int k = 0; k < 3; ++k) {
-    const double lo = b.lo[k], hi = b.hi[k], pad = 0.1 * (hi - lo);
-    org[k] = float(r.uniform(lo - pad, hi + pad));
-  }
-  return Ray{org, to_float(random_direction(r)), 0.0f, INFINITY};
+  return ray_from_grown_box(bvh, r);
 }
 
 SecondaryLine secondary_line(const Bvh& bvh, const std::vector<std::uint32_t>& bvh_index, const SceneTracer& tracer,

@@ -1,11 +1,9 @@
 // run_secondary_effect: the secondary_visibility effect over threads and chunks of primary
 // rays, one row per tracer, direction and policy.
 #include <algorithm>
-#include <atomic>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
+#include "scene/chunked_run.h"
 #include "scene/effects.h"
 #include "scene/ray_oracle.h"
 #include "scene/scene_cases.h"
@@ -54,15 +52,7 @@ EffectResult run_secondary_effect(const EffectConfig& cfg) {
   const unsigned threads = std::max(1u, cfg.threads);
   std::vector<std::vector<Tally>> tallies(threads, std::vector<Tally>(nrows));
   const std::uint64_t ray_end = std::min(cfg.ray_end, cfg.rays);
-  std::atomic<std::uint64_t> next{std::min(cfg.ray_begin, ray_end)};
-  std::mutex error_mutex;
-  std::exception_ptr error;
-  auto worker = [&](unsigned tid) {
-    try {
-      for (;;) {
-        const std::uint64_t first = next.fetch_add(kChunk);
-        if (first >= ray_end) break;
-        const std::uint64_t n = std::min(kChunk, ray_end - first);
+  const std::exception_ptr error = run_chunks(threads, cfg.ray_begin, ray_end, kChunk, [&](unsigned tid, std::uint64_t first, std::uint64_t n) {
         for (std::uint64_t i = first; i < first + n; ++i) {
           const Ray primary = secondary_primary_ray(bvh, cfg.seed, i);
           for (std::size_t j = 0; j < judged.size(); ++j) {
@@ -83,17 +73,7 @@ EffectResult run_secondary_effect(const EffectConfig& cfg) {
             }
           }
         }
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(error_mutex);
-      if (!error) error = std::current_exception();
-      next = ray_end;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-  worker(0);
-  for (auto& t : pool) t.join();
+      });
   if (error && !cfg.keep_partial) std::rethrow_exception(error);
 
   EffectResult res;
