@@ -19,13 +19,16 @@ TEST(HitPointBound, HoldsExactlyOnEveryHitAndTheControlWithoutTheTTermFails) {
   const auto stage = std::filesystem::temp_directory_path() / "wtcheck_hit_point_test";
   std::filesystem::remove_all(stage);
   const std::vector<Claim> claims = check_hit_point_claims(300, 300, 7, 2, stage);
-  ASSERT_EQ(claims.size(), 6u);  // the watertight family
+  ASSERT_EQ(claims.size(), 8u);  // the watertight family and Moller-Trumbore in float and double
   for (const Claim& c : claims) {
     SCOPED_TRACE(c.id);
     EXPECT_GT(c.data.at("hits").get<std::uint64_t>(), 1000u);
     EXPECT_EQ(c.data.at("violations").get<std::uint64_t>(), 0u) << c.result;
-    // The check can fail: the box without t's error misses p* on some hits.
-    EXPECT_GT(c.data.at("control_violations").get<std::uint64_t>(), 0u) << c.result;
+    // The check can fail: the halved box misses p* on some hits, and so does the box without
+    // t's error wherever t is computed in float.
+    EXPECT_GT(c.data.at("half_box_violations").get<std::uint64_t>(), 0u) << c.result;
+    if (c.id != "hit_point_bound/moller_trumbore_double")
+      EXPECT_GT(c.data.at("control_violations").get<std::uint64_t>(), 0u) << c.result;
     EXPECT_LE(c.data.at("max_ratio").get<double>(), 1.0);
     EXPECT_GT(c.data.at("max_ratio").get<double>(), 0.0);
     EXPECT_EQ(to_string(c.status), "holds");

@@ -64,13 +64,15 @@ const SceneRow& row(const EffectResult& r, const std::string& kernel, const std:
 TEST(Secondary, SameRowsAndSavedCasesWhateverTheThreadCount) {
   const std::vector<Triangle> soup = uv_sphere(2000, 1.0, Vec3d(20000, -5000, 3000)).triangles();
   const Bvh bvh = build_bvh(soup);
-  const auto t = tracers(bvh, {{"watertight", TraversalKind::conservative}, {"moller_trumbore", TraversalKind::standard}});
+  const auto t = tracers(bvh, {{"watertight", TraversalKind::conservative},
+                               {"moller_trumbore", TraversalKind::standard},
+                               {"plucker", TraversalKind::standard}});
   EffectConfig cfg = config(bvh, t.list, 700);  // more than two chunks of 256
   cfg.threads = 1;
   const EffectResult one = run_effect(cfg);
   cfg.threads = 3;
   const EffectResult three = run_effect(cfg);
-  ASSERT_EQ(one.rows.size(), 2u * 2 * 3);
+  ASSERT_EQ(one.rows.size(), 3u * 2 * 3);
   ASSERT_EQ(three.rows.size(), one.rows.size());
   for (std::size_t i = 0; i < one.rows.size(); ++i) {
     const SceneRow &a = one.rows[i], &b = three.rows[i];
@@ -99,14 +101,16 @@ TEST(Secondary, SameRowsAndSavedCasesWhateverTheThreadCount) {
     EXPECT_GT(none.self_hits, none.secondary_rays / 4) << k;
     EXPECT_GT(none.origins_inside, none.secondary_rays / 4) << k;
   }
-  // The watertight kernels' box holds p*: moved out by it, no origin is on the wrong side.
-  const SceneRow& nb = row(one, "watertight", "hemisphere", "normal_bound");
-  EXPECT_EQ(nb.origins_inside, 0u);
-  EXPECT_EQ(nb.unspawned, 0u);
-  // Moller-Trumbore claims no bound: normal_bound spawns nothing.
-  const SceneRow& mt = row(one, "moller_trumbore", "reflect", "normal_bound");
-  EXPECT_EQ(mt.unspawned, mt.secondary_rays);
-  EXPECT_EQ(mt.rays, 0u);
+  // The kernels' boxes hold p*: moved out by them, no origin is on the wrong side.
+  for (const char* k : {"watertight", "moller_trumbore"}) {
+    const SceneRow& nb = row(one, k, "hemisphere", "normal_bound");
+    EXPECT_EQ(nb.origins_inside, 0u) << k;
+    EXPECT_EQ(nb.unspawned, 0u) << k;
+  }
+  // The Plucker kernel claims no bound: normal_bound spawns nothing.
+  const SceneRow& pl = row(one, "plucker", "reflect", "normal_bound");
+  EXPECT_EQ(pl.unspawned, pl.secondary_rays);
+  EXPECT_EQ(pl.rays, 0u);
 }
 
 TEST(Secondary, AFixedTminLargerThanTheSlabSkipsItsOtherFace) {

@@ -32,6 +32,6 @@ using PluckerFloat = Plucker<float>;
   X(watertight_widefallback, WatertightWideFallback, false, nullptr, &watertight_hit_point_bound)           \
   X(watertight_single, WatertightSingleTwoSided, false, nullptr, &watertight_hit_point_bound)              \
   X(watertight_single_cull, WatertightSingleCull, true, nullptr, &watertight_hit_point_bound)              \
-  X(moller_trumbore, MollerTrumboreFloat, false, nullptr, nullptr)                     \
-  X(moller_trumbore_double, MollerTrumboreDouble, false, nullptr, nullptr)             \
+  X(moller_trumbore, MollerTrumboreFloat, false, nullptr, &moller_trumbore_hit_point_bound<float>)                     \
+  X(moller_trumbore_double, MollerTrumboreDouble, false, nullptr, &moller_trumbore_hit_point_bound<double>)             \
   X(plucker, PluckerFloat, false, nullptr, nullptr)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "kernels/moller_trumbore.h"
 #include "kernels/watertight.h"
 
 namespace wtcheck {
@@ -14,7 +15,71 @@ constexpr double kGrow = 1 + 0x1p-40;  // absorbs the double rounding of the bou
 
 constexpr double gamma(int n) { return n * kEps / (1 - n * kEps); }
 
+// The box around p = fl(o + fl(t d)) from a bound `dt` on |t - t*|: p_k is within
+// g1 (|fl(t d_k)| + |p_k|) of o_k + t d_k, which is within dt |d_k| of p*_k.
+std::optional<Vec3d> box_from_t_error(const Ray& ray, float t, double dt) {
+  const Vec3f p = ray_hit_point(ray, t);
+  Vec3d delta;
+  for (int k = 0; k < 3; ++k) {
+    const float m = t * ray.dir[k];
+    delta[k] = (gamma(1) * (std::fabs(double(m)) + std::fabs(double(p[k]))) + 2 * kEta + dt * std::fabs(double(ray.dir[k]))) * kGrow;
+    if (!std::isfinite(delta[k])) return std::nullopt;
+  }
+  return delta;
+}
+
+// Unit roundoff and underflow error of the kernel's arithmetic type.
+template <class Real>
+struct Arith;
+template <>
+struct Arith<float> {
+  static constexpr double u = kEps, eta = kEta;
+};
+template <>
+struct Arith<double> {
+  static constexpr double u = kU, eta = 0x1p-1075;
+};
+
 }  // namespace
+
+template <class Real>
+std::optional<Vec3d> moller_trumbore_hit_point_bound(const Ray& ray, const Triangle& tri, float t) {
+  if (!std::isfinite(t)) return std::nullopt;
+  constexpr double u = Arith<Real>::u, eta = Arith<Real>::eta;
+  const auto g = [](int n) { return n * u / (1 - n * u); };
+  using V = Vec3<Real>;
+  // The kernel's own values, by the same operations in Real.
+  const V v0(tri[0]), dir(ray.dir);
+  const V e1 = V(tri[1]) - v0, e2 = V(tri[2]) - v0, s = V(ray.org) - v0;
+  const V p = cross(dir, e2), q = cross(s, e1);
+  const Real det = dot(e1, p), T = dot(e2, q);
+  // Each difference is within g1 of its own magnitude of the exact one; each cross-product
+  // component within g4 of the magnitudes of its two products (rounding and the operands'
+  // errors), each dot product within g3 of its terms plus its operands' errors.
+  const auto a = [](Real x) { return std::fabs(double(x)); };
+  double eP[3], eQ[3], e_det = 12 * eta, e_T = 12 * eta, terms_det = 0, terms_T = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    eP[k] = g(3) * (a(dir[i]) * a(e2[j]) + a(dir[j]) * a(e2[i])) + 3 * eta;  // d is exact: only e2 errs
+    eQ[k] = g(4) * (a(s[i]) * a(e1[j]) + a(s[j]) * a(e1[i])) + 3 * eta;
+    const double Pbar = a(p[k]) + eP[k], Qbar = a(q[k]) + eQ[k];
+    terms_det += a(e1[k]) * a(p[k]);
+    terms_T += a(e2[k]) * a(q[k]);
+    e_det += a(e1[k]) * (eP[k] + g(1) * Pbar);
+    e_T += a(e2[k]) * (eQ[k] + g(1) * Qbar);
+  }
+  e_det += g(3) * terms_det;
+  e_T += g(3) * terms_T;
+  const double det_lo = a(det) - e_det;
+  if (!(det_lo > 0) || !std::isfinite(e_T) || !std::isfinite(e_det)) return std::nullopt;
+  // t = fl(T fl(1 / det)) in Real, then rounded to float: within gt |T / det| of T / det.
+  const double gt = g(2) + (sizeof(Real) > sizeof(float) ? kEps * (1 + g(2)) : 0.0);
+  const double tau = (std::fabs(double(t)) + kEta) / (1 - gt);
+  const double dt = gt * tau + kEta + eta + (tau * e_det + e_T) / det_lo;
+  return box_from_t_error(ray, t, dt);
+}
+template std::optional<Vec3d> moller_trumbore_hit_point_bound<float>(const Ray&, const Triangle&, float);
+template std::optional<Vec3d> moller_trumbore_hit_point_bound<double>(const Ray&, const Triangle&, float);
 
 std::optional<Vec3d> watertight_hit_point_bound(const Ray& ray, const Triangle& tri, float t) {
   if (!std::isfinite(t)) return std::nullopt;
@@ -67,15 +132,7 @@ std::optional<Vec3d> watertight_hit_point_bound(const Ray& ray, const Triangle& 
   // (|T / det| e_det + e_T) / |det*| of t* = T* / det*.
   const double tau = (std::fabs(double(t)) + kEta) / (1 - gamma(2));
   const double dt = gamma(3) * std::fabs(double(t)) + kEta + (tau * e_det + e_T) / det_lo;
-  // p_k = fl(o_k + fl(t d_k)) is within g1 (|fl(t d_k)| + |p_k|) of o_k + t d_k.
-  const Vec3f p = ray_hit_point(ray, t);
-  Vec3d delta;
-  for (int k = 0; k < 3; ++k) {
-    const float m = t * ray.dir[k];
-    delta[k] = (gamma(1) * (std::fabs(double(m)) + std::fabs(double(p[k]))) + 2 * kEta + dt * std::fabs(double(ray.dir[k]))) * kGrow;
-    if (!std::isfinite(delta[k])) return std::nullopt;
-  }
-  return delta;
+  return box_from_t_error(ray, t, dt);
 }
 
 }  // namespace wtcheck

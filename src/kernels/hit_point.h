@@ -30,4 +30,9 @@ using HitPointBound = std::optional<Vec3d> (*)(const Ray& ray, const Triangle& t
 // of the translation, shear, edge functions, determinant, T and t = T / det.
 std::optional<Vec3d> watertight_hit_point_bound(const Ray& ray, const Triangle& tri, float t);
 
+// Moller-Trumbore's bound in `Real` (float or double): the errors of the edges, the two
+// cross products, det = e1 . (d x e2), T = e2 . (s x e1) and t = T / det.
+template <class Real>
+std::optional<Vec3d> moller_trumbore_hit_point_bound(const Ray& ray, const Triangle& tri, float t);
+
 }  // namespace wtcheck

@@ -33,7 +33,7 @@ Vec3d rounding_only(const Ray& ray, float t) {
 }
 
 struct Tally {
-  std::uint64_t hits = 0, unbounded = 0, violations = 0, control_violations = 0;
+  std::uint64_t hits = 0, unbounded = 0, violations = 0, control_violations = 0, half_box_violations = 0;
   double max_ratio = 0.0;
   std::optional<Case> first;  // the first violation (source order)
   void add(const Tally& o) {
@@ -41,6 +41,7 @@ struct Tally {
     unbounded += o.unbounded;
     violations += o.violations;
     control_violations += o.control_violations;
+    half_box_violations += o.half_box_violations;
     max_ratio = std::max(max_ratio, o.max_ratio);
     if (!first && o.first) first = o.first;
   }
@@ -59,6 +60,7 @@ void check(const KernelInfo& k, const Ray& ray, const Triangle& tri, float t, Ta
   }
   const oracle::HitPointCheck c = *oracle::check_hit_point(ray, tri, ray_hit_point(ray, t), *box);
   out.max_ratio = std::max(out.max_ratio, c.ratio);
+  out.half_box_violations += c.ratio > 0.5;  // the claimed box halved would miss p*
   if (!c.inside) {
     ++out.violations;
     if (!out.first) {
@@ -138,19 +140,21 @@ std::vector<Claim> check_hit_point_claims(std::uint64_t cases, std::uint64_t ray
                           k.name);
     c.method = fmt::format(
         "every hit on {} cases of every generator (seed {}) and on {} primary rays of a sphere far from the origin and "
-        "of an icosphere at the origin; p* and the box compared in exact rationals; the same box without its term for "
-        "t's error as the negative control",
+        "of an icosphere at the origin; p* and the box compared in exact rationals; two negative controls, the same "
+        "box without its term for t's error and the box halved, at least one of which must miss p* somewhere",
         cases, seed, rays);
-    const bool control_fails = t.control_violations > 0;
+    const bool control_fails = t.control_violations > 0 || t.half_box_violations > 0;
     c.status = t.violations > 0 ? ClaimStatus::refuted : control_fails ? ClaimStatus::holds : ClaimStatus::measured;
     c.result = fmt::format("{} hits: {} outside the box, {} with no claimed box (det not bounded away from 0), largest "
-                           "error / half-width {:.3g}; the control box misses p* on {} hits",
-                           t.hits, t.violations, t.unbounded, t.max_ratio, t.control_violations);
+                           "error / half-width {:.3g}; the controls miss p* on {} hits (the box without t's error) and "
+                           "{} (the box halved)",
+                           t.hits, t.violations, t.unbounded, t.max_ratio, t.control_violations, t.half_box_violations);
     c.data = {{"hits", t.hits},
               {"violations", t.violations},
               {"unbounded", t.unbounded},
               {"max_ratio", t.max_ratio},
-              {"control_violations", t.control_violations}};
+              {"control_violations", t.control_violations},
+              {"half_box_violations", t.half_box_violations}};
     if (t.first) {
       const std::string rel = fmt::format("hit_point_bound/{}.json", k.name);
       write_file_atomic(stage / rel, case_to_json(*t.first).dump(2) + "\n");

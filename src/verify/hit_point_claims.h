@@ -1,9 +1,10 @@
 // The `hit_point_bound` claims of `wtcheck verify`, one per kernel that claims a hit-point
 // error bound (kernels/hit_point.h, docs/hit_point.md): for every hit the kernel reports on
 // the cases of every generator and on the primary rays of two scenes (a sphere far from the
-// origin, a box), the exact hit point p* lies in the claimed box around o + t d. The same
-// check of the box without the term for t's error is the negative control: it must fail
-// somewhere, or the check could not have failed.
+// origin, an icosphere), the exact hit point p* lies in the claimed box around o + t d. Two
+// negative controls, the box without its term for t's error and the box halved: one of them
+// must fail somewhere, or the check could not have failed (a kernel whose t is nearly exact,
+// as Moller-Trumbore in double, passes the first).
 #pragma once
 
 #include <cstdint>
