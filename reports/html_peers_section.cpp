@@ -34,7 +34,7 @@ std::string peer_table(const ReportDoc& d) {
   std::vector<std::pair<std::string, std::string>> columns;  // scene, effect
   std::vector<std::string> tracers;
   for (const json& r : d.json.at("results")) {
-    if (!r.at("policy").is_null()) continue;  // secondary rows: their own section
+    if (is_secondary_row(r)) continue;  // secondary rows: their own section
     const std::pair col{text(r, "scene"), text(r, "effect")};
     if (std::find(columns.begin(), columns.end(), col) == columns.end()) columns.push_back(col);
     const std::string k = text(r, "kernel") + "+" + text(r, "traversal");

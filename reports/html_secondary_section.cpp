@@ -50,7 +50,7 @@ std::string secondary_section(const ReportInputs& in) {
   for (const auto* docs : {&in.scenes, &in.peers})
     for (const ReportDoc& d : *docs)
       for (const json& r : d.json.at("results"))
-        if (!r.at("policy").is_null()) rows.emplace_back(&d, &r);
+        if (is_secondary_row(r)) rows.emplace_back(&d, &r);
   if (rows.empty())
     return h + missing("a scene report or peers.json with secondary_visibility rows",
                        "wtcheck scene scenes/secondary_far_sphere.json --out DIR") +

@@ -74,7 +74,7 @@ std::string scenes_table(const std::vector<ReportDoc>& scenes) {
   std::vector<std::string> configs;
   for (const ReportDoc& d : scenes)
     for (const json& r : d.json.at("results")) {
-      if (!r.at("policy").is_null()) continue;  // secondary rows: their own section
+      if (is_secondary_row(r)) continue;  // secondary rows: their own section
       bool have = false;
       for (const Column& c : columns) have = have || (c.doc == &d && c.effect == s(r, "effect"));
       if (!have) columns.push_back({&d, s(r, "effect")});

@@ -111,6 +111,15 @@ class Checker {
     count_or_null(row, "false_hits", p);
     count(row, "invalid_hits", p);
     number(row, "rays_per_second", p);
+    // A secondary_visibility row (a string "policy"; null or absent elsewhere, as in files
+    // written before the effect existed) has its direction, scene and counts.
+    if (row.contains("policy")) string_or_null(row, "policy", p);
+    if (is_secondary_row(row)) {
+      for (const char* k : {"direction", "scene"}) string(row, k, p);
+      for (const char* k : {"secondary_rays", "self_hits", "skipped_hits", "missed_hits", "false_hits", "origins_inside",
+                            "unspawned"})
+        count(row, k, p);
+    }
   }
   // Every element of j[key] must be an object; `each` checks one (with its path).
   template <class Each>

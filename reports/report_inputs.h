@@ -31,6 +31,13 @@ struct ReportInputs {
   void append(ReportInputs&& other);
 };
 
+// A scene or peer row of the secondary_visibility effect: its "policy" is a string (null or
+// absent in every other row, and in files written before the effect existed).
+inline bool is_secondary_row(const nlohmann::json& row) {
+  const auto it = row.find("policy");
+  return it != row.end() && it->is_string();
+}
+
 // Each throws InputError naming `source` and the first missing or mistyped field.
 void check_campaign_report(const nlohmann::json& j, const std::string& source);
 void check_scene_report(const nlohmann::json& j, const std::string& source);

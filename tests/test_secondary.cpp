@@ -13,9 +13,13 @@
 
 #include "cli_fixture.h"
 #include "io/case_io.h"
+#include "io/input_error.h"
 #include "scene/effects.h"
 #include "scene/meshes.h"
 #include "scene/scene_file.h"
+#include "report_docs.h"
+#include "reports/report_html.h"
+#include "reports/report_inputs.h"
 #include "scene_test_helpers.h"
 
 namespace wtcheck {
@@ -233,6 +237,26 @@ TEST_F(SecondaryCli, SavedCasesReplayPrimaryAndSecondaryAsRecorded) {
     ++replayed;
   }
   EXPECT_GT(replayed, 2u);
+  // report.html: one point per policy of the scene file (six), and the rows behind them.
+  const std::string html = testing::read_file(dir() / "s" / "report.html");
+  EXPECT_NE(html.find("id=\"secondary-chart\" class=\"chart\" data-marks=\"6\""), std::string::npos);
+  EXPECT_NE(html.find("tmin_scaled:1e-6"), std::string::npos);
+}
+
+TEST(SecondaryReport, RowsWithoutThePolicyKeyAreNotSecondaryAndAMistypedOneIsRefused) {
+  json doc = testing::scene_doc("old", {{"watertight", "standard", "interior_visibility", 100, 0}}, {});
+  ReportInputs in;
+  add_report_json(in, doc, "old.json");  // written before the effect: no "policy" key
+  EXPECT_NE(report_html(in).find("Not among the inputs: a scene report or peers.json with secondary_visibility rows"),
+            std::string::npos);
+  doc["results"][0]["policy"] = "none";  // a secondary row must then carry its counts
+  try {
+    ReportInputs bad;
+    add_report_json(bad, doc, "new.json");
+    ADD_FAILURE() << "a secondary row without its counts was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("results[0].direction"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(SecondaryCli, BadPoliciesAndDirectionsExitTwoNamingTheField) {
