@@ -19,7 +19,7 @@ TEST(HitPointBound, HoldsExactlyOnEveryHitAndTheControlWithoutTheTTermFails) {
   const auto stage = std::filesystem::temp_directory_path() / "wtcheck_hit_point_test";
   std::filesystem::remove_all(stage);
   const std::vector<Claim> claims = check_hit_point_claims(300, 300, 7, 2, stage);
-  ASSERT_EQ(claims.size(), 8u);  // the watertight family and Moller-Trumbore in float and double
+  ASSERT_EQ(claims.size(), 9u);  // every built-in kernel
   for (const Claim& c : claims) {
     SCOPED_TRACE(c.id);
     EXPECT_GT(c.data.at("hits").get<std::uint64_t>(), 1000u);

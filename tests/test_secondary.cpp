@@ -68,9 +68,9 @@ const SceneRow& row(const EffectResult& r, const std::string& kernel, const std:
 TEST(Secondary, SameRowsAndSavedCasesWhateverTheThreadCount) {
   const std::vector<Triangle> soup = uv_sphere(2000, 1.0, Vec3d(20000, -5000, 3000)).triangles();
   const Bvh bvh = build_bvh(soup);
-  const auto t = tracers(bvh, {{"watertight", TraversalKind::conservative},
-                               {"moller_trumbore", TraversalKind::standard},
-                               {"plucker", TraversalKind::standard}});
+  auto t = tracers(bvh, {{"watertight", TraversalKind::conservative}, {"moller_trumbore", TraversalKind::standard}});
+  const auto embree = make_scene_kernel("embree", soup);  // a tracer whose code is not ours: no bound
+  t.list.push_back(embree.get());
   EffectConfig cfg = config(bvh, t.list, 700);  // more than two chunks of 256
   cfg.threads = 1;
   const EffectResult one = run_effect(cfg);
@@ -111,8 +111,8 @@ TEST(Secondary, SameRowsAndSavedCasesWhateverTheThreadCount) {
     EXPECT_EQ(nb.origins_inside, 0u) << k;
     EXPECT_EQ(nb.unspawned, 0u) << k;
   }
-  // The Plucker kernel claims no bound: normal_bound spawns nothing.
-  const SceneRow& pl = row(one, "plucker", "reflect", "normal_bound");
+  // Embree claims no bound: normal_bound spawns nothing.
+  const SceneRow& pl = row(one, "embree", "reflect", "normal_bound");
   EXPECT_EQ(pl.unspawned, pl.secondary_rays);
   EXPECT_EQ(pl.rays, 0u);
 }

@@ -34,4 +34,4 @@ using PluckerFloat = Plucker<float>;
   X(watertight_single_cull, WatertightSingleCull, true, nullptr, &watertight_hit_point_bound)              \
   X(moller_trumbore, MollerTrumboreFloat, false, nullptr, &moller_trumbore_hit_point_bound<float>)                     \
   X(moller_trumbore_double, MollerTrumboreDouble, false, nullptr, &moller_trumbore_hit_point_bound<double>)             \
-  X(plucker, PluckerFloat, false, nullptr, nullptr)
+  X(plucker, PluckerFloat, false, nullptr, &plucker_hit_point_bound<float>)

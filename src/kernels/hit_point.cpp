@@ -79,6 +79,40 @@ std::optional<Vec3d> moller_trumbore_hit_point_bound(const Ray& ray, const Trian
   return box_from_t_error(ray, t, dt);
 }
 template std::optional<Vec3d> moller_trumbore_hit_point_bound<float>(const Ray&, const Triangle&, float);
+
+template <class Real>
+std::optional<Vec3d> plucker_hit_point_bound(const Ray& ray, const Triangle& tri, float t) {
+  if (!std::isfinite(t)) return std::nullopt;
+  constexpr double u = Arith<Real>::u, eta = Arith<Real>::eta;
+  const auto g = [](int n) { return n * u / (1 - n * u); };
+  using V = Vec3<Real>;
+  // The kernel's own values: n = (b - a) x (c - a), t = (n . (a - o)) / (n . d).
+  const V a0(tri[0]), dir(ray.dir);
+  const V e1 = V(tri[1]) - a0, e2 = V(tri[2]) - a0, w = a0 - V(ray.org);
+  const V n = cross(e1, e2);
+  const Real num = dot(n, w), den = dot(n, dir);
+  const auto m = [](Real x) { return std::fabs(double(x)); };
+  double e_num = 12 * eta, e_den = 12 * eta, terms_num = 0, terms_den = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    // Both edges err by g1: a component of n is within g4 of its two products.
+    const double eN = g(4) * (m(e1[i]) * m(e2[j]) + m(e1[j]) * m(e2[i])) + 3 * eta;
+    terms_num += m(n[k]) * m(w[k]);
+    terms_den += m(n[k]) * m(dir[k]);
+    e_num += g(1) * m(n[k]) * m(w[k]) + (1 + g(1)) * m(w[k]) * eN;  // w errs by g1, n by eN
+    e_den += m(dir[k]) * eN;                                          // d is exact
+  }
+  e_num += g(3) * terms_num;
+  e_den += g(3) * terms_den;
+  const double den_lo = m(den) - e_den;
+  if (!(den_lo > 0) || !std::isfinite(e_num) || !std::isfinite(e_den)) return std::nullopt;
+  // t = fl(num / den) in Real, then rounded to float.
+  const double gt = g(1) + (sizeof(Real) > sizeof(float) ? kEps * (1 + g(1)) : 0.0);
+  const double tau = (std::fabs(double(t)) + kEta) / (1 - gt);
+  const double dt = gt * tau + kEta + eta + (tau * e_den + e_num) / den_lo;
+  return box_from_t_error(ray, t, dt);
+}
+template std::optional<Vec3d> plucker_hit_point_bound<float>(const Ray&, const Triangle&, float);
 template std::optional<Vec3d> moller_trumbore_hit_point_bound<double>(const Ray&, const Triangle&, float);
 
 std::optional<Vec3d> watertight_hit_point_bound(const Ray& ray, const Triangle& tri, float t) {

@@ -35,4 +35,9 @@ std::optional<Vec3d> watertight_hit_point_bound(const Ray& ray, const Triangle& 
 template <class Real>
 std::optional<Vec3d> moller_trumbore_hit_point_bound(const Ray& ray, const Triangle& tri, float t);
 
+// The Plucker kernel's bound: its t comes from the plane equation, n . (a - o) / (n . d)
+// with n = (b - a) x (c - a), whatever its edge tests decided.
+template <class Real>
+std::optional<Vec3d> plucker_hit_point_bound(const Ray& ray, const Triangle& tri, float t);
+
 }  // namespace wtcheck
