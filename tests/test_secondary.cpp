@@ -237,9 +237,9 @@ TEST_F(SecondaryCli, SavedCasesReplayPrimaryAndSecondaryAsRecorded) {
     ++replayed;
   }
   EXPECT_GT(replayed, 2u);
-  // report.html: one point per policy of the scene file (six), and the rows behind them.
+  // report.html: one point per policy of the scene file (seven), and the rows behind them.
   const std::string html = testing::read_file(dir() / "s" / "report.html");
-  EXPECT_NE(html.find("id=\"secondary-chart\" class=\"chart\" data-marks=\"6\""), std::string::npos);
+  EXPECT_NE(html.find("id=\"secondary-chart\" class=\"chart\" data-marks=\"7\""), std::string::npos);
   EXPECT_NE(html.find("tmin_scaled:1e-6"), std::string::npos);
 }
 
