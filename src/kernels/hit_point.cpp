@@ -28,6 +28,17 @@ std::optional<Vec3d> box_from_t_error(const Ray& ray, float t, double dt) {
   return delta;
 }
 
+// |t - t*| for a t the kernel computed as num / den, rounded with relative error at most
+// `gt` (and `eta` when tiny), where |num - num*| <= e_num, |den - den*| <= e_den and
+// |den*| >= den_lo > 0: t is within gt tau + eta of num / den (tau >= |num / den|), which is
+// within (tau e_den + e_num) / den_lo of num* / den*. nullopt when den_lo is not positive or
+// an error is not finite (no claim for the hit).
+std::optional<double> quotient_error(float t, double gt, double eta, double e_num, double e_den, double den_lo) {
+  if (!(den_lo > 0) || !std::isfinite(e_num) || !std::isfinite(e_den)) return std::nullopt;
+  const double tau = (std::fabs(double(t)) + kEta) / (1 - gt);
+  return gt * tau + kEta + eta + (tau * e_den + e_num) / den_lo;
+}
+
 // Unit roundoff and underflow error of the kernel's arithmetic type.
 template <class Real>
 struct Arith;
@@ -70,13 +81,10 @@ std::optional<Vec3d> moller_trumbore_hit_point_bound(const Ray& ray, const Trian
   }
   e_det += g(3) * terms_det;
   e_T += g(3) * terms_T;
-  const double det_lo = a(det) - e_det;
-  if (!(det_lo > 0) || !std::isfinite(e_T) || !std::isfinite(e_det)) return std::nullopt;
-  // t = fl(T fl(1 / det)) in Real, then rounded to float: within gt |T / det| of T / det.
+  // t = fl(T fl(1 / det)) in Real, then rounded to float.
   const double gt = g(2) + (sizeof(Real) > sizeof(float) ? kEps * (1 + g(2)) : 0.0);
-  const double tau = (std::fabs(double(t)) + kEta) / (1 - gt);
-  const double dt = gt * tau + kEta + eta + (tau * e_det + e_T) / det_lo;
-  return box_from_t_error(ray, t, dt);
+  const std::optional<double> dt = quotient_error(t, gt, eta, e_T, e_det, a(det) - e_det);
+  return dt ? box_from_t_error(ray, t, *dt) : std::nullopt;
 }
 template std::optional<Vec3d> moller_trumbore_hit_point_bound<float>(const Ray&, const Triangle&, float);
 
@@ -104,13 +112,10 @@ std::optional<Vec3d> plucker_hit_point_bound(const Ray& ray, const Triangle& tri
   }
   e_num += g(3) * terms_num;
   e_den += g(3) * terms_den;
-  const double den_lo = m(den) - e_den;
-  if (!(den_lo > 0) || !std::isfinite(e_num) || !std::isfinite(e_den)) return std::nullopt;
   // t = fl(num / den) in Real, then rounded to float.
   const double gt = g(1) + (sizeof(Real) > sizeof(float) ? kEps * (1 + g(1)) : 0.0);
-  const double tau = (std::fabs(double(t)) + kEta) / (1 - gt);
-  const double dt = gt * tau + kEta + eta + (tau * e_den + e_num) / den_lo;
-  return box_from_t_error(ray, t, dt);
+  const std::optional<double> dt = quotient_error(t, gt, eta, e_num, e_den, m(den) - e_den);
+  return dt ? box_from_t_error(ray, t, *dt) : std::nullopt;
 }
 template std::optional<Vec3d> plucker_hit_point_bound<float>(const Ray&, const Triangle&, float);
 template std::optional<Vec3d> moller_trumbore_hit_point_bound<double>(const Ray&, const Triangle&, float);
@@ -161,12 +166,10 @@ std::optional<Vec3d> watertight_hit_point_bound(const Ray& ray, const Triangle& 
   const double e_det = eU[0] + eU[1] + eU[2] + gamma(2) * (Ubar[0] + Ubar[1] + Ubar[2]);
   double e_T = 3 * 4 * kEta;
   for (int k = 0; k < 3; ++k) e_T += gamma(3) * Ubar[k] * zbar[k] + Ubar[k] * ez[k] + zbar[k] * eU[k];
-  if (!(det_lo > 0) || !std::isfinite(e_T) || !std::isfinite(e_det)) return std::nullopt;
-  // t = fl(T fl(1 / det)): within g3 |t| of T / det, which is within
-  // (|T / det| e_det + e_T) / |det*| of t* = T* / det*.
-  const double tau = (std::fabs(double(t)) + kEta) / (1 - gamma(2));
-  const double dt = gamma(3) * std::fabs(double(t)) + kEta + (tau * e_det + e_T) / det_lo;
-  return box_from_t_error(ray, t, dt);
+  // t = fl(T fl(1 / det)) (or the wide fallback's double quotient rounded to float): two
+  // roundings of T / det.
+  const std::optional<double> dt = quotient_error(t, gamma(2), 0.0, e_T, e_det, det_lo);
+  return dt ? box_from_t_error(ray, t, *dt) : std::nullopt;
 }
 
 }  // namespace wtcheck
