@@ -1,12 +1,9 @@
 #include "scene/effects.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include "generators/rng.h"
 #include "geometry/float_bits.h"
