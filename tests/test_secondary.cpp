@@ -178,8 +178,7 @@ class BlindTracer final : public SceneTracer {
 TEST(Secondary, EachFindingIsCountedWhenATracerFailsThatWay) {
   const std::vector<Triangle> soup = icosphere(1280, 1.0, Vec3d(0, 0, 0)).triangles();
   const Bvh bvh = build_bvh(soup);
-  std::vector<std::uint32_t> bvh_index(bvh.order.size());
-  for (std::size_t i = 0; i < bvh.order.size(); ++i) bvh_index[bvh.order[i]] = std::uint32_t(i);
+  const std::vector<std::uint32_t> bvh_index = leaf_order_index(bvh);
   const auto t = tracers(bvh, {{"watertight", TraversalKind::conservative}});
   const SecondaryDirection reflect = parse_secondary_direction("reflect", "test", "d");
   const SpawnPolicy tmin = parse_spawn_policy("tmin:1e-3", "test", "p");

@@ -47,6 +47,14 @@ struct Bvh {
   const Aabb& bounds() const { return nodes[0].box; }
 };
 
+// The inverse of Bvh::order: out[input triangle] is its index in Bvh::triangles (tracers
+// report input indices, the exact side works in leaf order).
+inline std::vector<std::uint32_t> leaf_order_index(const Bvh& bvh) {
+  std::vector<std::uint32_t> out(bvh.order.size());
+  for (std::size_t i = 0; i < bvh.order.size(); ++i) out[bvh.order[i]] = std::uint32_t(i);
+  return out;
+}
+
 // Builds with 16 SAH bins per node on the longest centroid axis; leaves hold at most
 // `max_leaf` triangles (fewer when splitting is cheaper).
 Bvh build_bvh(std::span<const Triangle> tris, unsigned max_leaf = 4);

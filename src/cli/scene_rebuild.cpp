@@ -75,8 +75,7 @@ RebuiltTrace replay_on_whole_scene(const Case& c, const std::string& source) {
     if (!rec.primary) throw InputError(source, "scene.secondary", "a secondary_visibility case needs its primary ray");
     const SpawnPolicy policy = parse_spawn_policy(rec.policy, source, "scene.secondary.policy");
     const SecondaryDirection dir = parse_secondary_direction(rec.direction, source, "scene.secondary.direction");
-    std::vector<std::uint32_t> bvh_index(bvh.order.size());
-    for (std::size_t i = 0; i < bvh.order.size(); ++i) bvh_index[bvh.order[i]] = std::uint32_t(i);
+    const std::vector<std::uint32_t> bvh_index = leaf_order_index(bvh);
     KernelStats ks;
     TraversalStats ts;
     const auto primary_hit = tracer->trace(*rec.primary, ts, ks);

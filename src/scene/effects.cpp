@@ -171,11 +171,7 @@ EffectResult run_effect(const EffectConfig& cfg) {
   const std::size_t triangles = cfg.bvh ? cfg.bvh->order.size() : cfg.triangles;
   const unsigned threads = std::max(1u, cfg.threads);
   // Bvh::triangles index of each input triangle (tracers report input indices).
-  std::vector<std::uint32_t> bvh_index;
-  if (cfg.bvh) {
-    bvh_index.resize(cfg.bvh->order.size());
-    for (std::size_t i = 0; i < cfg.bvh->order.size(); ++i) bvh_index[cfg.bvh->order[i]] = std::uint32_t(i);
-  }
+  const std::vector<std::uint32_t> bvh_index = cfg.bvh ? leaf_order_index(*cfg.bvh) : std::vector<std::uint32_t>();
   std::vector<std::vector<Tally>> tallies(threads, std::vector<Tally>(nt));
   std::vector<oracle::Stats> ostats(threads);
   const std::uint64_t ray_end = std::min(cfg.ray_end, cfg.rays);

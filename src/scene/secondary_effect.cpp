@@ -163,7 +163,6 @@ SecondaryLine secondary_line(const Bvh& bvh, const std::vector<std::uint32_t>& b
                              const std::optional<Vec3f>& w_override) {
   SecondaryLine L;
   L.primary = primary;
-  L.hit = hit;
   if (!valid(hit, primary, bvh_index.size())) return L;
   L.triangle = bvh_index[hit->triangle];
   const Triangle& tri = bvh.triangles[L.triangle];

@@ -46,8 +46,7 @@ const char* to_string(SecondaryFinding f);
 struct SecondaryLine {
   bool judged = false;  // the primary hit is valid, p* is on its closed triangle, w leaves the plane
   Ray primary;
-  std::optional<TraceResult> hit;  // the tracer's primary answer (input triangle index)
-  std::uint32_t triangle = 0;      // its Bvh::triangles index
+  std::uint32_t triangle = 0;  // the Bvh::triangles index of the tracer's primary hit
   Vec3f p{0, 0, 0}, normal{0, 0, 0}, dir{0, 0, 0};
   std::optional<Vec3d> bound;               // the kernel's hit-point bound, if it claims one
   std::vector<std::uint32_t> candidates;    // Bvh::triangles indices the exact side looked at

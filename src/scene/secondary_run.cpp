@@ -41,8 +41,7 @@ EffectResult run_secondary_effect(const EffectConfig& cfg) {
   const std::vector<SpawnPolicy> policies = cfg.policies.empty() ? default_policies() : cfg.policies;
   const std::vector<SecondaryDirection> directions = cfg.directions.empty() ? default_directions() : cfg.directions;
   const Bvh& bvh = *cfg.bvh;
-  std::vector<std::uint32_t> bvh_index(bvh.order.size());
-  for (std::size_t i = 0; i < bvh.order.size(); ++i) bvh_index[bvh.order[i]] = std::uint32_t(i);
+  const std::vector<std::uint32_t> bvh_index = leaf_order_index(bvh);
   // Tracers that cull report front faces only: the line's first hit need not be theirs.
   std::vector<std::size_t> judged;
   for (std::size_t c = 0; c < cfg.tracers.size(); ++c)
