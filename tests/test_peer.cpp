@@ -120,9 +120,14 @@ TEST_F(Peer, FailingPeersAreNamedWithHowFarTheyGotAndExitTwo) {
     EXPECT_NE(read_file(dir() / "p" / "report.html").find("Interrupted"), std::string::npos);
   }
   // Not a peer at all; a malformed spec; a bad timeout; a crash in pairs mode.
-  RunResult r = run({"scene", "--mesh", "sphere:200", "--tracer-cmd", "x=echo hello", "--kernels", "tracer:x", "--out", "o"});
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("hello frame"), std::string::npos) << r.err;
+  // Whether such a program exits before or after the hello is written, the message is about
+  // the hello frame (printing text, or printing nothing, with or without reading).
+  RunResult r;
+  for (const char* not_a_peer : {"x=echo hello", "x=true", "x=exec 0<&-; echo hello"}) {
+    r = run({"scene", "--mesh", "sphere:200", "--tracer-cmd", not_a_peer, "--kernels", "tracer:x", "--out", "o"});
+    EXPECT_EQ(r.code, 2) << not_a_peer;
+    EXPECT_NE(r.err.find("hello frame"), std::string::npos) << not_a_peer << ": " << r.err;
+  }
   r = run({"scene", "--mesh", "sphere:200", "--tracer-cmd", "no-equals-sign", "--out", "o"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("NAME=COMMAND"), std::string::npos) << r.err;

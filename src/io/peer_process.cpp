@@ -48,7 +48,9 @@ PeerProcess::PeerProcess(std::string label, const std::string& command, PeerMode
   to_peer_ = in[1];
   from_peer_ = out[0];
   const std::uint32_t hello[3] = {kHello, kPeerProtocolVersion, std::uint32_t(mode)};
-  write_all(hello, sizeof hello);
+  // A program that is no peer may print and exit before the hello is written: what it
+  // printed still decides the message, so a closed pipe here is judged after the reads.
+  const bool hello_sent = write_unless_closed(hello, sizeof hello);
   if (read_u32("the hello frame") != kHello) fail("did not answer the hello frame with \"WTCK\" (not a wtcheck peer?)");
   const std::uint32_t version = read_u32("the hello frame");
   if (version != kPeerProtocolVersion)
@@ -60,6 +62,7 @@ PeerProcess::PeerProcess(std::string label, const std::string& command, PeerMode
     s->resize(n);
     read_all(s->data(), n, "the hello frame");
   }
+  if (!hello_sent) fail(ended_how() + " before it read the hello frame");
 }
 
 PeerProcess::~PeerProcess() {
@@ -103,15 +106,21 @@ std::string PeerProcess::ended_how() {
   return ended_;
 }
 
-void PeerProcess::write_all(const void* data, std::size_t n) {
+bool PeerProcess::write_unless_closed(const void* data, std::size_t n) {
   const char* p = static_cast<const char*>(data);
   while (n > 0) {
     const ssize_t w = ::write(to_peer_, p, n);
     if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) fail(errno == EPIPE ? ended_how() + " before it read all it was sent" : std::string("write failed: ") + std::strerror(errno));
+    if (w < 0 && errno == EPIPE) return false;
+    if (w <= 0) fail(std::string("write failed: ") + std::strerror(errno));
     p += w;
     n -= std::size_t(w);
   }
+  return true;
+}
+
+void PeerProcess::write_all(const void* data, std::size_t n) {
+  if (!write_unless_closed(data, n)) fail(ended_how() + " before it read all it was sent");
 }
 
 void PeerProcess::read_all(void* data, std::size_t n, const char* what) {

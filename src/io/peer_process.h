@@ -55,6 +55,8 @@ class PeerProcess {
 
  private:
   void write_all(const void* data, std::size_t n);
+  // False when the peer has closed its input (EPIPE); other write errors fail.
+  bool write_unless_closed(const void* data, std::size_t n);
   void read_all(void* data, std::size_t n, const char* what);
   std::uint32_t read_u32(const char* what);
   [[noreturn]] void fail(const std::string& what);
