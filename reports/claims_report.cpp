@@ -36,16 +36,15 @@ json ledger_to_json(const Ledger& l) {
           {"disagreements", l.disagreements}};
 }
 
-bool breaks_guarantee(const json& claim) {
-  if (!claim.at("kernel_depends").get<bool>()) return false;
-  const json* g = claim.contains("guarantee") && claim.at("guarantee").is_object() ? &claim.at("guarantee") : nullptr;
-  return (g ? g->at("status") : claim.at("status")).get<std::string>() == "refuted";
+bool breaks_guarantee(const Claim& claim) {
+  if (!claim.kernel_depends) return false;
+  return (claim.guarantee ? claim.guarantee->status : claim.status) == ClaimStatus::refuted;
 }
 
-std::vector<std::string> broken_guarantees(const json& ledger) {
+std::vector<std::string> broken_guarantees(const Ledger& ledger) {
   std::vector<std::string> out;
-  for (const json& c : ledger.at("claims"))
-    if (breaks_guarantee(c)) out.push_back(c.at("id").get<std::string>());
+  for (const Claim& c : ledger.claims)
+    if (breaks_guarantee(c)) out.push_back(c.id);
   return out;
 }
 

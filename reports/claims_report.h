@@ -25,9 +25,9 @@ nlohmann::json ledger_to_json(const Ledger& l);
 
 // The gate's rule on a ledger: a claim the kernel depends on breaks its guarantee when its
 // guarantee form (or, without one, the claim itself) is refuted. A refuted literal form
-// alone is a finding, not a failure. `claim` is one entry of claims.json's "claims".
-bool breaks_guarantee(const nlohmann::json& claim);
-std::vector<std::string> broken_guarantees(const nlohmann::json& ledger);
+// alone is a finding, not a failure.
+bool breaks_guarantee(const Claim& claim);
+std::vector<std::string> broken_guarantees(const Ledger& ledger);
 std::string ledger_markdown(const Ledger& l);
 
 }  // namespace wtcheck

@@ -9,29 +9,25 @@
 
 namespace wtcheck::html {
 
-using nlohmann::json;
-
 namespace {
 
-std::uint64_t u(const json& row, const char* key) { return row.at(key).get<std::uint64_t>(); }
-
-std::string failures_chart(const ReportDoc& d, std::size_t n, const std::vector<std::string>& kernels) {
+std::string failures_chart(const CampaignResult& r, std::size_t n, const std::vector<std::string>& kernels) {
   std::vector<svg::BarPanel> panels;
   std::uint64_t max_pairs = 1;
-  const GateRule rule = gate_rule_of(d.json);
-  for (const std::string& g : campaign_generators(d.json)) {
+  const GateRule rule = r.gate_rule();
+  for (const std::string& g : campaign_generators(r)) {
     svg::BarPanel p{g, {}};
     for (std::size_t k = 0; k < kernels.size(); ++k) {
-      const json* row = find_result(d.json, kernels[k], g);
+      const ResultRow* row = find_result(r, kernels[k], g);
       if (!row) continue;
-      const GatedFailures gf = row_gated_failures(*row, rule);
-      const std::uint64_t pairs = u(*row, "pairs"), fn = gf.false_negatives, cr = gf.cracks;
+      const GatedFailures gf = gated_failures(row->counts, rule);
+      const std::uint64_t pairs = row->counts.pairs, fn = gf.false_negatives, cr = gf.cracks;
       max_pairs = std::max(max_pairs, pairs);
       const double rate = per_million(gf.total(), pairs);
       p.bars.push_back({kernels[k], rate, short_number(rate), svg::series_color(k),
                         fmt::format("{} on {}: {} false negatives + {} cracks in {} pairs = {} per million pairs", kernels[k],
                                     g, group_digits(fn), group_digits(cr), group_digits(pairs), short_number(rate)),
-                        is_gated(d.json, kernels[k])});
+                        is_gated(r, kernels[k])});
     }
     panels.push_back(std::move(p));
   }
@@ -83,33 +79,30 @@ std::string totals_table(const std::vector<KernelTotals>& totals) {
   return h + "</tbody></table>";
 }
 
-std::string rows_table(const ReportDoc& d) {
+std::string rows_table(const CampaignResult& r) {
   std::string h = "<details><summary>Every kernel x generator row</summary><table class=\"num\"><thead><tr>"
                   "<th>kernel</th><th>generator</th><th>pairs</th><th>pairs outside the premise</th>"
                   "<th>false negatives</th><th>of them outside</th><th>cracks</th><th>of them outside</th>"
                   "<th>false positives</th><th>double hits</th><th>single-hit violations</th><th>ns / pair</th></tr></thead><tbody>";
-  const GateRule rule = gate_rule_of(d.json);
-  for (const json& row : d.json.at("results"))
+  const GateRule rule = r.gate_rule();
+  for (const ResultRow& row : r.rows) {
+    const Counts& c = row.counts;
     h += fmt::format("<tr{}><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
                      "<td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
-                     row_gated_failures(row, rule).total() > 0 ? " class=\"nonzero\"" : "",
-                     code(row.at("kernel").get<std::string>()), xml_escape(row.at("generator").get<std::string>()),
-                     group_digits(u(row, "pairs")), group_digits(u(row, "pairs_outside_premise")),
-                     group_digits(u(row, "false_negatives")), group_digits(u(row, "false_negatives_outside_premise")),
-                     group_digits(u(row, "cracks")), group_digits(u(row, "cracks_outside_premise")),
-                     group_digits(u(row, "false_positives")), group_digits(u(row, "double_hits")),
-                     group_digits(u(row, "single_hit_violations")),
-                     short_number(row.at("ns_per_pair").get<double>()));
+                     gated_failures(c, rule).total() > 0 ? " class=\"nonzero\"" : "", code(row.kernel),
+                     xml_escape(row.generator), group_digits(c.pairs), group_digits(c.pairs_outside_premise),
+                     group_digits(c.false_negatives), group_digits(c.false_negatives_outside_premise),
+                     group_digits(c.cracks), group_digits(c.cracks_outside_premise), group_digits(c.false_positives),
+                     group_digits(c.double_hits), group_digits(c.single_hit_violations), short_number(row.ns_per_pair()));
+  }
   h += "</tbody></table></details>";
-  const json& failures = d.json.at("failures");
-  if (!failures.empty()) {
+  if (!r.failures.empty()) {
     h += fmt::format("<details><summary>Saved failing cases ({}; replay with <code>wtcheck replay FILE</code>, "
                      "paths relative to the report)</summary><ul>",
-                     failures.size());
-    for (const json& f : failures)
-      h += fmt::format("<li>{} {} ({}): {}</li>", code(f.at("kernel").get<std::string>()),
-                       xml_escape(f.at("verdict").get<std::string>()), xml_escape(f.at("generator").get<std::string>()),
-                       code(f.at("file").get<std::string>()));
+                     r.failures.size());
+    for (const FailureRecord& f : r.failures)
+      h += fmt::format("<li>{} {} ({}): {}</li>", code(f.kernel), xml_escape(f.verdict), xml_escape(f.generator),
+                       code(f.file));
     h += "</ul></details>";
   }
   return h;
@@ -125,29 +118,29 @@ std::string campaign_sections(const ReportInputs& in) {
     return h + m + "</section>" + cost + m + "</section>";
   }
   for (std::size_t n = 0; n < in.campaigns.size(); ++n) {
-    const ReportDoc& d = in.campaigns[n];
-    const std::vector<std::string> kernels = campaign_kernels(d.json);
-    const std::vector<KernelTotals> totals = campaign_totals(d.json);
+    const ReportDoc<CampaignResult>& d = in.campaigns[n];
+    const CampaignResult& r = d.data;
+    const std::vector<std::string> kernels = campaign_kernels(r);
+    const std::vector<KernelTotals> totals = campaign_totals(r);
     std::vector<std::string> gated;
     for (const KernelTotals& t : totals)
       if (t.gated) gated.push_back(t.kernel);
-    const std::string note = premise_note(gate_premise_of(d.json));
+    const std::string note = premise_note(r.gate_premise);
     const std::string heading = fmt::format(
         "<h3>Campaign {}</h3><p class=\"meta\">seed {}, {} cases per generator, {} s wall; gate: {}{}</p>", code(d.source),
-        d.json.at("seed").get<std::uint64_t>(), group_digits(d.json.at("cases_per_generator").get<std::uint64_t>()),
-        short_number(d.json.at("wall_seconds").get<double>()),
+        r.seed, group_digits(r.cases_per_generator), short_number(r.wall_seconds),
         gated.empty() ? std::string("none") : xml_escape(fmt::format("{}", fmt::join(gated, ", "))),
         note.empty() ? std::string() : "; <b>the gate counts failures " + xml_escape(note) +
                                            "</b>, and so do the charts");
     h += heading;
     h += "<p>Each panel is one generator; each bar is one kernel's <b>false negatives + cracks</b> (the counts the "
          "gate uses) per million pairs. False positives and double hits are in the table under the next chart.</p>";
-    h += "<div class=\"chart-box\">" + failures_chart(d, n, kernels) + "</div>";
+    h += "<div class=\"chart-box\">" + failures_chart(r, n, kernels) + "</div>";
     cost += heading;
     cost += "<p>One point per kernel: its kernel time per pair against its false negatives + cracks per million pairs, "
             "both over all generators of the campaign. Kernels with none sit on the dashed 0 baseline.</p>";
     cost += "<div class=\"chart-box\">" + cost_chart(n, totals) + "</div>";
-    cost += totals_table(totals) + rows_table(d);
+    cost += totals_table(totals) + rows_table(r);
   }
   return h + "</section>" + cost + "</section>";
 }

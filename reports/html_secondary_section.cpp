@@ -7,37 +7,30 @@
 #include <fmt/format.h>
 
 #include "reports/html_sections.h"
+#include "reports/report_summary.h"
 #include "reports/svg_charts.h"
 #include "reports/text_format.h"
 
 namespace wtcheck::html {
 namespace {
 
-using nlohmann::json;
-
-std::string text(const json& j, const char* key) { return j.at(key).get<std::string>(); }
-std::uint64_t count(const json& j, const char* key) { return j.at(key).is_null() ? 0 : j.at(key).get<std::uint64_t>(); }
-
 struct PolicyTotals {
   std::uint64_t rays = 0, self = 0, skipped = 0;
 };
 
-std::string rows_table(const std::vector<std::pair<const ReportDoc*, const json*>>& rows) {
+std::string rows_table(const std::vector<const SceneRow*>& rows) {
   std::string h = "<table class=\"num\"><thead><tr><th>scene</th><th>ray caster</th><th>direction</th><th>policy</th>"
                   "<th>secondary rays</th><th>self hits</th><th>skipped hits</th><th>missed hits</th><th>false hits</th>"
                   "<th>origins inside</th><th>unspawned</th><th>Mrays/s</th></tr></thead><tbody>";
-  for (const auto& [doc, r] : rows) {
-    const bool bad = count(*r, "self_hits") + count(*r, "skipped_hits") + count(*r, "missed_hits") +
-                         count(*r, "false_hits") + count(*r, "origins_inside") > 0;
+  for (const SceneRow* r : rows) {
+    const bool bad = r->self_hits + r->skipped_hits + r->missed_hits + r->false_hits + r->origins_inside > 0;
     h += fmt::format(
         "<tr{}><td class=\"text\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
         "<td>{}</td><td>{}</td><td>{}</td><td>{:.2f}</td></tr>",
-        bad ? " class=\"nonzero\"" : "", xml_escape(text(*r, "scene")), code(text(*r, "kernel") + "+" + text(*r, "traversal")),
-        code(text(*r, "direction")), code(text(*r, "policy")), group_digits(count(*r, "secondary_rays")),
-        group_digits(count(*r, "self_hits")), group_digits(count(*r, "skipped_hits")), group_digits(count(*r, "missed_hits")),
-        group_digits(count(*r, "false_hits")), group_digits(count(*r, "origins_inside")),
-        group_digits(count(*r, "unspawned")), r->at("rays_per_second").get<double>() / 1e6);
-    (void)doc;
+        bad ? " class=\"nonzero\"" : "", xml_escape(r->scene), code(tracer_name(*r)), code(r->direction),
+        code(r->policy), group_digits(r->secondary_rays), group_digits(r->self_hits), group_digits(r->skipped_hits),
+        group_digits(r->missed_hits), group_digits(r->false_hits), group_digits(r->origins_inside),
+        group_digits(r->unspawned), r->rays_per_second() / 1e6);
   }
   return h + "</tbody></table>";
 }
@@ -46,11 +39,13 @@ std::string rows_table(const std::vector<std::pair<const ReportDoc*, const json*
 
 std::string secondary_section(const ReportInputs& in) {
   std::string h = "<section id=\"secondary\"><h2>5. Secondary rays</h2>";
-  std::vector<std::pair<const ReportDoc*, const json*>> rows;
-  for (const auto* docs : {&in.scenes, &in.peers})
-    for (const ReportDoc& d : *docs)
-      for (const json& r : d.json.at("results"))
-        if (is_secondary_row(r)) rows.emplace_back(&d, &r);
+  std::vector<const SceneRow*> rows;
+  const auto add = [&](const std::vector<SceneRow>& from) {
+    for (const SceneRow& r : from)
+      if (r.judged_secondary) rows.push_back(&r);
+  };
+  for (const auto& d : in.scenes) add(d.data.rows);
+  for (const auto& d : in.peers) add(d.data.rows);
   if (rows.empty())
     return h + missing("a scene report or peers.json with secondary_visibility rows",
                        "wtcheck scene scenes/secondary_far_sphere.json --out DIR") +
@@ -63,13 +58,12 @@ std::string secondary_section(const ReportInputs& in) {
   std::vector<std::string> order;
   std::map<std::string, PolicyTotals> totals;
   std::uint64_t max_rays = 1;
-  for (const auto& [doc, r] : rows) {
-    const std::string p = text(*r, "policy");
-    if (!totals.count(p)) order.push_back(p);
-    PolicyTotals& t = totals[p];
-    t.rays += count(*r, "rays");
-    t.self += count(*r, "self_hits");
-    t.skipped += count(*r, "skipped_hits");
+  for (const SceneRow* r : rows) {
+    if (!totals.count(r->policy)) order.push_back(r->policy);
+    PolicyTotals& t = totals[r->policy];
+    t.rays += r->rays;
+    t.self += r->self_hits;
+    t.skipped += r->skipped_hits;
     max_rays = std::max(max_rays, t.rays);
   }
   std::vector<svg::Point> points;

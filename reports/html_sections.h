@@ -1,5 +1,5 @@
 // The sections of report.html (report_html.cpp assembles them), each a run of HTML
-// built from checked JSON reports.
+// built from the typed reports (report_inputs.h).
 #pragma once
 
 #include <string>

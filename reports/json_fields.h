@@ -64,9 +64,11 @@ class JsonFields {
   }
   std::vector<std::string> names(const json& obj, const std::string& key, const std::string& where) const {
     std::vector<std::string> out;
-    for (const json& x : array(obj, key, where)) {
-      if (!x.is_string()) throw InputError(file_, path(where, key), "expected an array of names");
-      out.push_back(x.get<std::string>());
+    const json& a = array(obj, key, where);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (!a[i].is_string())
+        throw InputError(file_, path(where, key) + "[" + std::to_string(i) + "]", "expected a string");
+      out.push_back(a[i].get<std::string>());
     }
     return out;
   }

@@ -1,7 +1,5 @@
 #include "reports/report_brief.h"
 
-#include "reports/claims_report.h"
-
 #include <algorithm>
 #include <map>
 
@@ -12,24 +10,19 @@
 
 namespace wtcheck {
 
-using nlohmann::json;
-
 namespace {
 
-std::uint64_t u(const json& j, const char* key) { return j.at(key).get<std::uint64_t>(); }
-std::string s(const json& j, const char* key) { return j.at(key).get<std::string>(); }
-
-std::string campaign_table(const ReportDoc& d) {
-  const std::string note = premise_note(gate_premise_of(d.json));
+std::string campaign_table(const ReportDoc<CampaignResult>& d) {
+  const std::string note = premise_note(d.data.gate_premise);
   std::string md = fmt::format("### Campaign `{}`\n\nseed {}, {} cases per generator, {} generators. FN + cracks "
                                "per million pairs over all generators; worst: the generator with the highest rate. "
                                "Outside the paper's premise (the float computation underflows or overflows): the FN "
                                "and cracks of column (out).{}\n\n",
-                               md_cell(d.source), u(d.json, "seed"), group_digits(u(d.json, "cases_per_generator")),
-                               campaign_generators(d.json).size(),
+                               md_cell(d.source), d.data.seed, group_digits(d.data.cases_per_generator),
+                               campaign_generators(d.data).size(),
                                note.empty() ? "" : " **The gate counts failures " + note + "**; per M and worst count those.");
   md += "| kernel | FN | cracks | (out) | per M | worst | FP | ns/pair |\n|---|--:|--:|--:|--:|---|--:|--:|\n";
-  for (const KernelTotals& t : campaign_totals(d.json))
+  for (const KernelTotals& t : campaign_totals(d.data))
     md += fmt::format("| {}{}{} | {} | {} | {} | {} | {} | {} | {} |\n", t.gated ? "**" : "", md_cell(t.kernel),
                       t.gated ? "** (gated)" : "", group_digits(t.false_negatives), group_digits(t.cracks),
                       group_digits(t.false_negatives_outside_premise + t.cracks_outside_premise),
@@ -39,34 +32,35 @@ std::string campaign_table(const ReportDoc& d) {
   return md + "\n";
 }
 
-std::string scene_table(const ReportDoc& d) {
+std::string scene_table(const ReportDoc<SceneResult>& d) {
   struct Sum {
     std::uint64_t rays = 0, leaks = 0, wrong = 0, false_hits = 0;
     bool judged_closest = false, judged_grazing = false;
   };
   std::vector<std::string> order;
   std::map<std::string, Sum> sums;
-  for (const json& r : d.json.at("results")) {
-    const std::string k = s(r, "kernel") + "+" + s(r, "traversal");
+  for (const SceneRow& r : d.data.rows) {
+    const std::string k = tracer_name(r);
     if (!sums.count(k)) order.push_back(k);
     Sum& x = sums[k];
-    x.rays += u(r, "rays");
-    x.leaks += u(r, "leaks");
-    if (!r.at("wrong_closest").is_null()) {
-      x.wrong += u(r, "wrong_closest");
+    x.rays += r.rays;
+    x.leaks += r.leaks;
+    if (r.judged_closest) {
+      x.wrong += r.wrong_closest;
       x.judged_closest = true;
     }
-    if (!r.at("false_hits").is_null()) {
-      x.false_hits += u(r, "false_hits");
+    // False hits are judged by the grazing and the secondary effects.
+    if (r.judged_grazing || r.judged_secondary) {
+      x.false_hits += r.false_hits;
       x.judged_grazing = true;
     }
   }
   std::string md = fmt::format("### Scene `{}`\n\n{}, {} triangles; counts over all its effects.\n\n", md_cell(d.source),
-                               md_cell(s(d.json, "scene")), group_digits(u(d.json, "triangles")));
+                               md_cell(d.data.scene), group_digits(d.data.triangles));
   md += "| kernel + traversal | rays | leaks | wrong closest | false hits |\n|---|--:|--:|--:|--:|\n";
   for (const std::string& k : order) {
     const Sum& x = sums[k];
-    const bool gated = is_gated(d.json, k);
+    const bool gated = is_gated(d.data, k);
     md += fmt::format("| {}{}{} | {} | {} | {} | {} |\n", gated ? "**" : "", md_cell(k), gated ? "** (gated)" : "",
                       group_digits(x.rays), group_digits(x.leaks), x.judged_closest ? group_digits(x.wrong) : "-",
                       x.judged_grazing ? group_digits(x.false_hits) : "-");
@@ -74,50 +68,40 @@ std::string scene_table(const ReportDoc& d) {
   return md + "\n";
 }
 
-std::string paper_table(const ReportDoc& d) {
-  const json& cells = d.json.at("cells");
+std::string paper_table(const ReportDoc<PaperTable>& d) {
+  const std::vector<PaperTableCell>& cells = d.data.cells;
   std::string md = fmt::format("### Table 2 `{}`\n\nLeaks per {} rays per cell (the paper's per 100M in brackets).\n\n| "
                                "kernel + traversal |",
-                               md_cell(d.source), group_digits(u(d.json, "rays_per_cell")));
-  for (const json& c : cells) md += fmt::format(" {} |", md_cell(s(c, "cell")));
+                               md_cell(d.source), group_digits(d.data.rays_per_cell));
+  for (const PaperTableCell& c : cells) md += fmt::format(" {} |", md_cell(c.cell));
   md += "\n|---|";
   for (std::size_t i = 0; i < cells.size(); ++i) md += "--:|";
   md += "\n";
-  std::vector<std::string> configs;
-  for (const json& c : cells)
-    for (const json& r : c.at("rows")) {
-      const std::string k = s(r, "kernel") + "+" + s(r, "traversal");
-      if (std::find(configs.begin(), configs.end(), k) == configs.end()) configs.push_back(k);
-    }
-  for (const std::string& k : configs) {
+  for (const std::string& k : paper_table_configs(d.data)) {
     md += "| " + md_cell(k) + " |";
-    for (const json& c : cells) {
-      std::string cell = "-";
-      for (const json& r : c.at("rows"))
-        if (s(r, "kernel") + "+" + s(r, "traversal") == k)
-          cell = group_digits(u(r, "leaks")) +
-                 (r.contains("paper") && !s(r, "paper").empty() ? " [" + md_cell(s(r, "paper")) + "]" : "");
-      md += " " + cell + " |";
+    for (const PaperTableCell& c : cells) {
+      const PaperTableRow* r = find_config(c, k);
+      md += " " + (r ? group_digits(r->leaks) + (r->paper.empty() ? "" : " [" + md_cell(r->paper) + "]") : "-") + " |";
     }
     md += "\n";
   }
   return md + "\n";
 }
 
-std::string claims_line(const ReportDoc& d) {
-  std::map<std::string, int> by;
+std::string claims_line(const ReportDoc<Ledger>& d) {
+  std::map<ClaimStatus, int> by;
   std::vector<std::string> refuted;
-  for (const json& c : d.json.at("claims")) {
-    ++by[s(c, "status")];
-    if (s(c, "status") == "refuted")
-      refuted.push_back(fmt::format("`{}`{}", s(c, "id"),
-                                    breaks_guarantee(c)                   ? " (breaks the kernel's guarantee)"
-                                    : c.at("kernel_depends").get<bool>() ? " (literal form; the guarantee holds)"
-                                                                         : ""));
+  for (const Claim& c : d.data.claims) {
+    ++by[c.status];
+    if (c.status == ClaimStatus::refuted)
+      refuted.push_back(fmt::format("`{}`{}", c.id,
+                                    breaks_guarantee(c) ? " (breaks the kernel's guarantee)"
+                                    : c.kernel_depends  ? " (literal form; the guarantee holds)"
+                                                        : ""));
   }
   return fmt::format("### Claims `{}`\n\n{} proved, {} hold, {} refuted, {} measured{}{}.\n\n", md_cell(d.source),
-                     by["proved"], by["holds"], by["refuted"], by["measured"], refuted.empty() ? "" : "; refuted: ",
-                     fmt::join(refuted, ", "));
+                     by[ClaimStatus::proved], by[ClaimStatus::holds], by[ClaimStatus::refuted], by[ClaimStatus::measured],
+                     refuted.empty() ? "" : "; refuted: ", fmt::join(refuted, ", "));
 }
 
 }  // namespace
@@ -130,10 +114,10 @@ std::string report_brief_markdown(const ReportInputs& in, const std::string& whe
                                 : "## wtcheck: gate FAILED\n\n";
   for (const std::string& f : v.failures) md += "- " + f + "\n";
   if (!v.failures.empty()) md += "\n";
-  for (const ReportDoc& d : in.campaigns) md += campaign_table(d);
-  for (const ReportDoc& d : in.scenes) md += scene_table(d);
-  for (const ReportDoc& d : in.paper_tables) md += paper_table(d);
-  for (const ReportDoc& d : in.claims) md += claims_line(d);
+  for (const auto& d : in.campaigns) md += campaign_table(d);
+  for (const auto& d : in.scenes) md += scene_table(d);
+  for (const auto& d : in.paper_tables) md += paper_table(d);
+  for (const auto& d : in.claims) md += claims_line(d);
   md += "FN: false negatives, FP: false positives (outside the tolerance band). Full report: " + where + ".\n";
   return md;
 }

@@ -1,6 +1,6 @@
 // report.md: short enough for a pull-request comment. The gate verdict first, then one
 // compact table per input (a row per kernel, not per kernel x generator), then where the
-// full report is. Built from the JSON reports.
+// full report is. Built from the typed reports (report_inputs.h).
 #pragma once
 
 #include <string>

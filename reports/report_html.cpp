@@ -33,8 +33,8 @@ details{margin:6px 0}summary{cursor:pointer;color:#245}
 
 std::string inputs_list(const ReportInputs& in) {
   std::string h = "<ul class=\"inputs\">";
-  auto add = [&](const std::vector<ReportDoc>& docs, const char* kind) {
-    for (const ReportDoc& d : docs) h += fmt::format("<li>{}: {}</li>", kind, html::code(d.source));
+  const auto add = [&](const auto& docs, const char* kind) {
+    for (const auto& d : docs) h += fmt::format("<li>{}: {}</li>", kind, html::code(d.source));
   };
   add(in.campaigns, "campaign report");
   add(in.scenes, "scene report");

@@ -1,8 +1,7 @@
 #include "reports/report_junit.h"
 
-#include "reports/claims_report.h"
-
 #include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -10,8 +9,6 @@
 #include "reports/text_format.h"
 
 namespace wtcheck {
-
-using nlohmann::json;
 
 namespace {
 
@@ -56,68 +53,75 @@ std::string render_suite(const Suite& s) {
   return x + "  </testsuite>\n";
 }
 
-std::vector<std::pair<std::string, std::string>> build_properties(const ReportDoc& d) {
-  std::vector<std::pair<std::string, std::string>> p = {{"source", d.source}};
-  if (d.json.contains("version")) p.emplace_back("version", d.json.at("version").get<std::string>());
-  if (d.json.contains("seed")) p.emplace_back("seed", std::to_string(d.json.at("seed").get<std::uint64_t>()));
-  if (d.json.contains("build")) {
-    const json& b = d.json.at("build");
-    for (const char* k : {"compiler", "build_type", "fp_flags", "flags"})
-      p.emplace_back(std::string("build.") + k, b.at(k).get<std::string>());
-  }
+using Properties = std::vector<std::pair<std::string, std::string>>;
+
+Properties build_properties(const std::string& source, std::uint64_t seed, const std::optional<BuildMeta>& build) {
+  Properties p = {{"source", source}};
+  if (build) p.emplace_back("version", build->version);
+  p.emplace_back("seed", std::to_string(seed));
+  if (build)
+    for (const auto& [k, v] : {std::pair{"compiler", &build->compiler}, {"build_type", &build->build_type},
+                               {"fp_flags", &build->fp_flags}, {"flags", &build->flags}})
+      p.emplace_back(std::string("build.") + k, *v);
   return p;
 }
 
-Suite campaign_suite(const ReportDoc& d) {
-  Suite s{"campaign " + d.source, build_properties(d), {}};
-  const GateRule rule = gate_rule_of(d.json);
-  const GatePremise premise = rule.premise;
-  s.properties.emplace_back("gate.premise", to_string(premise));
+// The saved failures of `kernel` on `generator` that the gate counts.
+std::string saved_gated_failures(const CampaignResult& r, const std::filesystem::path& dir, const std::string& kernel,
+                                 const std::string& generator) {
+  std::string out;
+  for (const FailureRecord& f : r.failures)
+    if (f.kernel == kernel && f.generator == generator &&
+        (f.verdict == "false_negative" || f.verdict == "crack" ||
+         (r.gate_double_hits && f.verdict == "single_hit_violation")))
+      out += "saved (wtcheck replay): " + (dir / f.file).string() + "\n";
+  return out;
+}
+
+Suite campaign_suite(const ReportDoc<CampaignResult>& d) {
+  const CampaignResult& r = d.data;
+  Suite s{"campaign " + d.source, build_properties(d.source, r.seed, r.build), {}};
+  const GateRule rule = r.gate_rule();
+  s.properties.emplace_back("gate.premise", to_string(rule.premise));
   s.properties.emplace_back("gate.double_hits", rule.double_hits ? "true" : "false");
-  const std::string note = premise_note(premise);
+  const std::string note = premise_note(rule.premise);
   const std::filesystem::path dir = std::filesystem::path(d.source).parent_path();
-  for (const json& row : d.json.at("results")) {
+  for (const ResultRow& row : r.rows) {
     Case c;
-    const std::string kernel = row.at("kernel").get<std::string>();
-    c.classname = "campaign." + kernel;
-    c.name = row.at("generator").get<std::string>();
-    const GatedFailures g = row_gated_failures(row, rule);
+    c.classname = "campaign." + row.kernel;
+    c.name = row.generator;
+    const GatedFailures g = gated_failures(row.counts, rule);
     const std::uint64_t fn = g.false_negatives, cr = g.cracks, sh = g.single_hit_violations;
-    const std::uint64_t pairs = row.at("pairs").get<std::uint64_t>();
-    const std::uint64_t out = row.at("false_negatives_outside_premise").get<std::uint64_t>() +
-                              row.at("cracks_outside_premise").get<std::uint64_t>();
+    const std::uint64_t pairs = row.counts.pairs;
+    const std::uint64_t out = row.counts.false_negatives_outside_premise + row.counts.cracks_outside_premise;
     std::string counts = rule.double_hits
                              ? fmt::format("{} false negatives, {} cracks, {} single-hit violations in {} pairs", fn, cr, sh, pairs)
                              : fmt::format("{} false negatives, {} cracks in {} pairs", fn, cr, pairs);
     counts += note.empty() ? fmt::format(" ({} of them outside the paper's premise)", out)
                            : fmt::format(", {}; {} more outside it", note, out);
-    if (!is_gated(d.json, kernel)) {
+    if (!is_gated(r, row.kernel)) {
       c.kind = Case::Kind::skipped;
       c.message = "not gated: " + counts;
     } else if (g.total() > 0) {
       c.kind = Case::Kind::failed;
       c.message = counts;
       c.detail = fmt::format("{} on {}: {} ({} per million pairs); also {} false positives, {} double hits.\n",
-                             kernel, c.name, counts, short_number(per_million(g.total(), pairs)),
-                             row.at("false_positives").get<std::uint64_t>(), row.at("double_hits").get<std::uint64_t>());
-      for (const json& f : d.json.at("failures"))
-        if (f.at("kernel") == kernel && f.at("generator") == c.name &&
-            (f.at("verdict") == "false_negative" || f.at("verdict") == "crack" ||
-             (rule.double_hits && f.at("verdict") == "single_hit_violation")))
-          c.detail += "saved (wtcheck replay): " + (dir / f.at("file").get<std::string>()).string() + "\n";
+                             row.kernel, c.name, counts, short_number(per_million(g.total(), pairs)),
+                             row.counts.false_positives, row.counts.double_hits);
+      c.detail += saved_gated_failures(r, dir, row.kernel, row.generator);
     }
     s.cases.push_back(std::move(c));
   }
   return s;
 }
 
-Suite scene_suite(const ReportDoc& d) {
-  Suite s{"scene " + d.source, build_properties(d), {}};
-  s.properties.emplace_back("scene", d.json.at("scene").get<std::string>());
-  for (const SceneGate& g : scene_gates(d.json)) {
+Suite scene_suite(const ReportDoc<SceneResult>& d) {
+  Suite s{"scene " + d.source, build_properties(d.source, d.data.seed, d.data.build), {}};
+  s.properties.emplace_back("scene", d.data.scene);
+  for (const SceneGate& g : scene_gates(d.data)) {
     Case c;
     c.classname = "scene." + g.name;
-    c.name = d.json.at("scene").get<std::string>();
+    c.name = d.data.scene;
     if (g.leaks > 0) {
       c.kind = Case::Kind::failed;
       c.message = fmt::format("{} leaks in {} rays", g.leaks, g.rays);
@@ -130,19 +134,17 @@ Suite scene_suite(const ReportDoc& d) {
   return s;
 }
 
-Suite claims_suite(const ReportDoc& d) {
-  Suite s{"claims " + d.source, build_properties(d), {}};
-  for (const json& claim : d.json.at("claims")) {
-    if (!claim.at("kernel_depends").get<bool>()) continue;
+Suite claims_suite(const ReportDoc<Ledger>& d) {
+  Suite s{"claims " + d.source, build_properties(d.source, d.data.seed, d.data.build), {}};
+  for (const Claim& claim : d.data.claims) {
+    if (!claim.kernel_depends) continue;
     Case c;
     c.classname = "claims";
-    c.name = claim.at("id").get<std::string>();
+    c.name = claim.id;
     if (breaks_guarantee(claim)) {
-      const bool own = claim.contains("guarantee") && claim.at("guarantee").is_object();
-      const json& form = own ? claim.at("guarantee") : claim;
       c.kind = Case::Kind::failed;
-      c.message = "refuted: " + form.at("result").get<std::string>();
-      c.detail = form.at("claim").get<std::string>();
+      c.message = "refuted: " + (claim.guarantee ? claim.guarantee->result : claim.result);
+      c.detail = claim.guarantee ? claim.guarantee->claim : claim.claim;
     }
     s.cases.push_back(std::move(c));
   }
@@ -153,9 +155,9 @@ Suite claims_suite(const ReportDoc& d) {
 
 std::string report_junit(const ReportInputs& in) {
   std::vector<Suite> suites;
-  for (const ReportDoc& d : in.campaigns) suites.push_back(campaign_suite(d));
-  for (const ReportDoc& d : in.scenes) suites.push_back(scene_suite(d));
-  for (const ReportDoc& d : in.claims) suites.push_back(claims_suite(d));
+  for (const auto& d : in.campaigns) suites.push_back(campaign_suite(d));
+  for (const auto& d : in.scenes) suites.push_back(scene_suite(d));
+  for (const auto& d : in.claims) suites.push_back(claims_suite(d));
   std::size_t tests = 0, failed = 0, skipped = 0;
   std::string body;
   for (const Suite& s : suites) {

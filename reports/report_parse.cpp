@@ -29,10 +29,18 @@ Counts read_counts(const Reader& r, const json& row, const std::string& w) {
   c.single_hit_violations = r.count(row, "single_hit_violations", w);
   c.boundary_misses = r.count(row, "boundary_misses", w);
   c.boundary_hits = r.count(row, "boundary_hits", w);
-  c.pairs_outside_premise = r.count(row, "pairs_outside_premise", w, c.pairs);
-  c.false_negatives_outside_premise = r.count(row, "false_negatives_outside_premise", w, c.false_negatives);
-  c.false_positives_outside_premise = r.count(row, "false_positives_outside_premise", w, c.false_positives);
-  c.cracks_outside_premise = r.count(row, "cracks_outside_premise", w, c.cracks);
+  // Of each count, the part outside the paper's premise: no larger than the count itself.
+  const auto part = [&](const char* key, const char* whole, std::uint64_t whole_count) {
+    const std::uint64_t n = r.count(row, key, w);
+    if (n > whole_count)
+      throw InputError(r.file(), JsonFields::path(w, key),
+                       std::to_string(n) + " is larger than " + whole + " (" + std::to_string(whole_count) + ")");
+    return n;
+  };
+  c.pairs_outside_premise = part("pairs_outside_premise", "pairs", c.pairs);
+  c.false_negatives_outside_premise = part("false_negatives_outside_premise", "false_negatives", c.false_negatives);
+  c.false_positives_outside_premise = part("false_positives_outside_premise", "false_positives", c.false_positives);
+  c.cracks_outside_premise = part("cracks_outside_premise", "cracks", c.cracks);
   c.fallbacks = r.count(row, "fallbacks", w);
   c.nonfinite_results = r.count(row, "nonfinite_results", w);
   c.t_error_ulps_max = r.count(row, "t_error_ulps_max", w);

@@ -1,5 +1,5 @@
 // Reads a campaign report ("wtcheck-report/1") back into CampaignResult, for `wtcheck
-// merge`. Strict: a missing or mistyped field is an InputError naming the file and field.
+// merge`, `--resume` and the report writers. Strict: a missing or mistyped field is an InputError naming the file and field.
 #pragma once
 
 #include <string>

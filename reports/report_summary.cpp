@@ -1,7 +1,5 @@
 #include "reports/report_summary.h"
 
-#include "reports/claims_report.h"
-
 #include <algorithm>
 
 #include <fmt/format.h>
@@ -10,40 +8,21 @@
 
 namespace wtcheck {
 
-using nlohmann::json;
-
 namespace {
 
-std::uint64_t u(const json& row, const char* key) { return row.at(key).get<std::uint64_t>(); }
-
-std::vector<std::string> first_appearance(const json& report, const char* key) {
+template <class Name>
+std::vector<std::string> first_appearance(const std::vector<ResultRow>& rows, Name name) {
   std::vector<std::string> out;
-  for (const json& row : report.at("results")) {
-    std::string name = row.at(key).get<std::string>();
-    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(std::move(name));
-  }
+  for (const ResultRow& row : rows)
+    if (std::find(out.begin(), out.end(), name(row)) == out.end()) out.push_back(name(row));
   return out;
 }
 
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
 }  // namespace
-
-GatePremise gate_premise_of(const json& report) {
-  return gate_premise_from(report.at("gate").at("premise").get<std::string>()).value_or(GatePremise::all);
-}
-
-GateRule gate_rule_of(const json& report) {
-  return {gate_premise_of(report), report.at("gate").at("double_hits").get<bool>()};
-}
-
-GatedFailures row_gated_failures(const json& row, const GateRule& rule) {
-  Counts c;
-  c.false_negatives = u(row, "false_negatives");
-  c.cracks = u(row, "cracks");
-  c.false_negatives_outside_premise = u(row, "false_negatives_outside_premise");
-  c.cracks_outside_premise = u(row, "cracks_outside_premise");
-  c.single_hit_violations = u(row, "single_hit_violations");
-  return gated_failures(c, rule);
-}
 
 std::string premise_note(GatePremise premise) {
   return premise == GatePremise::paper ? "inside the paper's premise only (--premise paper)" : "";
@@ -53,47 +32,51 @@ double per_million(std::uint64_t failures, std::uint64_t pairs) {
   return pairs ? 1e6 * double(failures) / double(pairs) : 0.0;
 }
 
-std::vector<std::string> campaign_kernels(const json& report) { return first_appearance(report, "kernel"); }
-std::vector<std::string> campaign_generators(const json& report) { return first_appearance(report, "generator"); }
+std::vector<std::string> campaign_kernels(const CampaignResult& report) {
+  return first_appearance(report.rows, [](const ResultRow& r) { return r.kernel; });
+}
+std::vector<std::string> campaign_generators(const CampaignResult& report) {
+  return first_appearance(report.rows, [](const ResultRow& r) { return r.generator; });
+}
 
-const json* find_result(const json& report, const std::string& kernel, const std::string& generator) {
-  for (const json& row : report.at("results"))
-    if (row.at("kernel") == kernel && row.at("generator") == generator) return &row;
+const ResultRow* find_result(const CampaignResult& report, const std::string& kernel, const std::string& generator) {
+  for (const ResultRow& row : report.rows)
+    if (row.kernel == kernel && row.generator == generator) return &row;
   return nullptr;
 }
 
-bool is_gated(const json& report, const std::string& name) {
-  const json& g = report.at("gate").at("kernels");
-  return std::find(g.begin(), g.end(), json(name)) != g.end();
-}
+bool is_gated(const CampaignResult& report, const std::string& kernel) { return contains(report.gate_kernels, kernel); }
+bool is_gated(const SceneResult& report, const std::string& name) { return contains(report.gate, name); }
 
-std::vector<KernelTotals> campaign_totals(const json& report) {
+std::string tracer_name(const SceneRow& row) { return row.kernel + "+" + row.traversal; }
+
+std::vector<KernelTotals> campaign_totals(const CampaignResult& report) {
   std::vector<KernelTotals> out;
-  const GateRule rule = gate_rule_of(report);
+  const GateRule rule = report.gate_rule();
   for (const std::string& k : campaign_kernels(report)) {
     KernelTotals t;
     t.kernel = k;
     t.gated = is_gated(report, k);
-    for (const json& row : report.at("results")) {
-      if (row.at("kernel") != k) continue;
-      const std::uint64_t pairs = u(row, "pairs");
-      t.pairs += pairs;
-      t.false_negatives += u(row, "false_negatives");
-      t.cracks += u(row, "cracks");
-      t.false_negatives_outside_premise += u(row, "false_negatives_outside_premise");
-      t.cracks_outside_premise += u(row, "cracks_outside_premise");
-      t.false_positives += u(row, "false_positives");
-      t.double_hits += u(row, "double_hits");
-      t.ns_sum += row.at("ns_per_pair").get<double>() * double(pairs);
-      t.single_hit_violations += u(row, "single_hit_violations");
-      const GatedFailures g = row_gated_failures(row, rule);
+    for (const ResultRow& row : report.rows) {
+      if (row.kernel != k) continue;
+      const Counts& c = row.counts;
+      t.pairs += c.pairs;
+      t.false_negatives += c.false_negatives;
+      t.cracks += c.cracks;
+      t.false_negatives_outside_premise += c.false_negatives_outside_premise;
+      t.cracks_outside_premise += c.cracks_outside_premise;
+      t.false_positives += c.false_positives;
+      t.double_hits += c.double_hits;
+      t.ns_sum += row.ns_per_pair() * double(c.pairs);
+      t.single_hit_violations += c.single_hit_violations;
+      const GatedFailures g = gated_failures(c, rule);
       t.gated_counts.false_negatives += g.false_negatives;
       t.gated_counts.cracks += g.cracks;
       t.gated_counts.single_hit_violations += g.single_hit_violations;
-      const double rate = per_million(g.total(), pairs);
+      const double rate = per_million(g.total(), c.pairs);
       if (rate > t.worst_per_million) {
         t.worst_per_million = rate;
-        t.worst_generator = row.at("generator").get<std::string>();
+        t.worst_generator = row.generator;
       }
     }
     out.push_back(std::move(t));
@@ -101,17 +84,17 @@ std::vector<KernelTotals> campaign_totals(const json& report) {
   return out;
 }
 
-std::vector<SceneGate> scene_gates(const json& report) {
+std::vector<SceneGate> scene_gates(const SceneResult& report) {
   std::vector<SceneGate> out;
-  for (const json& name : report.at("gate").at("kernels")) {
+  for (const std::string& name : report.gate) {
     SceneGate g;
-    g.name = name.get<std::string>();
-    for (const json& row : report.at("results")) {
-      if (row.at("kernel").get<std::string>() + "+" + row.at("traversal").get<std::string>() != g.name) continue;
-      g.rays += u(row, "rays");
-      g.leaks += u(row, "leaks");
-      g.effect_leaks.push_back(fmt::format("{}: {} leaks in {} rays", row.at("effect").get<std::string>(),
-                                           group_digits(u(row, "leaks")), group_digits(u(row, "rays"))));
+    g.name = name;
+    for (const SceneRow& row : report.rows) {
+      if (tracer_name(row) != g.name) continue;
+      g.rays += row.rays;
+      g.leaks += row.leaks;
+      g.effect_leaks.push_back(
+          fmt::format("{}: {} leaks in {} rays", row.effect, group_digits(row.leaks), group_digits(row.rays)));
     }
     out.push_back(std::move(g));
   }
@@ -120,15 +103,15 @@ std::vector<SceneGate> scene_gates(const json& report) {
 
 Verdict overall_verdict(const ReportInputs& in) {
   Verdict v;
-  for (const ReportDoc& d : in.campaigns) {
-    const std::string note = premise_note(gate_premise_of(d.json));
-    for (const KernelTotals& t : campaign_totals(d.json)) {
+  for (const ReportDoc<CampaignResult>& d : in.campaigns) {
+    const std::string note = premise_note(d.data.gate_premise);
+    for (const KernelTotals& t : campaign_totals(d.data)) {
       if (!t.gated) continue;
       v.gated = true;
       if (t.failures() > 0)
         v.failures.push_back(fmt::format("{} in {}: {} false negatives + {} cracks{} in {} pairs{}", t.kernel, d.source,
                                          group_digits(t.gated_counts.false_negatives), group_digits(t.gated_counts.cracks),
-                                         gate_rule_of(d.json).double_hits
+                                         d.data.gate_double_hits
                                              ? " + " + group_digits(t.gated_counts.single_hit_violations) +
                                                    " single-hit violations"
                                              : "",
@@ -136,28 +119,29 @@ Verdict overall_verdict(const ReportInputs& in) {
     }
   }
   // A run that stopped early proves nothing about the rays it did not judge.
-  for (const auto* docs : {&in.scenes, &in.peers})
-    for (const ReportDoc& d : *docs)
-      if (auto it = d.json.find("interrupted"); it != d.json.end() && it->is_string()) {
-        v.gated = true;
-        v.failures.push_back(fmt::format("{} was interrupted: {}", d.source, it->get<std::string>()));
-      }
-  for (const ReportDoc& d : in.scenes) {
-    for (const SceneGate& g : scene_gates(d.json)) {
+  const auto interrupted = [&](const std::string& source, const std::string& why) {
+    if (why.empty()) return;
+    v.gated = true;
+    v.failures.push_back(fmt::format("{} was interrupted: {}", source, why));
+  };
+  for (const ReportDoc<SceneResult>& d : in.scenes) interrupted(d.source, d.data.interrupted);
+  for (const ReportDoc<PeersResult>& d : in.peers) interrupted(d.source, d.data.interrupted);
+  for (const ReportDoc<SceneResult>& d : in.scenes) {
+    for (const SceneGate& g : scene_gates(d.data)) {
       v.gated = true;
       if (g.leaks > 0)
         v.failures.push_back(fmt::format("{} in {}: {} leaks in {} rays", g.name, d.source, group_digits(g.leaks),
                                          group_digits(g.rays)));
     }
   }
-  for (const ReportDoc& d : in.claims) {
-    for (const json& c : d.json.at("claims")) {
-      if (!c.at("kernel_depends").get<bool>()) continue;
+  for (const ReportDoc<Ledger>& d : in.claims) {
+    for (const Claim& c : d.data.claims) {
+      if (!c.kernel_depends) continue;
       v.gated = true;
       if (breaks_guarantee(c))
         v.failures.push_back(fmt::format("claim {} in {} is refuted in the form the watertight kernel's guarantee "
                                          "needs",
-                                         c.at("id").get<std::string>(), d.source));
+                                         c.id, d.source));
     }
   }
   return v;

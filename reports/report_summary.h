@@ -1,4 +1,4 @@
-// What report.md, report.html and junit.xml compute from checked JSON reports (see
+// What report.md, report.html and junit.xml compute from the reports (see
 // report_inputs.h): per-kernel totals of a campaign, the gated outcomes of campaigns and
 // scenes, and the overall verdict. Gated failures are counted here once, for all three.
 #pragma once
@@ -7,29 +7,24 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "campaign/results.h"
 #include "reports/report_inputs.h"
 
 namespace wtcheck {
 
-// The campaign report's gate premise (`gate.premise`), its whole gate rule (with
-// `gate.double_hits`), and what the gate rule (gated_failures in judge/gate_rule.h)
-// counts of one of its results rows.
-GatePremise gate_premise_of(const nlohmann::json& report);
-GateRule gate_rule_of(const nlohmann::json& report);
-GatedFailures row_gated_failures(const nlohmann::json& row, const GateRule& rule);
 // How a gate's premise reads in a report: "" for all failures.
 std::string premise_note(GatePremise premise);
 // Failures per million pairs (0 when pairs is 0).
 double per_million(std::uint64_t failures, std::uint64_t pairs);
 
-// Names in order of first appearance in `results`.
-std::vector<std::string> campaign_kernels(const nlohmann::json& report);
-std::vector<std::string> campaign_generators(const nlohmann::json& report);
-const nlohmann::json* find_result(const nlohmann::json& report, const std::string& kernel, const std::string& generator);
-bool is_gated(const nlohmann::json& report, const std::string& name);  // in gate.kernels
+// Names in order of first appearance in the rows.
+std::vector<std::string> campaign_kernels(const CampaignResult& report);
+std::vector<std::string> campaign_generators(const CampaignResult& report);
+const ResultRow* find_result(const CampaignResult& report, const std::string& kernel, const std::string& generator);
+bool is_gated(const CampaignResult& report, const std::string& kernel);  // in the gate's kernels
+bool is_gated(const SceneResult& report, const std::string& name);       // name: kernel+traversal
+// A scene or peer row's "kernel+traversal".
+std::string tracer_name(const SceneRow& row);
 
 // One kernel over all generators of a campaign.
 struct KernelTotals {
@@ -45,7 +40,7 @@ struct KernelTotals {
   std::uint64_t failures() const { return gated_counts.total(); }
   double ns_per_pair() const { return pairs ? ns_sum / double(pairs) : 0.0; }
 };
-std::vector<KernelTotals> campaign_totals(const nlohmann::json& report);
+std::vector<KernelTotals> campaign_totals(const CampaignResult& report);
 
 // A gated kernel+traversal of a scene report over all its effects.
 struct SceneGate {
@@ -53,7 +48,7 @@ struct SceneGate {
   std::uint64_t rays = 0, leaks = 0;
   std::vector<std::string> effect_leaks;  // "interior_visibility: 3 of 1000 rays", per row
 };
-std::vector<SceneGate> scene_gates(const nlohmann::json& report);
+std::vector<SceneGate> scene_gates(const SceneResult& report);
 
 // Across all inputs: what the commands that wrote them would have exited with.
 struct Verdict {

@@ -15,6 +15,63 @@ using Reader = JsonFields;
 
 }  // namespace
 
+SceneRow scene_row_from_json(const JsonFields& r, const json& x, const std::string& w) {
+  SceneRow row;
+  row.kernel = r.text(x, "kernel", w);
+  row.traversal = r.text(x, "traversal", w);
+  row.scene = r.text(x, "scene", w);
+  row.effect = r.text(x, "effect", w);
+  row.rays = r.count(x, "rays", w);
+  row.leaks = r.count(x, "leaks", w);
+  row.judged_closest = !r.field(x, "wrong_closest", w).is_null();
+  row.wrong_closest = r.count_or_null(x, "wrong_closest", w);
+  row.t_error_max_ulps = r.count_or_null(x, "t_error_max_ulps", w);
+  row.t_error_sum_ulps = r.number(x, "t_error_sum_ulps", w);
+  row.t_error_count = r.count(x, "t_error_count", w);
+  row.judged_grazing = !r.field(x, "must_hit", w).is_null();
+  row.must_hit = r.count_or_null(x, "must_hit", w);
+  row.must_miss = r.count_or_null(x, "must_miss", w);
+  row.false_hits = r.count_or_null(x, "false_hits", w);  // grazing and secondary rows
+  row.judged_parity = !r.field(x, "parity_errors", w).is_null();
+  row.parity_judged = r.count_or_null(x, "parity_judged", w);
+  row.parity_errors = r.count_or_null(x, "parity_errors", w);
+  row.extra_hits = r.count_or_null(x, "extra_hits", w);
+  row.missing_hits = r.count_or_null(x, "missing_hits", w);
+  // Rows written before the secondary_visibility effect existed have no "policy" key.
+  const auto policy = x.find("policy");
+  row.judged_secondary = policy != x.end() && !policy->is_null();
+  if (row.judged_secondary) {
+    row.policy = r.text(x, "policy", w);
+    row.direction = r.text(x, "direction", w);
+  }
+  // A secondary row carries its counts; every other row has them null (or, if older, absent).
+  const auto secondary_count = [&](const char* key) -> std::uint64_t {
+    if (row.judged_secondary) return r.count(x, key, w);
+    return x.contains(key) ? r.count_or_null(x, key, w) : 0;
+  };
+  row.secondary_rays = secondary_count("secondary_rays");
+  row.self_hits = secondary_count("self_hits");
+  row.skipped_hits = secondary_count("skipped_hits");
+  row.missed_hits = secondary_count("missed_hits");
+  row.origins_inside = secondary_count("origins_inside");
+  row.unspawned = secondary_count("unspawned");
+  row.invalid_hits = r.count(x, "invalid_hits", w);
+  row.library = r.text(x, "library", w);
+  row.saved_cases = r.count(x, "saved_cases", w);
+  row.max_saved = r.count(x, "max_saved", w);
+  row.fallbacks = r.count(x, "fallbacks", w);
+  row.box_tests = r.count(x, "box_tests", w);
+  row.triangle_tests = r.count(x, "triangle_tests", w);
+  row.counted = r.flag(x, "counted", w);
+  row.seconds = r.number(x, "seconds", w);
+  const json& saved = r.array(x, "saved", w);
+  for (std::size_t k = 0; k < saved.size(); ++k) {
+    const std::string ws = w + ".saved[" + std::to_string(k) + "]";
+    row.saved.push_back({r.count(saved[k], "ray_index", ws), r.text(saved[k], "finding", ws), r.text(saved[k], "file", ws)});
+  }
+  return row;
+}
+
 SceneResult scene_report_from_json(const json& j, const std::string& file) {
   const Reader r(file);
   if (!j.is_object()) throw InputError(file, "", "expected a JSON object");
@@ -48,57 +105,7 @@ SceneResult scene_report_from_json(const json& j, const std::string& file) {
   s.build = {r.text(b, "compiler", "build"), r.text(b, "flags", "build"), r.text(b, "fp_flags", "build"),
              r.text(b, "build_type", "build"), r.text(j, "version", "")};
   const json& rows = r.array(j, "results", "");
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const std::string w = "results[" + std::to_string(i) + "]";
-    const json& x = rows[i];
-    SceneRow row;
-    row.kernel = r.text(x, "kernel", w);
-    row.traversal = r.text(x, "traversal", w);
-    row.scene = r.text(x, "scene", w);
-    row.effect = r.text(x, "effect", w);
-    row.rays = r.count(x, "rays", w);
-    row.leaks = r.count(x, "leaks", w);
-    row.judged_closest = !r.field(x, "wrong_closest", w).is_null();
-    row.wrong_closest = r.count_or_null(x, "wrong_closest", w);
-    row.t_error_max_ulps = r.count_or_null(x, "t_error_max_ulps", w);
-    row.t_error_sum_ulps = r.number(x, "t_error_sum_ulps", w);
-    row.t_error_count = r.count(x, "t_error_count", w);
-    row.judged_grazing = !r.field(x, "must_hit", w).is_null();
-    row.must_hit = r.count_or_null(x, "must_hit", w);
-    row.must_miss = r.count_or_null(x, "must_miss", w);
-    row.false_hits = r.count_or_null(x, "false_hits", w);  // grazing and secondary rows
-    row.judged_parity = !r.field(x, "parity_errors", w).is_null();
-    row.parity_judged = r.count_or_null(x, "parity_judged", w);
-    row.parity_errors = r.count_or_null(x, "parity_errors", w);
-    row.extra_hits = r.count_or_null(x, "extra_hits", w);
-    row.missing_hits = r.count_or_null(x, "missing_hits", w);
-    row.judged_secondary = !r.field(x, "policy", w).is_null();
-    if (row.judged_secondary) {
-      row.policy = r.text(x, "policy", w);
-      row.direction = r.text(x, "direction", w);
-    }
-    row.secondary_rays = r.count_or_null(x, "secondary_rays", w);
-    row.self_hits = r.count_or_null(x, "self_hits", w);
-    row.skipped_hits = r.count_or_null(x, "skipped_hits", w);
-    row.missed_hits = r.count_or_null(x, "missed_hits", w);
-    row.origins_inside = r.count_or_null(x, "origins_inside", w);
-    row.unspawned = r.count_or_null(x, "unspawned", w);
-    row.invalid_hits = r.count(x, "invalid_hits", w);
-    row.library = r.text(x, "library", w);
-    row.saved_cases = r.count(x, "saved_cases", w);
-    row.max_saved = r.count(x, "max_saved", w);
-    row.fallbacks = r.count(x, "fallbacks", w);
-    row.box_tests = r.count(x, "box_tests", w);
-    row.triangle_tests = r.count(x, "triangle_tests", w);
-    row.counted = r.flag(x, "counted", w);
-    row.seconds = r.number(x, "seconds", w);
-    const json& saved = r.array(x, "saved", w);
-    for (std::size_t k = 0; k < saved.size(); ++k) {
-      const std::string ws = w + ".saved[" + std::to_string(k) + "]";
-      row.saved.push_back({r.count(saved[k], "ray_index", ws), r.text(saved[k], "finding", ws), r.text(saved[k], "file", ws)});
-    }
-    s.rows.push_back(std::move(row));
-  }
+  for (std::size_t i = 0; i < rows.size(); ++i) s.rows.push_back(scene_row_from_json(r, rows[i], "results[" + std::to_string(i) + "]"));
   if (auto it = j.find("interrupted"); it != j.end() && !it->is_null()) s.interrupted = r.text(j, "interrupted", "");
   const json& gate = r.field(j, "gate", "");
   s.gate = r.names(gate, "kernels", "gate");

@@ -1,14 +1,22 @@
-// Small, valid JSON reports built in memory for the report writers' unit tests: a campaign
-// report ("wtcheck-report/1"), a scene report and a claims ledger, with only the keys the
-// writers read plus what the formats require.
+// Small reports built in memory for the report writers' unit tests: a campaign report
+// ("wtcheck-report/1"), a scene report and a claims ledger, each made as the typed result
+// its command would compute and written by that command's own writer, so the tests read
+// exactly the format the commands write.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "campaign/results.h"
+#include "reports/claims_report.h"
+#include "reports/report_json.h"
+#include "reports/scene_report.h"
+#include "scene/scene_results.h"
 
 namespace wtcheck::testing {
 
@@ -20,30 +28,43 @@ struct RowCounts {
   double ns_per_pair = 10;
 };
 
-inline nlohmann::json build_json() {
-  return {{"compiler", "GNU 12.2.0"}, {"flags", "-O3 -ffp-contract=off"}, {"fp_flags", "-ffp-contract=off"},
-          {"build_type", "Release"}};
-}
+inline BuildMeta test_build() { return {"GNU 12.2.0", "-O3 -ffp-contract=off", "-ffp-contract=off", "Release", "0.1.0"}; }
 
 inline nlohmann::json campaign_doc(const std::vector<std::string>& kernels, const std::vector<std::string>& generators,
                                    const std::vector<std::string>& gate,
                                    const std::function<RowCounts(const std::string&, const std::string&)>& counts,
                                    const std::string& premise = "all", bool gate_double_hits = false) {
-  nlohmann::json rows = nlohmann::json::array();
+  CampaignResult r;
+  r.seed = 1;
+  r.cases_per_generator = 100;
+  r.wall_seconds = 1.5;
+  r.build = test_build();
+  r.progress = {128, 0, 1, 1};
+  for (const std::string& k : kernels) r.kernels.push_back({k, false, "", ""});
+  for (const std::string& g : generators) {
+    r.generators.push_back({g, 100, 0, {}, 0, 0});
+    r.generator_timing.push_back({});
+  }
   for (const std::string& k : kernels)
     for (const std::string& g : generators) {
       const RowCounts c = counts(k, g);
-      rows.push_back({{"kernel", k}, {"generator", g}, {"cases", 100}, {"pairs", c.pairs},
-                      {"false_negatives", c.false_negatives}, {"false_positives", c.false_positives},
-                      {"cracks", c.cracks}, {"double_hits", 0}, {"single_hit_violations", c.single_hit_violations},
-                      {"pairs_outside_premise", c.pairs_outside_premise},
-                      {"false_negatives_outside_premise", c.false_negatives_outside_premise},
-                      {"false_positives_outside_premise", 0}, {"cracks_outside_premise", c.cracks_outside_premise},
-                      {"ns_per_pair", c.ns_per_pair}});
+      ResultRow row{k, g, {}, c.ns_per_pair * double(c.pairs) / 1e9};
+      row.counts.cases = 100;
+      row.counts.pairs = c.pairs;
+      row.counts.false_negatives = c.false_negatives;
+      row.counts.false_positives = c.false_positives;
+      row.counts.cracks = c.cracks;
+      row.counts.single_hit_violations = c.single_hit_violations;
+      row.counts.pairs_outside_premise = c.pairs_outside_premise;
+      row.counts.false_negatives_outside_premise = c.false_negatives_outside_premise;
+      row.counts.cracks_outside_premise = c.cracks_outside_premise;
+      r.rows.push_back(row);
     }
-  return {{"format", "wtcheck-report/1"}, {"version", "0.1.0"}, {"seed", 1}, {"build", build_json()},
-          {"cases_per_generator", 100}, {"wall_seconds", 1.5}, {"results", rows},
-          {"failures", nlohmann::json::array()}, {"gate", {{"kernels", gate}, {"premise", premise}, {"double_hits", gate_double_hits}}}};
+  r.gate_kernels = gate;
+  r.gate_premise = gate_premise_from(premise).value();
+  r.gate_double_hits = gate_double_hits;
+  r.gate_failed = failed_gates(r);
+  return report_to_json(r);
 }
 
 struct SceneRowSpec {
@@ -53,24 +74,53 @@ struct SceneRowSpec {
 
 inline nlohmann::json scene_doc(const std::string& scene, const std::vector<SceneRowSpec>& rows,
                                 const std::vector<std::string>& gate) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const SceneRowSpec& r : rows)
-    out.push_back({{"kernel", r.kernel}, {"traversal", r.traversal}, {"scene", scene}, {"effect", r.effect},
-                   {"rays", r.rays}, {"leaks", r.leaks}, {"wrong_closest", nullptr}, {"false_hits", nullptr},
-                   {"invalid_hits", 0},
-                   {"rays_per_second", 1e6}});
-  return {{"format", "wtcheck-scene-report/1"}, {"version", "0.1.0"}, {"seed", 1}, {"build", build_json()},
-          {"scene", scene}, {"triangles", 40000}, {"results", out}, {"gate", {{"kernels", gate}}}};
+  SceneResult r;
+  r.scene = scene;
+  r.triangles = 40000;
+  r.seed = 1;
+  r.build = test_build();
+  for (const SceneRowSpec& spec : rows) {
+    SceneRow row;
+    row.kernel = spec.kernel;
+    row.traversal = spec.traversal;
+    row.scene = scene;
+    row.effect = spec.effect;
+    row.rays = spec.rays;
+    row.leaks = spec.leaks;
+    row.seconds = 1e-3 * double(spec.rays) / 1e3;  // 1M rays per second
+    r.rows.push_back(row);
+  }
+  r.gate = gate;
+  for (const std::string& g : gate)
+    for (const SceneRow& row : r.rows)
+      if (row.kernel + "+" + row.traversal == g && row.leaks > 0 &&
+          std::find(r.gate_failed.begin(), r.gate_failed.end(), g) == r.gate_failed.end())
+        r.gate_failed.push_back(g);
+  return scene_report_to_json(r);
 }
 
-inline nlohmann::json claims_doc(const std::vector<std::pair<std::string, std::string>>& id_status,
-                                 bool kernel_depends) {
-  nlohmann::json claims = nlohmann::json::array();
-  for (const auto& [id, status] : id_status)
-    claims.push_back({{"id", id}, {"section", "3.1"}, {"claim", "a claim"}, {"method", "a method"}, {"status", status},
-                      {"result", "0 counterexamples"}, {"kernel_depends", kernel_depends}});
-  return {{"format", "wtcheck-claims/1"}, {"version", "0.1.0"}, {"build", build_json()}, {"cases_per_generator", 50},
-          {"seed", 1}, {"claims", claims}, {"disagreements", nlohmann::json::array()}};
+// A ledger of claims with the given ids and statuses ("proved", "holds", "refuted", "measured").
+inline Ledger claims_ledger(const std::vector<std::pair<std::string, std::string>>& id_status, bool kernel_depends) {
+  Ledger l;
+  l.cases = 50;
+  l.seed = 1;
+  l.build = test_build();
+  for (const auto& [id, status] : id_status) {
+    Claim c;
+    c.id = id;
+    c.section = "3.1";
+    c.claim = "a claim";
+    c.method = "a method";
+    c.status = claim_status_from(status).value();
+    c.result = "0 counterexamples";
+    c.kernel_depends = kernel_depends;
+    l.claims.push_back(std::move(c));
+  }
+  return l;
+}
+
+inline nlohmann::json claims_doc(const std::vector<std::pair<std::string, std::string>>& id_status, bool kernel_depends) {
+  return ledger_to_json(claims_ledger(id_status, kernel_depends));
 }
 
 }  // namespace wtcheck::testing

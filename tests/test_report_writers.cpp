@@ -1,4 +1,4 @@
-// The files people read, from JSON reports built in memory: junit.xml (a testcase per
+// The files people read, from reports built in memory: junit.xml (a testcase per
 // kernel x generator and gated kernel+traversal x scene, failures with counts, escaping,
 // totals), the short report.md, report.html's notices for missing inputs, and the input
 // checks that name the file and the field.
@@ -184,9 +184,9 @@ TEST(Junit, SceneReportsGiveOneCasePerGatedPairAndFailOnLeaks) {
 
 TEST(Junit, RefutedClaimsTheKernelDependsOnFail) {
   ReportInputs in;
-  in.claims.push_back({"c/claims.json", wtcheck::testing::claims_doc({{"sign_conservative", "holds"},
+  in.claims.push_back({"c/claims.json", wtcheck::testing::claims_ledger({{"sign_conservative", "holds"},
                                                                       {"fallback_exact", "refuted"}}, true)});
-  in.claims.push_back({"d/claims.json", wtcheck::testing::claims_doc({{"shear_range", "refuted"}}, false)});
+  in.claims.push_back({"d/claims.json", wtcheck::testing::claims_ledger({{"shear_range", "refuted"}}, false)});
   const XmlNode root = wtcheck::testing::parse_xml(wtcheck::report_junit(in));
   ASSERT_EQ(root.all("testcase").size(), 2u);  // claims the kernel does not depend on are no testcases
   ASSERT_NE(find_case(root, "claims", "fallback_exact"), nullptr);
@@ -222,7 +222,7 @@ TEST(ReportHtml, SaysWhichInputIsMissingAndWhichCommandWritesIt) {
   EXPECT_TRUE(contains(html, "wtcheck verify --out DIR"));
   EXPECT_FALSE(contains(html, "<script"));
   ReportInputs claims_only;
-  claims_only.claims.push_back({"c/claims.json", wtcheck::testing::claims_doc({{"a", "holds"}}, true)});
+  claims_only.claims.push_back({"c/claims.json", wtcheck::testing::claims_ledger({{"a", "holds"}}, true)});
   const std::string h2 = wtcheck::report_html(claims_only);
   EXPECT_TRUE(contains(h2, "wtcheck campaign --out DIR"));
   EXPECT_FALSE(contains(h2, "id=\"failures-chart-0\""));

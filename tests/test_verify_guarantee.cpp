@@ -21,6 +21,7 @@
 #include "io/case_io.h"
 #include "kernels/registry.h"
 #include "oracle/oracle.h"
+#include "reports/claims_parse.h"
 #include "reports/claims_report.h"
 #include "verify/exact_shear.h"
 #include "verify/pair_claims.h"
@@ -94,9 +95,9 @@ TEST_F(VerifyGuarantee, APlantedHitOnDegenerateTrianglesOutsideTheBandBreaksTheG
   EXPECT_EQ(d.at("status"), "refuted");
   EXPECT_EQ(d.at("guarantee").at("status"), "refuted");
   EXPECT_GT(d.at("data").at("degenerate_hits_outside_band").get<std::uint64_t>(), 0u);
-  EXPECT_TRUE(breaks_guarantee(d));
-  EXPECT_NE(std::find(broken_guarantees(bad).begin(), broken_guarantees(bad).end(), "det_zero_degenerate"),
-            broken_guarantees(bad).end());
+  // Read back as `wtcheck report` reads claims.json, the claim breaks the guarantee.
+  const std::vector<std::string> broken = broken_guarantees(ledger_from_json(bad, "claims.json"));
+  EXPECT_NE(std::find(broken.begin(), broken.end(), "det_zero_degenerate"), broken.end());
   // Its counterexample replays: a degenerate triangle the planted kernel hits, outside the band.
   ASSERT_TRUE(d.at("guarantee").at("counterexample").is_string());
   const Case c = load_case(cfg.out / d.at("guarantee").at("counterexample").get<std::string>());
@@ -113,7 +114,7 @@ TEST_F(VerifyGuarantee, APlantedHitOnDegenerateTrianglesOutsideTheBandBreaksTheG
   cfg.out = dir("shipped");
   const json good = ledger_of(check_pair_claims(cfg));
   EXPECT_EQ(claim(good, "det_zero_degenerate").at("guarantee").at("status"), "holds");
-  EXPECT_TRUE(broken_guarantees(good).empty());
+  EXPECT_TRUE(broken_guarantees(ledger_from_json(good, "claims.json")).empty());
 }
 
 // The case that refutes det_zero_degenerate's literal form at --cases 200000 --seed 5
@@ -137,17 +138,23 @@ TEST_F(VerifyGuarantee, TheCorpusSliverIsADegenerateHitInsideTheBand) {
 }
 
 TEST_F(VerifyGuarantee, ARefutedLiteralFormAloneIsAFindingNotAFailure) {
-  json c = {{"id", "det_zero_degenerate"}, {"kernel_depends", true}, {"status", "refuted"},
-            {"guarantee", {{"claim", "..."}, {"status", "holds"}, {"result", "0 outside the band"}}}};
+  Claim c;
+  c.id = "det_zero_degenerate";
+  c.kernel_depends = true;
+  c.status = ClaimStatus::refuted;
+  c.guarantee = Claim::Guarantee{"...", ClaimStatus::holds, "0 outside the band", ""};
   EXPECT_FALSE(breaks_guarantee(c));
-  c["guarantee"]["status"] = "refuted";
+  c.guarantee->status = ClaimStatus::refuted;
   EXPECT_TRUE(breaks_guarantee(c));
-  c["kernel_depends"] = false;
+  c.kernel_depends = false;
   EXPECT_FALSE(breaks_guarantee(c));
   // Without a guarantee form the claim itself is what the guarantee needs.
-  json plain = {{"id", "sign_conservative"}, {"kernel_depends", true}, {"status", "refuted"}, {"guarantee", nullptr}};
+  Claim plain;
+  plain.id = "sign_conservative";
+  plain.kernel_depends = true;
+  plain.status = ClaimStatus::refuted;
   EXPECT_TRUE(breaks_guarantee(plain));
-  plain["status"] = "holds";
+  plain.status = ClaimStatus::holds;
   EXPECT_FALSE(breaks_guarantee(plain));
 }
 

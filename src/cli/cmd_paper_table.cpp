@@ -7,13 +7,12 @@
 #include <thread>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
-
 #include "bvh/bvh.h"
 #include "campaign/campaign.h"
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "io/atomic_file.h"
+#include "reports/paper_table.h"
 #include "scene/effects.h"
 #include "scene/meshes.h"
 
@@ -59,7 +58,10 @@ int run(const Options& o) {
   const std::filesystem::path out = check_out_folder("--out", o.out);
   const std::size_t nconf = std::size(kConfigs);
   std::vector<std::array<SceneRow, 4>> rows(nconf);
-  nlohmann::json cells = nlohmann::json::array();
+  PaperTable table;
+  table.rays_per_cell = vc.rays;
+  table.seed = vc.seed;
+  table.build = this_build();
   for (int c = 0; c < 4; ++c) {
     const Cell& cell = kCells[c];
     const auto soup = uv_sphere(cell.triangles, 1.0, Vec3d(cell.shift, 0, 0)).triangles();
@@ -76,15 +78,12 @@ int run(const Options& o) {
     vc.origin = Vec3f(float(cell.shift), 0.0f, 0.0f);
     vc.triangles = soup.size();
     const auto result = run_interior_visibility(vc);
-    nlohmann::json cj = {{"cell", cell.name}, {"triangles", soup.size()}, {"shift", cell.shift}, {"rows", nlohmann::json::array()}};
+    PaperTableCell& pc = table.cells.emplace_back(PaperTableCell{cell.name, soup.size(), cell.shift, {}});
     for (std::size_t i = 0; i < nconf; ++i) {
       rows[i][c] = result[i];
-      cj["rows"].push_back({{"kernel", result[i].kernel}, {"traversal", result[i].traversal},
-                            {"rays", result[i].rays}, {"leaks", result[i].leaks},
-                            {"rays_per_second", result[i].rays_per_second()},
-                            {"paper", kConfigs[i].paper[c]}});
+      pc.rows.push_back({result[i].kernel, result[i].traversal, result[i].rays, result[i].leaks,
+                         result[i].rays_per_second(), kConfigs[i].paper[c]});
     }
-    cells.push_back(cj);
     std::cerr << fmt::format("{}: {} triangles done\n", cell.name, soup.size());
   }
   std::string md = fmt::format(
@@ -105,16 +104,8 @@ int run(const Options& o) {
   md += "\nThe paper's rows: [Moller and Trumbore 1997], [Kin and Choi 1995] (with a conservative box test), "
         "Watertight Intersection (standard traversal), + Conservative Traversal.\n";
   std::cout << md;
-  const BuildMeta build = this_build();
   write_file_atomic(out / "paper-table.md", md);
-  write_file_atomic(out / "paper-table.json",
-                    nlohmann::json{{"format", "wtcheck-paper-table/1"}, {"rays_per_cell", vc.rays}, {"seed", vc.seed},
-                                   {"version", build.version},
-                                   {"build", {{"compiler", build.compiler}, {"flags", build.flags},
-                                              {"fp_flags", build.fp_flags}, {"build_type", build.build_type}}},
-                                   {"cells", cells}}
-                            .dump(2) +
-                        "\n");
+  write_file_atomic(out / "paper-table.json", paper_table_to_json(table).dump(2) + "\n");
   return 0;
 }
 

@@ -17,6 +17,7 @@
 #include "io/atomic_file.h"
 #include "io/case_io.h"
 #include "io/input_error.h"
+#include "reports/peers_parse.h"
 #include "reports/peers_report.h"
 #include "reports/report_html.h"
 #include "reports/report_inputs.h"
@@ -148,8 +149,7 @@ int run(const PeersOptions& o) {
   // report.html comes from the JSON, as `wtcheck report` renders it.
   const nlohmann::json peers = peers_to_json(res);
   ReportInputs inputs;
-  check_peers(peers, (out / "peers.json").string());
-  inputs.peers.push_back({(out / "peers.json").string(), peers});
+  inputs.peers.push_back({(out / "peers.json").string(), peers_from_json(peers, (out / "peers.json").string())});
   const std::string html = report_html(inputs);
   write_file_atomic(out / "peers.json", peers.dump(2) + "\n");
   write_file_atomic(out / "peers.md", peers_markdown(res));

@@ -102,7 +102,7 @@ int run(const VerifyOptions& o) {
   std::filesystem::rename(stage, out);
   // The summary table, then the verdict.
   std::cout << md.substr(0, md.find("\n## "));
-  const std::vector<std::string> broken = broken_guarantees(ledger_json);
+  const std::vector<std::string> broken = broken_guarantees(ledger);
   std::cout << fmt::format("\nledger: {}\n", (out / "claims.md").string());
   if (!broken.empty()) {
     std::cerr << fmt::format("wtcheck: refuted in the form the watertight kernel's guarantee needs: {}\n",

@@ -21,6 +21,12 @@ inline std::string_view to_string(ClaimStatus s) {
   }
   return "measured";
 }
+// The inverse of to_string; nullopt for any other text.
+inline std::optional<ClaimStatus> claim_status_from(std::string_view s) {
+  for (ClaimStatus c : {ClaimStatus::proved, ClaimStatus::holds, ClaimStatus::refuted, ClaimStatus::measured})
+    if (to_string(c) == s) return c;
+  return std::nullopt;
+}
 
 struct Claim {
   std::string id;       // stable key, e.g. "sign_conservative"

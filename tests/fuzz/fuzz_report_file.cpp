@@ -1,17 +1,18 @@
-// Parser target: the JSON reports. Two readers, each of which must reject bad input with an
-// InputError only:
+// Parser target: the JSON reports. Every reader must reject bad input with an InputError
+// only:
 //  - the inputs of the files people read (reports/report_inputs.h: campaign and scene
-//    reports, paper tables, claims ledgers, told apart by "format"), and once accepted,
-//    rendering report.md, report.html and junit.xml from them (the writers rely on the
-//    checks, so a document that passes must render);
-//  - `wtcheck merge`'s reader of campaign reports (reports/report_parse.h), whose result
-//    written back as report.json must read back to the same report.
+//    reports, paper tables, claims ledgers, peer tables, told apart by "format", each read
+//    by its format's strict reader), and once accepted, rendering report.md, report.html
+//    and junit.xml from them (a document that reads must render);
+//  - a campaign report read, written back as report.json and read again must not change
+//    (`wtcheck merge` and `--resume` rely on it).
 #include <cstdint>
 #include <string_view>
 
 #include "fuzz_finding.h"
 #include "io/json_file.h"
-#include "reports/claims_report.h"
+#include "reports/claims_parse.h"
+#include "reports/peers_parse.h"
 #include "reports/report_files.h"
 #include "reports/report_inputs.h"
 #include "reports/report_json.h"
@@ -25,18 +26,18 @@ using nlohmann::json;
 
 constexpr const char* kSource = "fuzz-report.json";
 
-void render_inputs(json j) {
+void render_inputs(const json& j) {
   const auto f = j.is_object() ? j.find("format") : j.end();
   const std::string format = f != j.end() && f->is_string() ? f->get<std::string>() : "";
   ReportInputs in;
   if (format == kPaperTableFormat) {
-    check_paper_table(j, kSource);
-    in.paper_tables.push_back({kSource, std::move(j)});
+    in.paper_tables.push_back({kSource, paper_table_from_json(j, kSource)});
   } else if (format == kClaimsFormat) {
-    check_claims(j, kSource);
-    in.claims.push_back({kSource, std::move(j)});
+    in.claims.push_back({kSource, ledger_from_json(j, kSource)});
+  } else if (format == kPeersFormat) {
+    in.peers.push_back({kSource, peers_from_json(j, kSource)});
   } else {
-    add_report_json(in, std::move(j), kSource);
+    add_report_json(in, j, kSource);
   }
   (void)render_report_files(in);
 }
