@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "io/input_error.h"
+#include "reports/build_json.h"
 #include "reports/json_fields.h"
 
 namespace wtcheck {
@@ -32,15 +33,11 @@ std::string optional_text(const JsonFields& r, const json& obj, const char* key,
 
 Ledger ledger_from_json(const json& j, const std::string& file) {
   const JsonFields r(file);
-  if (!j.is_object()) throw InputError(file, "", "expected a JSON object");
-  if (r.text(j, "format", "") != kClaimsFormat)
-    throw InputError(file, "format", "expected \"" + std::string(kClaimsFormat) + "\", got " + quote_input(r.text(j, "format", "")));
+  r.expect_format(j, kClaimsFormat);
   Ledger l;
   l.seed = r.count(j, "seed", "", UINT64_MAX);
   l.cases = r.count(j, "cases_per_generator", "");
-  const json& b = r.field(j, "build", "");
-  l.build = {r.text(b, "compiler", "build"), r.text(b, "flags", "build"), r.text(b, "fp_flags", "build"),
-             r.text(b, "build_type", "build"), r.text(j, "version", "")};
+  l.build = build_from_json(r, j);
   const json& claims = r.array(j, "claims", "");
   for (std::size_t i = 0; i < claims.size(); ++i) {
     const std::string w = "claims[" + std::to_string(i) + "]";

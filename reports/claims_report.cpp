@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "reports/build_json.h"
+
 namespace wtcheck {
 
 using nlohmann::json;
@@ -28,8 +30,7 @@ json ledger_to_json(const Ledger& l) {
                       {"data", c.data.is_null() ? json::object() : c.data}});
   return {{"format", kClaimsFormat},
           {"version", l.build.version},
-          {"build", {{"compiler", l.build.compiler}, {"flags", l.build.flags}, {"fp_flags", l.build.fp_flags},
-                     {"build_type", l.build.build_type}}},
+          {"build", build_to_json(l.build)},
           {"cases_per_generator", l.cases},
           {"seed", l.seed},
           {"claims", claims},

@@ -72,6 +72,13 @@ class JsonFields {
     }
     return out;
   }
+  // A whole document: an object whose "format" is `expected`.
+  void expect_format(const json& doc, const char* expected) const {
+    if (!doc.is_object()) throw InputError(file_, "", "expected a JSON object");
+    const std::string f = text(doc, "format", "");
+    if (f != expected)
+      throw InputError(file_, "format", "expected \"" + std::string(expected) + "\", got " + quote_input(f));
+  }
   const std::string& file() const { return file_; }
 
  private:

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "io/input_error.h"
+#include "reports/build_json.h"
 #include "reports/json_fields.h"
 
 namespace wtcheck {
@@ -40,8 +41,7 @@ json paper_table_to_json(const PaperTable& t) {
   json j = {{"format", kPaperTableFormat}, {"rays_per_cell", t.rays_per_cell}, {"seed", t.seed}};
   if (t.build) {
     j["version"] = t.build->version;
-    j["build"] = {{"compiler", t.build->compiler}, {"flags", t.build->flags}, {"fp_flags", t.build->fp_flags},
-                  {"build_type", t.build->build_type}};
+    j["build"] = build_to_json(*t.build);
   }
   j["cells"] = cells;
   return j;
@@ -49,18 +49,11 @@ json paper_table_to_json(const PaperTable& t) {
 
 PaperTable paper_table_from_json(const json& j, const std::string& file) {
   const JsonFields r(file);
-  if (!j.is_object()) throw InputError(file, "", "expected a JSON object");
-  if (r.text(j, "format", "") != kPaperTableFormat)
-    throw InputError(file, "format",
-                     "expected \"" + std::string(kPaperTableFormat) + "\", got " + quote_input(r.text(j, "format", "")));
+  r.expect_format(j, kPaperTableFormat);
   PaperTable t;
   t.rays_per_cell = r.count(j, "rays_per_cell", "");
   t.seed = r.count(j, "seed", "", UINT64_MAX);
-  if (j.contains("build")) {
-    const json& b = r.field(j, "build", "");
-    t.build = BuildMeta{r.text(b, "compiler", "build"), r.text(b, "flags", "build"), r.text(b, "fp_flags", "build"),
-                        r.text(b, "build_type", "build"), r.text(j, "version", "")};
-  }
+  if (j.contains("build")) t.build = build_from_json(r, j);
   const json& cells = r.array(j, "cells", "");
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const std::string w = "cells[" + std::to_string(i) + "]";

@@ -1,6 +1,7 @@
 #include "reports/peers_parse.h"
 
 #include "io/input_error.h"
+#include "reports/build_json.h"
 #include "reports/json_fields.h"
 #include "reports/scene_report_parse.h"
 
@@ -10,17 +11,13 @@ using nlohmann::json;
 
 PeersResult peers_from_json(const json& j, const std::string& file) {
   const JsonFields r(file);
-  if (!j.is_object()) throw InputError(file, "", "expected a JSON object");
-  if (r.text(j, "format", "") != kPeersFormat)
-    throw InputError(file, "format", "expected \"" + std::string(kPeersFormat) + "\", got " + quote_input(r.text(j, "format", "")));
+  r.expect_format(j, kPeersFormat);
   PeersResult p;
   p.seed = r.count(j, "seed", "", UINT64_MAX);
   p.rays = r.count(j, "rays", "");
   p.threads = unsigned(r.count(j, "threads", "", UINT32_MAX));
   p.wall_seconds = r.number(j, "wall_seconds", "");
-  const json& b = r.field(j, "build", "");
-  p.build = {r.text(b, "compiler", "build"), r.text(b, "flags", "build"), r.text(b, "fp_flags", "build"),
-             r.text(b, "build_type", "build"), r.text(j, "version", "")};
+  p.build = build_from_json(r, j);
   p.scenes = r.names(j, "scenes", "");
   const json& rows = r.array(j, "results", "");
   for (std::size_t i = 0; i < rows.size(); ++i) {

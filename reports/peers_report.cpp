@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "reports/build_json.h"
 #include "reports/scene_report.h"
 #include "reports/text_format.h"
 
@@ -43,8 +44,7 @@ json peers_to_json(const PeersResult& r) {
           {"rays", r.rays},
           {"threads", r.threads},
           {"wall_seconds", r.wall_seconds},
-          {"build", {{"compiler", r.build.compiler}, {"flags", r.build.flags}, {"fp_flags", r.build.fp_flags},
-                     {"build_type", r.build.build_type}}},
+          {"build", build_to_json(r.build)},
           {"scenes", r.scenes},
           {"results", rows},
           {"interrupted", r.interrupted.empty() ? json(nullptr) : json(r.interrupted)}};

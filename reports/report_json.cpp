@@ -1,5 +1,6 @@
 #include "reports/report_json.h"
 
+#include "reports/build_json.h"
 #include "reports/category_names.h"
 
 namespace wtcheck {
@@ -84,11 +85,7 @@ json report_to_json(const CampaignResult& r) {
   return {{"format", kReportFormat},
           {"version", r.build.version},
           {"seed", r.seed},
-          {"build",
-           {{"compiler", r.build.compiler},
-            {"flags", r.build.flags},
-            {"fp_flags", r.build.fp_flags},
-            {"build_type", r.build.build_type}}},
+          {"build", build_to_json(r.build)},
           {"threads", r.threads},
           {"cases_per_generator", r.cases_per_generator},
           {"shard", {{"index", r.shard.index}, {"count", r.shard.count}, {"case_begin", r.shard.case_begin},

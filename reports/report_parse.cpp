@@ -1,6 +1,7 @@
 #include "reports/report_parse.h"
 
 #include "io/input_error.h"
+#include "reports/build_json.h"
 #include "reports/json_fields.h"
 #include "reports/category_names.h"
 #include "reports/report_json.h"
@@ -66,9 +67,7 @@ Counts read_counts(const Reader& r, const json& row, const std::string& w) {
 
 CampaignResult report_from_json(const json& j, const std::string& file) {
   const Reader r(file);
-  if (!j.is_object()) throw InputError(file, "", "expected a JSON object");
-  if (r.text(j, "format", "") != kReportFormat)
-    throw InputError(file, "format", "expected \"" + std::string(kReportFormat) + "\", got " + quote_input(r.text(j, "format", "")));
+  r.expect_format(j, kReportFormat);
   CampaignResult res;
   res.seed = r.count(j, "seed", "", UINT64_MAX);
   res.threads = unsigned(r.count(j, "threads", "", UINT32_MAX));
@@ -92,9 +91,7 @@ CampaignResult report_from_json(const json& j, const std::string& file) {
   res.oracle_pairs = r.count(orc, "pairs", "oracle");
   res.oracle_exact_path = r.count(orc, "exact_path", "oracle");
   res.oracle_exact_t = r.count(orc, "exact_t", "oracle");
-  const json& b = r.field(j, "build", "");
-  res.build = {r.text(b, "compiler", "build"), r.text(b, "flags", "build"), r.text(b, "fp_flags", "build"),
-               r.text(b, "build_type", "build"), r.text(j, "version", "")};
+  res.build = build_from_json(r, j);
   const json& ks = r.array(j, "kernels", "");
   for (std::size_t i = 0; i < ks.size(); ++i) {
     const std::string w = "kernels[" + std::to_string(i) + "]";

@@ -48,8 +48,6 @@ const ResultRow* find_result(const CampaignResult& report, const std::string& ke
 bool is_gated(const CampaignResult& report, const std::string& kernel) { return contains(report.gate_kernels, kernel); }
 bool is_gated(const SceneResult& report, const std::string& name) { return contains(report.gate, name); }
 
-std::string tracer_name(const SceneRow& row) { return row.kernel + "+" + row.traversal; }
-
 std::vector<KernelTotals> campaign_totals(const CampaignResult& report) {
   std::vector<KernelTotals> out;
   const GateRule rule = report.gate_rule();

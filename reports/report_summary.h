@@ -23,8 +23,6 @@ std::vector<std::string> campaign_generators(const CampaignResult& report);
 const ResultRow* find_result(const CampaignResult& report, const std::string& kernel, const std::string& generator);
 bool is_gated(const CampaignResult& report, const std::string& kernel);  // in the gate's kernels
 bool is_gated(const SceneResult& report, const std::string& name);       // name: kernel+traversal
-// A scene or peer row's "kernel+traversal".
-std::string tracer_name(const SceneRow& row);
 
 // One kernel over all generators of a campaign.
 struct KernelTotals {

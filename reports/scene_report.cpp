@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "reports/build_json.h"
+
 namespace wtcheck {
 
 using nlohmann::json;
@@ -68,8 +70,7 @@ json scene_report_to_json(const SceneResult& r) {
   return {{"format", kSceneReportFormat},
           {"version", r.build.version},
           {"seed", r.seed},
-          {"build", {{"compiler", r.build.compiler}, {"flags", r.build.flags}, {"fp_flags", r.build.fp_flags},
-                     {"build_type", r.build.build_type}}},
+          {"build", build_to_json(r.build)},
           {"threads", r.threads},
           {"shard", {{"index", r.shard_index}, {"count", r.shard_count}}},
           {"scene", r.scene},

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "io/input_error.h"
+#include "reports/build_json.h"
 #include "reports/json_fields.h"
 #include "reports/scene_report.h"
 
@@ -74,9 +75,7 @@ SceneRow scene_row_from_json(const JsonFields& r, const json& x, const std::stri
 
 SceneResult scene_report_from_json(const json& j, const std::string& file) {
   const Reader r(file);
-  if (!j.is_object()) throw InputError(file, "", "expected a JSON object");
-  if (r.text(j, "format", "") != kSceneReportFormat)
-    throw InputError(file, "format", "expected \"" + std::string(kSceneReportFormat) + "\"");
+  r.expect_format(j, kSceneReportFormat);
   SceneResult s;
   s.seed = r.count(j, "seed", "", UINT64_MAX);
   s.threads = unsigned(r.count(j, "threads", "", UINT32_MAX));
@@ -101,9 +100,7 @@ SceneResult scene_report_from_json(const json& j, const std::string& file) {
   s.oracle_exact_path = r.count(orc, "exact_path", "oracle");
   s.build_seconds = r.number(j, "bvh_build_seconds", "");
   s.wall_seconds = r.number(j, "wall_seconds", "");
-  const json& b = r.field(j, "build", "");
-  s.build = {r.text(b, "compiler", "build"), r.text(b, "flags", "build"), r.text(b, "fp_flags", "build"),
-             r.text(b, "build_type", "build"), r.text(j, "version", "")};
+  s.build = build_from_json(r, j);
   const json& rows = r.array(j, "results", "");
   for (std::size_t i = 0; i < rows.size(); ++i) s.rows.push_back(scene_row_from_json(r, rows[i], "results[" + std::to_string(i) + "]"));
   if (auto it = j.find("interrupted"); it != j.end() && !it->is_null()) s.interrupted = r.text(j, "interrupted", "");

@@ -4,7 +4,6 @@
 // exactly the format the commands write.
 #pragma once
 
-#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -91,11 +90,7 @@ inline nlohmann::json scene_doc(const std::string& scene, const std::vector<Scen
     r.rows.push_back(row);
   }
   r.gate = gate;
-  for (const std::string& g : gate)
-    for (const SceneRow& row : r.rows)
-      if (row.kernel + "+" + row.traversal == g && row.leaks > 0 &&
-          std::find(r.gate_failed.begin(), r.gate_failed.end(), g) == r.gate_failed.end())
-        r.gate_failed.push_back(g);
+  r.gate_failed = failed_scene_gates(r);
   return scene_report_to_json(r);
 }
 

@@ -119,7 +119,7 @@ int run(const PeersOptions& o) {
           cases.emplace_back(std::move(path), std::move(k));
         }
         std::cout << fmt::format("{:<14} {:<20} {:<34} {:>9} rays {:>7} leaks", sc.name, std::string(to_string(kind)),
-                                 row.kernel + "+" + row.traversal, row.rays, row.leaks)
+                                 tracer_name(row), row.rays, row.leaks)
                   << (row.judged_closest ? fmt::format(" {:>6} wrong closest", row.wrong_closest) : "")
                   << (row.judged_grazing ? fmt::format(" {:>6} false hits", row.false_hits) : "")
                   << (row.judged_parity ? fmt::format(" {:>6} parity errors ({} extra, {} missing)", row.parity_errors,

@@ -262,11 +262,7 @@ int run(const SceneOptions& o) {
   }
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.gate = spec.gate;
-  for (const std::string& g : spec.gate) {
-    bool failed = false;
-    for (const SceneRow& r : res.rows) failed = failed || (g == r.kernel + "+" + r.traversal && r.leaks > 0);
-    if (failed) res.gate_failed.push_back(g);
-  }
+  res.gate_failed = failed_scene_gates(res);
   std::cout << scene_summary(res);
   for (const auto& [path, c] : cases) write_file_atomic(out / path, case_to_json(c).dump(2) + "\n");
   // report.md, report.html and junit.xml come from the JSON report, as in `wtcheck report`.

@@ -50,7 +50,6 @@ SceneResult merge_scene_shards(const std::vector<SceneResult>& shards, const std
   m.shard_count = 1;
   m.oracle_pairs = m.oracle_exact_path = 0;
   m.wall_seconds = m.build_seconds = 0;
-  m.gate_failed.clear();
   for (SceneRow& r : m.rows) {
     SceneRow blank;
     blank.kernel = r.kernel, blank.traversal = r.traversal, blank.scene = r.scene, blank.effect = r.effect;
@@ -79,11 +78,7 @@ SceneResult merge_scene_shards(const std::vector<SceneResult>& shards, const std
     if (r.saved.size() > r.max_saved) r.saved.resize(r.max_saved);
     r.saved_cases = r.saved.size();
   }
-  for (const std::string& g : m.gate) {
-    bool failed = false;
-    for (const SceneRow& r : m.rows) failed = failed || (g == r.kernel + "+" + r.traversal && r.leaks > 0);
-    if (failed) m.gate_failed.push_back(g);
-  }
+  m.gate_failed = failed_scene_gates(m);
   return m;
 }
 

@@ -89,6 +89,9 @@ struct SceneRow {
   }
 };
 
+// A row's "kernel+traversal", the name a gate lists.
+inline std::string tracer_name(const SceneRow& row) { return row.kernel + "+" + row.traversal; }
+
 struct SceneResult {
   std::string scene;  // a description: mesh, triangle count, shift
   std::string scene_file;  // the wtcheck-scene/1 file, when run from one
@@ -108,5 +111,17 @@ struct SceneResult {
   std::uint64_t shard_index = 0, shard_count = 1;  // `--shard I/N`: each effect's rays sliced
   BuildMeta build;
 };
+
+// The scene gate rule: a gated kernel+traversal fails when any of its rows has a leak.
+// Returns the gated names of `r` that fail, in the gate's order.
+inline std::vector<std::string> failed_scene_gates(const SceneResult& r) {
+  std::vector<std::string> out;
+  for (const std::string& g : r.gate) {
+    bool failed = false;
+    for (const SceneRow& row : r.rows) failed = failed || (tracer_name(row) == g && row.leaks > 0);
+    if (failed) out.push_back(g);
+  }
+  return out;
+}
 
 }  // namespace wtcheck
