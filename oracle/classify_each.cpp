@@ -1,6 +1,10 @@
 // The oracle over a patch: one ray frame, one frame per distinct vertex.
 #include <bit>
 #include <cstdint>
+#include <cstddef>
+#include <memory>
+#include <new>
+#include <type_traits>
 #include <vector>
 
 #include "oracle/frame.h"
@@ -25,15 +29,20 @@ std::uint64_t hash_of(const VertexBits& k) {
   return h ^ (h >> 32);
 }
 
+// Frames and results are constructed where they are kept, from the prvalues that make
+// them (guaranteed copy elision): a copy right after the callee's stores would reload
+// them wider than they were written, which stalls store forwarding.
+static_assert(std::is_trivially_destructible_v<VertexFrame> && std::is_trivially_destructible_v<PairResult>);
+
 }  // namespace
 
 void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<PairResult> out, Stats& stats) {
   const RayFrame frame = make_ray_frame(ray);
   if (tris.size() == 1) {
-    VertexFrame v[3];
-    for (int i = 0; i < 3; ++i) v[i] = make_vertex_frame(ray, frame, tris[0][i]);
+    const VertexFrame v[3] = {make_vertex_frame(ray, frame, tris[0][0]), make_vertex_frame(ray, frame, tris[0][1]),
+                              make_vertex_frame(ray, frame, tris[0][2])};
     const VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
-    out[0] = classify(ray, tris[0], frame, pv, stats);
+    ::new (static_cast<void*>(&out[0])) PairResult(classify(ray, tris[0], frame, pv, stats));
     return;
   }
   // Open addressing over the distinct vertices, at most 3n of them, load at most 1/2.
@@ -41,9 +50,10 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<Pai
   while (slots < 6 * tris.size()) slots *= 2;
   std::vector<std::int32_t> table(slots, -1);
   std::vector<VertexBits> keys;
-  std::vector<VertexFrame> frames;
   keys.reserve(3 * tris.size());
-  frames.reserve(3 * tris.size());
+  // Storage for the frames, each constructed once in place (an implicit-lifetime type).
+  const std::unique_ptr<std::byte[]> storage(new std::byte[3 * tris.size() * sizeof(VertexFrame)]);
+  VertexFrame* const frames = reinterpret_cast<VertexFrame*>(storage.get());
   std::vector<std::int32_t> index(3 * tris.size());
   for (std::size_t t = 0; t < tris.size(); ++t)
     for (int i = 0; i < 3; ++i) {
@@ -52,15 +62,15 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<Pai
       while (table[s] >= 0 && !(keys[std::size_t(table[s])] == k)) s = (s + 1) & (slots - 1);
       if (table[s] < 0) {
         table[s] = std::int32_t(keys.size());
+        ::new (static_cast<void*>(&frames[keys.size()])) VertexFrame(make_vertex_frame(ray, frame, tris[t][i]));
         keys.push_back(k);
-        frames.push_back(make_vertex_frame(ray, frame, tris[t][i]));
       }
       index[3 * t + std::size_t(i)] = table[s];
     }
   for (std::size_t t = 0; t < tris.size(); ++t) {
     const VertexFrame* const pv[3] = {&frames[std::size_t(index[3 * t])], &frames[std::size_t(index[3 * t + 1])],
                                       &frames[std::size_t(index[3 * t + 2])]};
-    out[t] = classify(ray, tris[t], frame, pv, stats);
+    ::new (static_cast<void*>(&out[t])) PairResult(classify(ray, tris[t], frame, pv, stats));
   }
 }
 

@@ -44,14 +44,15 @@ inline RayFrame make_ray_frame(const Ray& ray) {
   return f;
 }
 
+// Built as one prvalue, its parts initialised in place: the callers construct it where
+// it is kept (no copy of a just-written frame, whose narrow stores a wide reload would
+// stall on).
 inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Vec3f& p) {
-  VertexFrame v;
-  v.band = band_vertex(ray, f.ax, f.band, p);
-  v.premise = premise_vertex(ray, f.ax, f.premise, p);
+  double offset[3];
   bool exact = true;
-  for (int k = 0; k < 3; ++k) exact &= exact_difference(p[k], ray.org[k], v.offset[k]);
-  v.offset_exact = exact;
-  return v;
+  for (int k = 0; k < 3; ++k) exact &= exact_difference(p[k], ray.org[k], offset[k]);
+  return VertexFrame{band_vertex(ray, f.ax, f.band, p), premise_vertex(ray, f.ax, f.premise, p),
+                     {offset[0], offset[1], offset[2]}, exact};
 }
 
 }  // namespace wtcheck::oracle
