@@ -200,6 +200,8 @@ TEST_F(Bench, MeasuresEverythingAndPricesEachGuaranteeWithTheCampaignsFailures) 
   EXPECT_NE(md.find("## Targets"), std::string::npos) << md;
   EXPECT_TRUE(std::regex_search(md, std::regex("`watertight` at most 1\\.05x.*\\*\\*(met|not met)\\*\\*"))) << md;
   EXPECT_TRUE(std::regex_search(md, std::regex("oracle at least 8x faster.*\\*\\*(met|not met)\\*\\*"))) << md;
+  EXPECT_TRUE(std::regex_search(md, std::regex("oracle at least 2x faster.*on `random` \\|.*\\*\\*(met|not met)\\*\\*")))
+      << md;
   // The rays/s table has every tracer relative to embree_robust, and the build is recorded.
   const auto rays = table_after(md, "## Rays per second relative to `embree_robust`");
   ASSERT_FALSE(rays.empty()) << md;

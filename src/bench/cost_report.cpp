@@ -15,8 +15,9 @@ namespace {
 using nlohmann::json;
 
 // The speed targets cost.md judges: watertight per pair against moller_trumbore, the oracle against CGAL.
-constexpr double kWatertightTarget = 1.05;  // at most this many times moller_trumbore per pair
-constexpr double kOracleTarget = 8.0;       // at least this many times faster than CGAL's do_intersect
+constexpr double kWatertightTarget = 1.05;   // at most this many times moller_trumbore per pair
+constexpr double kOracleTarget = 8.0;        // at least this many times faster than CGAL's do_intersect
+constexpr double kOracleRandomTarget = 2.0;  // ... and at least this many times on `random` alone
 
 std::string context_string(const json& ctx, const char* key) {
   if (!ctx.contains(key)) return "?";
@@ -233,6 +234,14 @@ std::string cost_markdown(const CostInputs& in) {
                         "time over the oracle's) | {} | {} | {} |\n",
                         kOracleTarget, ratio(speedup_gm), ratio(speedup_gm_fast),
                         *speedup_gm >= kOracleTarget ? "**met**" : "**not met**");
+    // On `random` (one triangle per ray) both pay every set-up for each pair.
+    const auto random = std::find(in.generators.begin(), in.generators.end(), "random");
+    if (random != in.generators.end()) {
+      const std::optional<double> r = speedups[std::size_t(random - in.generators.begin())];
+      md += fmt::format("| the oracle at least {:.0f}x faster than `CGAL::do_intersect` per pair on `random` | {} | {} | {} |\n",
+                        kOracleRandomTarget, ratio(r), ratio(L.time_ratio(cgal_bench_name("random"), oracle_bench_name("random"), true)),
+                        !r ? "n/a" : *r >= kOracleRandomTarget ? "**met**" : "**not met**");
+    }
   }
 
   // For context (not a target): the same comparison inside a traversal, where the per-ray
