@@ -1,7 +1,6 @@
 // The oracle over a patch: one ray frame, one frame per distinct vertex.
 #include <bit>
 #include <cstdint>
-#include <cstddef>
 #include <memory>
 #include <new>
 #include <type_traits>
@@ -51,9 +50,12 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<Pai
   std::vector<std::int32_t> table(slots, -1);
   std::vector<VertexBits> keys;
   keys.reserve(3 * tris.size());
-  // Storage for the frames, each constructed once in place (an implicit-lifetime type).
-  const std::unique_ptr<std::byte[]> storage(new std::byte[3 * tris.size() * sizeof(VertexFrame)]);
-  VertexFrame* const frames = reinterpret_cast<VertexFrame*>(storage.get());
+  // Storage for the frames (an array whose elements have not begun their lifetime), each
+  // constructed once in place.
+  const std::size_t capacity = 3 * tris.size();
+  const auto release = [capacity](VertexFrame* p) { std::allocator<VertexFrame>().deallocate(p, capacity); };
+  const std::unique_ptr<VertexFrame, decltype(release)> storage(std::allocator<VertexFrame>().allocate(capacity), release);
+  VertexFrame* const frames = storage.get();
   std::vector<std::int32_t> index(3 * tris.size());
   for (std::size_t t = 0; t < tris.size(); ++t)
     for (int i = 0; i < 3; ++i) {

@@ -54,11 +54,13 @@ Ledger ledger_from_json(const json& j, const std::string& file) {
     if (ev.is_string()) c.evidence = {ev.get<std::string>()};
     else c.evidence = r.names(x, "evidence", w);
     c.counterexample = optional_text(r, x, "counterexample", w);
-    if (const json& g = r.field(x, "guarantee", w); !g.is_null()) {
+    // Ledgers written before the guarantee form existed have no "guarantee" key.
+    if (const auto g = x.find("guarantee"); g != x.end() && !g->is_null()) {
       const std::string wg = w + ".guarantee";
-      c.guarantee = Claim::Guarantee{r.text(g, "claim", wg),
-                                     status_of(r, g, wg, {ClaimStatus::proved, ClaimStatus::holds, ClaimStatus::refuted}),
-                                     r.text(g, "result", wg), optional_text(r, g, "counterexample", wg)};
+      if (!g->is_object()) throw InputError(file, wg, "expected an object or null");
+      c.guarantee = Claim::Guarantee{r.text(*g, "claim", wg),
+                                     status_of(r, *g, wg, {ClaimStatus::proved, ClaimStatus::holds, ClaimStatus::refuted}),
+                                     r.text(*g, "result", wg), optional_text(r, *g, "counterexample", wg)};
     }
     c.kernel_depends = r.flag(x, "kernel_depends", w);
     c.data = r.field(x, "data", w);

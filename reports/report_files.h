@@ -1,4 +1,5 @@
-// The files people read, rendered together from the JSON reports: report.md (short),
+// The files people read, rendered together from the reports (read from their JSON by
+// report_inputs.h): report.md (short),
 // report.html and junit.xml. `wtcheck campaign`, `wtcheck scene` and `wtcheck report`
 // all go through here.
 #pragma once

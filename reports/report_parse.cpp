@@ -130,8 +130,9 @@ CampaignResult report_from_json(const json& j, const std::string& file) {
   }
   const json& gate = r.field(j, "gate", "");
   res.gate_kernels = r.names(gate, "kernels", "gate");
-  const std::optional<GatePremise> premise = gate_premise_from(r.text(gate, "premise", "gate"));
-  if (!premise) throw InputError(file, "gate.premise", "expected \"all\" or \"paper\"");
+  const std::string premise_text = r.text(gate, "premise", "gate");
+  const std::optional<GatePremise> premise = gate_premise_from(premise_text);
+  if (!premise) throw InputError(file, "gate.premise", "expected \"all\" or \"paper\", got " + quote_input(premise_text));
   res.gate_premise = *premise;
   res.gate_double_hits = r.flag(gate, "double_hits", "gate");
   res.gate_failed = r.names(gate, "failed", "gate");

@@ -33,11 +33,17 @@ SceneRow scene_row_from_json(const JsonFields& r, const json& x, const std::stri
   row.must_hit = r.count_or_null(x, "must_hit", w);
   row.must_miss = r.count_or_null(x, "must_miss", w);
   row.false_hits = r.count_or_null(x, "false_hits", w);  // grazing and secondary rows
-  row.judged_parity = !r.field(x, "parity_errors", w).is_null();
-  row.parity_judged = r.count_or_null(x, "parity_judged", w);
-  row.parity_errors = r.count_or_null(x, "parity_errors", w);
-  row.extra_hits = r.count_or_null(x, "extra_hits", w);
-  row.missing_hits = r.count_or_null(x, "missing_hits", w);
+  // Rows written before the hit_parity effect existed have none of its keys.
+  const auto parity = x.find("parity_errors");
+  row.judged_parity = parity != x.end() && !parity->is_null();
+  const auto parity_count = [&](const char* key) -> std::uint64_t {
+    if (row.judged_parity) return r.count(x, key, w);
+    return x.contains(key) ? r.count_or_null(x, key, w) : 0;
+  };
+  row.parity_judged = parity_count("parity_judged");
+  row.parity_errors = parity_count("parity_errors");
+  row.extra_hits = parity_count("extra_hits");
+  row.missing_hits = parity_count("missing_hits");
   // Rows written before the secondary_visibility effect existed have no "policy" key.
   const auto policy = x.find("policy");
   row.judged_secondary = policy != x.end() && !policy->is_null();

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "io/input_error.h"
+#include "reports/claims_parse.h"
 #include "reports/report_brief.h"
 #include "reports/report_html.h"
 #include "reports/report_inputs.h"
@@ -252,6 +253,23 @@ TEST(ReportInputs, BadDocumentsNameTheFileAndTheField) {
   d["results"][0]["pairs"] = -1;
   EXPECT_TRUE(contains(message(d), "field 'results[0].pairs'")) << message(d);
   EXPECT_EQ(message(doc), "no error");
+}
+
+TEST(ReportInputs, LedgersFromBeforeTheGuaranteeFormStillReadAndABadOneIsRefused) {
+  json doc = wtcheck::testing::claims_doc({{"sign_conservative", "refuted"}}, true);
+  doc["claims"][0].erase("guarantee");  // as written before claims had a guarantee form
+  const wtcheck::Ledger l = wtcheck::ledger_from_json(doc, "old/claims.json");
+  ASSERT_EQ(l.claims.size(), 1u);
+  EXPECT_FALSE(l.claims[0].guarantee.has_value());
+  EXPECT_TRUE(wtcheck::breaks_guarantee(l.claims[0]));  // the claim itself is what the guarantee needs
+  doc["claims"][0]["guarantee"] = 3;
+  try {
+    (void)wtcheck::ledger_from_json(doc, "bad/claims.json");
+    ADD_FAILURE() << "a guarantee that is a number was accepted";
+  } catch (const wtcheck::InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "bad/claims.json")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "'claims[0].guarantee'")) << e.what();
+  }
 }
 
 }  // namespace

@@ -244,8 +244,12 @@ TEST_F(SecondaryCli, SavedCasesReplayPrimaryAndSecondaryAsRecorded) {
 
 TEST(SecondaryReport, RowsWithoutThePolicyKeyAreNotSecondaryAndAMistypedOneIsRefused) {
   json doc = testing::scene_doc("old", {{"watertight", "standard", "interior_visibility", 100, 0}}, {});
+  // Written before the secondary and parity effects existed: none of their keys.
+  for (const char* k : {"policy", "direction", "secondary_rays", "self_hits", "skipped_hits", "missed_hits",
+                        "origins_inside", "unspawned", "parity_judged", "parity_errors", "extra_hits", "missing_hits"})
+    doc["results"][0].erase(k);
   ReportInputs in;
-  add_report_json(in, doc, "old.json");  // written before the effect: no "policy" key
+  add_report_json(in, doc, "old.json");
   EXPECT_NE(report_html(in).find("Not among the inputs: a scene report or peers.json with secondary_visibility rows"),
             std::string::npos);
   doc["results"][0]["policy"] = "none";  // a secondary row must then carry its counts
