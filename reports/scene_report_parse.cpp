@@ -33,35 +33,31 @@ SceneRow scene_row_from_json(const JsonFields& r, const json& x, const std::stri
   row.must_hit = r.count_or_null(x, "must_hit", w);
   row.must_miss = r.count_or_null(x, "must_miss", w);
   row.false_hits = r.count_or_null(x, "false_hits", w);  // grazing and secondary rows
-  // Rows written before the hit_parity effect existed have none of its keys.
-  const auto parity = x.find("parity_errors");
-  row.judged_parity = parity != x.end() && !parity->is_null();
-  const auto parity_count = [&](const char* key) -> std::uint64_t {
-    if (row.judged_parity) return r.count(x, key, w);
+  // The hit_parity and secondary_visibility effects' keys: a row the effect judged carries
+  // its counts (and its parity_errors, or its policy, is not null); every other row has
+  // them null, or, written before the effect existed, has none of them.
+  const auto judged_by = [&](const char* key) {
+    const auto it = x.find(key);
+    return it != x.end() && !it->is_null();
+  };
+  const auto effect_count = [&](bool judged, const char* key) -> std::uint64_t {
+    if (judged) return r.count(x, key, w);
     return x.contains(key) ? r.count_or_null(x, key, w) : 0;
   };
-  row.parity_judged = parity_count("parity_judged");
-  row.parity_errors = parity_count("parity_errors");
-  row.extra_hits = parity_count("extra_hits");
-  row.missing_hits = parity_count("missing_hits");
-  // Rows written before the secondary_visibility effect existed have no "policy" key.
-  const auto policy = x.find("policy");
-  row.judged_secondary = policy != x.end() && !policy->is_null();
+  row.judged_parity = judged_by("parity_errors");
+  row.parity_judged = effect_count(row.judged_parity, "parity_judged");
+  row.parity_errors = effect_count(row.judged_parity, "parity_errors");
+  row.extra_hits = effect_count(row.judged_parity, "extra_hits");
+  row.missing_hits = effect_count(row.judged_parity, "missing_hits");
+  row.judged_secondary = judged_by("policy");
   if (row.judged_secondary) {
     row.policy = r.text(x, "policy", w);
     row.direction = r.text(x, "direction", w);
   }
-  // A secondary row carries its counts; every other row has them null (or, if older, absent).
-  const auto secondary_count = [&](const char* key) -> std::uint64_t {
-    if (row.judged_secondary) return r.count(x, key, w);
-    return x.contains(key) ? r.count_or_null(x, key, w) : 0;
-  };
-  row.secondary_rays = secondary_count("secondary_rays");
-  row.self_hits = secondary_count("self_hits");
-  row.skipped_hits = secondary_count("skipped_hits");
-  row.missed_hits = secondary_count("missed_hits");
-  row.origins_inside = secondary_count("origins_inside");
-  row.unspawned = secondary_count("unspawned");
+  for (const auto& [field, key] : {std::pair{&row.secondary_rays, "secondary_rays"}, {&row.self_hits, "self_hits"},
+                                   {&row.skipped_hits, "skipped_hits"}, {&row.missed_hits, "missed_hits"},
+                                   {&row.origins_inside, "origins_inside"}, {&row.unspawned, "unspawned"}})
+    *field = effect_count(row.judged_secondary, key);
   row.invalid_hits = r.count(x, "invalid_hits", w);
   row.library = r.text(x, "library", w);
   row.saved_cases = r.count(x, "saved_cases", w);
