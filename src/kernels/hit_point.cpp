@@ -13,7 +13,7 @@ constexpr double kU = 0x1p-53;       // unit roundoff of double
 constexpr double kEta = 0x1p-150;    // the absolute error of a float product or quotient that underflows
 constexpr double kGrow = 1 + 0x1p-40;  // absorbs the double rounding of the bound's own arithmetic
 
-constexpr double gamma(int n) { return n * kEps / (1 - n * kEps); }
+constexpr double gamma(int n, double u = kEps) { return n * u / (1 - n * u); }
 
 // The box around p = fl(o + fl(t d)) from a bound `dt` on |t - t*|: p_k is within
 // g1 (|fl(t d_k)| + |p_k|) of o_k + t d_k, which is within dt |d_k| of p*_k.
@@ -48,7 +48,8 @@ struct Arith<float> {
 };
 template <>
 struct Arith<double> {
-  static constexpr double u = kU, eta = 0x1p-1075;
+  // Half an ulp of the smallest subnormal, 2^-1075, is not a double: its upper neighbour.
+  static constexpr double u = kU, eta = 0x1p-1074;
 };
 
 }  // namespace
@@ -57,13 +58,13 @@ template <class Real>
 std::optional<Vec3d> moller_trumbore_hit_point_bound(const Ray& ray, const Triangle& tri, float t) {
   if (!std::isfinite(t)) return std::nullopt;
   constexpr double u = Arith<Real>::u, eta = Arith<Real>::eta;
-  const auto g = [](int n) { return n * u / (1 - n * u); };
+  const auto g = [](int n) { return gamma(n, u); };
   using V = Vec3<Real>;
   // The kernel's own values, by the same operations in Real.
   const V v0(tri[0]), dir(ray.dir);
   const V e1 = V(tri[1]) - v0, e2 = V(tri[2]) - v0, s = V(ray.org) - v0;
   const V p = cross(dir, e2), q = cross(s, e1);
-  const Real det = dot(e1, p), T = dot(e2, q);
+  const Real det = dot(e1, p);
   // Each difference is within g1 of its own magnitude of the exact one; each cross-product
   // component within g4 of the magnitudes of its two products (rounding and the operands'
   // errors), each dot product within g3 of its terms plus its operands' errors.
@@ -92,13 +93,13 @@ template <class Real>
 std::optional<Vec3d> plucker_hit_point_bound(const Ray& ray, const Triangle& tri, float t) {
   if (!std::isfinite(t)) return std::nullopt;
   constexpr double u = Arith<Real>::u, eta = Arith<Real>::eta;
-  const auto g = [](int n) { return n * u / (1 - n * u); };
+  const auto g = [](int n) { return gamma(n, u); };
   using V = Vec3<Real>;
   // The kernel's own values: n = (b - a) x (c - a), t = (n . (a - o)) / (n . d).
   const V a0(tri[0]), dir(ray.dir);
   const V e1 = V(tri[1]) - a0, e2 = V(tri[2]) - a0, w = a0 - V(ray.org);
   const V n = cross(e1, e2);
-  const Real num = dot(n, w), den = dot(n, dir);
+  const Real den = dot(n, dir);
   const auto m = [](Real x) { return std::fabs(double(x)); };
   double e_num = 12 * eta, e_den = 12 * eta, terms_num = 0, terms_den = 0;
   for (int k = 0; k < 3; ++k) {
