@@ -52,10 +52,6 @@ BandVertex band_vertex(const Ray& ray, const ShearAxes& ax, const BandRay& s, co
   // midpoint Z rz is within 3.1u of the exact z' (Z itself may be rounded by u).
   const double zm = Z * s.rz;
   v.z = {zm, ((4 * kEps + 4 * kU) * std::fabs(zm) + kEta * (1.0 + 2.0 * aZ)) * kGrow};
-  v.box[0] = lower(v.x);
-  v.box[1] = upper(v.x);
-  v.box[2] = lower(v.y);
-  v.box[3] = upper(v.y);
   return v;
 }
 

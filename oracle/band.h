@@ -36,8 +36,7 @@ struct BandRay {
   double rz = 0, sx = 0, sy = 0;  // 1/Dz and the shear constants, in double
 };
 struct BandVertex {
-  Enc x, y, z;      // the sheared vertex widened by Section 3.3's bound
-  double box[4] = {};  // outward x lo, x hi, y lo, y hi
+  Enc x, y, z;  // the sheared vertex widened by Section 3.3's bound
 };
 BandRay band_ray(const Ray& ray, const ShearAxes& ax);
 BandVertex band_vertex(const Ray& ray, const ShearAxes& ax, const BandRay& s, const Vec3f& p);

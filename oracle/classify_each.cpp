@@ -76,4 +76,26 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<Pai
   }
 }
 
+void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<const std::array<int, 3>> vertex_id,
+                   int vertex_count, std::span<PairResult> out, Stats& stats) {
+  const RayFrame frame = make_ray_frame(ray);
+  const std::size_t capacity = std::size_t(vertex_count);
+  const auto release = [capacity](VertexFrame* p) { std::allocator<VertexFrame>().deallocate(p, capacity); };
+  const std::unique_ptr<VertexFrame, decltype(release)> storage(std::allocator<VertexFrame>().allocate(capacity), release);
+  VertexFrame* const frames = storage.get();
+  std::vector<char> made(capacity, 0);
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    const VertexFrame* pv[3];
+    for (int i = 0; i < 3; ++i) {
+      const std::size_t id = std::size_t(vertex_id[t][std::size_t(i)]);
+      if (!made[id]) {
+        ::new (static_cast<void*>(&frames[id])) VertexFrame(make_vertex_frame(ray, frame, tris[t][i]));
+        made[id] = 1;
+      }
+      pv[i] = &frames[id];
+    }
+    ::new (static_cast<void*>(&out[t])) PairResult(classify(ray, tris[t], frame, pv, stats));
+  }
+}
+
 }  // namespace wtcheck::oracle

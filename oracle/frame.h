@@ -1,8 +1,9 @@
 // The parts of the oracle's work that depend on the ray alone or on one vertex (the
 // per-ray precalculation apart from the per-triangle decision): the shear axes and
-// constants, each vertex's band enclosure and float sheared coordinates, and its
-// difference from the origin. Triangles of one case that share a vertex share its frame;
-// the decision made from frames is the one `classify` makes from the pair.
+// constants, and each vertex's band enclosure and float sheared coordinates. Triangles of
+// one case that share a vertex share its frame; the decision made from frames is the one
+// `classify` makes from the pair. A vertex frame holds only what every pair reads (64
+// bytes); what the rarer exact paths need is computed there from the pair.
 #pragma once
 
 #include "geometry/ray.h"
@@ -22,9 +23,7 @@ struct RayFrame {
 struct VertexFrame {
   BandVertex band;
   PremiseVertex premise;
-  // The vertex minus the origin in double, world axes; exact when `offset_exact`.
-  double offset[3] = {};
-  bool offset_exact = false;
+  bool offset_exact = false;  // the vertex minus the origin is exact in double, on each axis
 };
 
 // a - b in double, and whether that double is exact (the TwoSum error term is zero).
@@ -48,11 +47,10 @@ inline RayFrame make_ray_frame(const Ray& ray) {
 // it is kept (no copy of a just-written frame, whose narrow stores a wide reload would
 // stall on).
 inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Vec3f& p) {
-  double offset[3];
+  double offset;
   bool exact = true;
-  for (int k = 0; k < 3; ++k) exact &= exact_difference(p[k], ray.org[k], offset[k]);
-  return VertexFrame{band_vertex(ray, f.ax, f.band, p), premise_vertex(ray, f.ax, f.premise, p),
-                     {offset[0], offset[1], offset[2]}, exact};
+  for (int k = 0; k < 3; ++k) exact &= exact_difference(p[k], ray.org[k], offset);
+  return VertexFrame{band_vertex(ray, f.ax, f.band, p), premise_vertex(ray, f.ax, f.premise, p), exact};
 }
 
 }  // namespace wtcheck::oracle

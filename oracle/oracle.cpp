@@ -63,7 +63,7 @@ Signs signs_exact(const Ray& ray, const Triangle& tri) {
 // A sign the band already fixes is taken from it: the band's enclosures contain the
 // unperturbed sheared values, whose signs are those of the world-space predicates
 // (U = |1/Dz| det[d, c, b], and U + V + W = -|1/Dz| d.n). Only undecided signs cost a
-// CGAL predicate.
+// CGAL predicate, and only they need the vertices' offsets from the origin.
 bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* const v[3], const Band& band, Signs& s) {
   if (!v[0]->offset_exact || !v[1]->offset_exact || !v[2]->offset_exact) return false;
   double e1[3], e2[3];
@@ -73,15 +73,24 @@ bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* cons
     exact &= exact_difference(tri[2][k], tri[0][k], e2[k]);
   }
   if (!exact) return false;
+  // d . n != 0 implies n != 0: only a parallel pair can be degenerate.
+  if (band.det_sign != 0 && band.robust[0] != 0 && band.robust[1] != 0 && band.robust[2] != 0) {
+    s.dn = -band.det_sign;
+    for (int k = 0; k < 3; ++k) s.e[k] = band.robust[k];
+    return true;
+  }
   const P3 O(0, 0, 0), D(ray.dir[0], ray.dir[1], ray.dir[2]);
   // orientation(p, q, r, s) is the sign of det[q - p, r - p, s - p].
   s.dn = band.det_sign != 0
              ? -band.det_sign
              : sgn(CGAL::orientation(O, D, P3(e1[0], e1[1], e1[2]), P3(e2[0], e2[1], e2[2])));
-  // d . n != 0 implies n != 0: only a parallel pair can be degenerate.
   s.degenerate = s.dn == 0 && CGAL::collinear(P3(tri[0][0], tri[0][1], tri[0][2]),
                                               P3(tri[1][0], tri[1][1], tri[1][2]),
                                               P3(tri[2][0], tri[2][1], tri[2][2]));
+  // The vertices minus the origin, exact (offset_exact).
+  double off[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) off[i][k] = double(tri[i][k]) - double(ray.org[k]);
   // The edge opposite vertex k runs between the other two (U: C to B).
   constexpr int kEnds[3][2] = {{2, 1}, {0, 2}, {1, 0}};
   for (int k = 0; k < 3; ++k) {
@@ -89,8 +98,8 @@ bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* cons
       s.e[k] = band.robust[k];
       continue;
     }
-    const double* p = v[kEnds[k][0]]->offset;
-    const double* q = v[kEnds[k][1]]->offset;
+    const double* p = off[kEnds[k][0]];
+    const double* q = off[kEnds[k][1]];
     s.e[k] = sgn(CGAL::orientation(O, D, P3(p[0], p[1], p[2]), P3(q[0], q[1], q[2])));
   }
   return true;
@@ -157,9 +166,12 @@ std::pair<double, double> t_interval(const Ray& ray, const Triangle& tri) {
 bool origin_outside_boxes_hull(const VertexFrame* const v[3]) {
   P2 pts[12];
   int n = 0;
-  for (int i = 0; i < 3; ++i)
-    for (int cx = 0; cx < 2; ++cx)
-      for (int cy = 2; cy < 4; ++cy) pts[n++] = P2(v[i]->band.box[cx], v[i]->band.box[cy]);
+  for (int i = 0; i < 3; ++i) {
+    const double xs[2] = {lower(v[i]->band.x), upper(v[i]->band.x)};
+    const double ys[2] = {lower(v[i]->band.y), upper(v[i]->band.y)};
+    for (double x : xs)
+      for (double y : ys) pts[n++] = P2(x, y);
+  }
   const P2 O(0, 0);
   for (int i = 0; i < n; ++i)
     if (pts[i] == O) return false;
@@ -180,8 +192,8 @@ std::string_view to_string(Category c) { return kNames[int(c)]; }
 
 PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
   const RayFrame frame = make_ray_frame(ray);
-  VertexFrame v[3];
-  for (int i = 0; i < 3; ++i) v[i] = make_vertex_frame(ray, frame, tri[i]);
+  const VertexFrame v[3] = {make_vertex_frame(ray, frame, tri[0]), make_vertex_frame(ray, frame, tri[1]),
+                            make_vertex_frame(ray, frame, tri[2])};
   const VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
   return classify(ray, tri, frame, pv, stats);
 }

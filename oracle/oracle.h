@@ -3,6 +3,7 @@
 // band (Section 3.3's vertex perturbation bound). This header has no CGAL in it.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -91,6 +92,11 @@ PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, 
 // Every triangle against one ray, `out[i]` for `tris[i]`: the ray's frame is made once
 // and each distinct vertex's (equal bits) once. Equal to `classify` pair by pair.
 void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<PairResult> out, Stats& stats);
+// The same with the vertices already identified, as a patch topology identifies them:
+// `vertex_id[i][c]` is corner c of `tris[i]`, equal bits share an id, ids run from 0 to
+// `vertex_count - 1`. No vertex is compared again.
+void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<const std::array<int, 3>> vertex_id,
+                   int vertex_count, std::span<PairResult> out, Stats& stats);
 
 // The exact parameter t where the ray's line meets the triangle's plane, as a
 // rational "p/q", or nullopt when the triangle is degenerate or parallel.

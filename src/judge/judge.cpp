@@ -3,12 +3,15 @@
 
 namespace wtcheck {
 
+void CaseFacts::identify_vertices(const Case& c) { analyze_patch(c.triangles, {}, context_.all); }
+
 void CaseFacts::classify(const Case& c, oracle::Stats& stats) {
   oracle_.resize(c.triangles.size());
-  oracle::classify_each(c.ray, c.triangles, oracle_, stats);
+  oracle::classify_each(c.ray, c.triangles, context_.all.vertex_id, int(context_.all.vertex_use.size()), oracle_,
+                        stats);
 }
 
-void CaseFacts::build_context(const Case& c) { make_case_context(c.triangles, oracle_, context_); }
+void CaseFacts::build_context(const Case& c) { finish_case_context(c.triangles, oracle_, context_); }
 
 void Judge::start(const Case& c, const CaseFacts& facts) {
   case_ = &c;

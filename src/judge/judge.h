@@ -33,10 +33,14 @@ class CaseFacts {
 
   // Classifies every triangle of `c` once and builds the context.
   void establish(const Case& c, oracle::Stats& stats) {
+    identify_vertices(c);
     classify(c, stats);
     build_context(c);
   }
-  // The two steps apart (the campaign times the oracle alone).
+  // The three steps apart, in this order (the campaign times the oracle alone): the
+  // patch's vertex and edge ids, which the oracle shares its vertex frames by; the
+  // oracle; the rest of the context.
+  void identify_vertices(const Case& c);
   void classify(const Case& c, oracle::Stats& stats);
   void build_context(const Case& c);
 

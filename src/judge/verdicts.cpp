@@ -151,9 +151,14 @@ bool crack_outside_premise(const CaseContext& ctx, bool cull) {
 
 void make_case_context(std::span<const Triangle> tris, std::span<const oracle::PairResult> oracle,
                        CaseContext& ctx) {
+  analyze_patch(tris, {}, ctx.all);
+  finish_case_context(tris, oracle, ctx);
+}
+
+void finish_case_context(std::span<const Triangle> tris, std::span<const oracle::PairResult> oracle,
+                         CaseContext& ctx) {
   ctx.triangles = tris;
   ctx.oracle = oracle;
-  analyze_patch(tris, {}, ctx.all);
   ctx.front_flags.resize(tris.size());
   bool all_front = true;
   for (std::size_t i = 0; i < tris.size(); ++i) {

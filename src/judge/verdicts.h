@@ -37,6 +37,10 @@ void make_case_context(std::span<const Triangle> tris, std::span<const oracle::P
                        CaseContext& ctx);
 CaseContext make_case_context(std::span<const Triangle> tris,
                               std::span<const oracle::PairResult> oracle);
+// The same when `ctx.all` already holds analyze_patch(tris, {}) (the oracle's vertex ids
+// come from it).
+void finish_case_context(std::span<const Triangle> tris, std::span<const oracle::PairResult> oracle,
+                         CaseContext& ctx);
 
 struct CaseOutcome {
   Counts counts;                          // this case's contribution (cases = 1)
