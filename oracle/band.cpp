@@ -12,12 +12,18 @@ namespace {
 // (each occurs once, so this is the exact range up to rounding). The computed
 // midpoint fl(fl(x1 y1) - fl(x2 y2)) is within 2u (1 + u) (|x1 y1| + |x2 y2|) of the
 // exact midpoint value.
-[[gnu::always_inline]] inline Enc cross2(const Enc& x1, const Enc& y1, const Enc& x2, const Enc& y2, double& magnitude) {
+[[gnu::always_inline]] inline Enc cross2(const Enc& x1, const Enc& y1, const Enc& x2, const Enc& y2) {
   const double p1 = x1.m * y1.m, p2 = x2.m * y2.m;
   const double ax1 = std::fabs(x1.m), ay1 = std::fabs(y1.m), ax2 = std::fabs(x2.m), ay2 = std::fabs(y2.m);
   const double spread = ax1 * y1.r + ay1 * x1.r + x1.r * y1.r + ax2 * y2.r + ay2 * x2.r + x2.r * y2.r;
-  magnitude = ((ax1 + x1.r) * (ay1 + y1.r) + (ax2 + x2.r) * (ay2 + y2.r)) * kGrow;
   return {p1 - p2, (spread + 2.01 * kU * (std::fabs(p1) + std::fabs(p2))) * kGrow};
+}
+
+// An upper bound on |x1 y1| + |x2 y2| over the boxes: the magnitude of the two products
+// of an edge function, which its float evaluation errs relative to.
+[[gnu::always_inline]] inline double magnitude(const Enc& x1, const Enc& y1, const Enc& x2, const Enc& y2) {
+  return ((std::fabs(x1.m) + x1.r) * (std::fabs(y1.m) + y1.r) + (std::fabs(x2.m) + x2.r) * (std::fabs(y2.m) + y2.r)) *
+         kGrow;
 }
 
 }  // namespace
@@ -69,11 +75,8 @@ Band compute_band(const Ray& ray, const BandVertex* const v[3], bool premise) {
   const Enc y[3] = {v[0]->y, v[1]->y, v[2]->y};
   const Enc z[3] = {v[0]->z, v[1]->z, v[2]->z};
   Band b;
-  // U, V, W on the perturbed boxes (edges opposite vertices 0, 1, 2), and the magnitude
-  // M_k of each one's two products.
-  double m[3];
-  const Enc e[3] = {cross2(x[2], y[1], y[2], x[1], m[0]), cross2(x[0], y[2], y[0], x[2], m[1]),
-                    cross2(x[1], y[0], y[1], x[0], m[2])};
+  // U, V, W on the perturbed boxes (edges opposite vertices 0, 1, 2).
+  const Enc e[3] = {cross2(x[2], y[1], y[2], x[1]), cross2(x[0], y[2], y[0], x[2]), cross2(x[1], y[0], y[1], x[0])};
   for (int k = 0; k < 3; ++k) {
     b.robust[k] = sign(e[k]);
     b.zero_count += b.robust[k] == 0;
@@ -86,6 +89,9 @@ Band compute_band(const Ray& ray, const BandVertex* const v[3], bool premise) {
   const bool opposite = (b.robust[0] > 0 || b.robust[1] > 0 || b.robust[2] > 0) &&
                         (b.robust[0] < 0 || b.robust[1] < 0 || b.robust[2] < 0);
   if (b.det_sign == 0 || opposite) return b;
+  // The magnitude M_k of each edge function's two products.
+  const double m[3] = {magnitude(x[2], y[1], y[2], x[1]), magnitude(x[0], y[2], y[0], x[2]),
+                       magnitude(x[1], y[0], y[1], x[0])};
   // Enclosure of T - bound det = sum_k U_k (z'_k - bound) over the perturbed vertices.
   // Inside the paper's premise (no underflow, no overflow) it is widened by the kernel's
   // float evaluation error of its depth test: each float U carries at most 2 eps M_k, and

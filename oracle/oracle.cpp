@@ -10,6 +10,7 @@
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Interval_nt.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "oracle/band.h"
+#include "oracle/exact_det.h"
 #include "oracle/exact_q.h"
 #include "oracle/frame.h"
 #include "oracle/premise.h"
@@ -33,6 +35,31 @@ constexpr std::string_view kNames[kCategoryCount] = {
     "interior", "edge", "vertex", "outside", "parallel", "degenerate", "out_of_range"};
 
 int sgn(CGAL::Orientation o) { return int(o); }
+
+// sign det[a, b, c]: oracle/exact_det.h, or CGAL's predicate on (0, a, b, c) outside its range.
+int sign_det3(const double a[3], const double b[3], const double c[3]) {
+  if (const std::optional<int> s = exact_det::det3(a, b, c)) return *s;
+  const P3 O(0, 0, 0);
+  return sgn(CGAL::orientation(O, P3(a[0], a[1], a[2]), P3(b[0], b[1], b[2]), P3(c[0], c[1], c[2])));
+}
+
+// sign(a.x b.y - a.y b.x) and sign(a . b): oracle/exact_det.h, or CGAL's predicates.
+int sign_cross2(const P2& a, const P2& b) {
+  if (const std::optional<int> s = exact_det::cross2(a.x(), a.y(), b.x(), b.y())) return *s;
+  return sgn(CGAL::orientation(P2(0, 0), a, b));
+}
+int sign_dot2(const P2& a, const P2& b) {
+  if (const std::optional<int> s = exact_det::dot2(a.x(), a.y(), b.x(), b.y())) return *s;
+  return int(CGAL::angle(a, P2(0, 0), b));  // OBTUSE (-1): a negative dot product
+}
+
+// The vertices minus the origin in double; false when one of them is not exact.
+bool vertex_offsets(const Ray& ray, const Triangle& tri, double off[3][3]) {
+  bool exact = true;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) exact &= exact_difference(tri[i][k], ray.org[k], off[i][k]);
+  return exact;
+}
 
 // Signs every decision needs: degenerate triangle, sign(d.n) and the edge
 // functions U, V, W, with n = (B-A) x (C-A).
@@ -79,18 +106,14 @@ bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* cons
     for (int k = 0; k < 3; ++k) s.e[k] = band.robust[k];
     return true;
   }
-  const P3 O(0, 0, 0), D(ray.dir[0], ray.dir[1], ray.dir[2]);
-  // orientation(p, q, r, s) is the sign of det[q - p, r - p, s - p].
-  s.dn = band.det_sign != 0
-             ? -band.det_sign
-             : sgn(CGAL::orientation(O, D, P3(e1[0], e1[1], e1[2]), P3(e2[0], e2[1], e2[2])));
+  const double D[3] = {ray.dir[0], ray.dir[1], ray.dir[2]};
+  s.dn = band.det_sign != 0 ? -band.det_sign : sign_det3(D, e1, e2);
   s.degenerate = s.dn == 0 && CGAL::collinear(P3(tri[0][0], tri[0][1], tri[0][2]),
                                               P3(tri[1][0], tri[1][1], tri[1][2]),
                                               P3(tri[2][0], tri[2][1], tri[2][2]));
   // The vertices minus the origin, exact (offset_exact).
   double off[3][3];
-  for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) off[i][k] = double(tri[i][k]) - double(ray.org[k]);
+  vertex_offsets(ray, tri, off);
   // The edge opposite vertex k runs between the other two (U: C to B).
   constexpr int kEnds[3][2] = {{2, 1}, {0, 2}, {1, 0}};
   for (int k = 0; k < 3; ++k) {
@@ -98,15 +121,15 @@ bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* cons
       s.e[k] = band.robust[k];
       continue;
     }
-    const double* p = off[kEnds[k][0]];
-    const double* q = off[kEnds[k][1]];
-    s.e[k] = sgn(CGAL::orientation(O, D, P3(p[0], p[1], p[2]), P3(q[0], q[1], q[2])));
+    s.e[k] = sign_det3(D, off[kEnds[k][0]], off[kEnds[k][1]]);
   }
   return true;
 }
 
 // sign(a . n) = sign det[A - o, B - o, C - o]: an exact predicate on the input points.
 int sign_an(const Ray& ray, const Triangle& tri) {
+  double off[3][3];
+  if (vertex_offsets(ray, tri, off)) return sign_det3(off[0], off[1], off[2]);
   return sgn(CGAL::orientation(P3(ray.org[0], ray.org[1], ray.org[2]), P3(tri[0][0], tri[0][1], tri[0][2]),
                                P3(tri[1][0], tri[1][1], tri[1][2]), P3(tri[2][0], tri[2][1], tri[2][2])));
 }
@@ -162,26 +185,31 @@ std::pair<double, double> t_interval(const Ray& ray, const Triangle& tri) {
 // corners by angle, so one scan that keeps the most clockwise corner finds such an e
 // whenever one exists, and a second scan checks it (an origin inside the hull fails the
 // check). Exact predicates on the outward-rounded double corners; a corner at the origin
-// puts the origin on the hull.
+// puts the origin on the hull. Two exact shortcuts come first: a box that holds the
+// origin puts it in the hull, and corners all strictly on one side of an axis put it
+// outside.
 bool origin_outside_boxes_hull(const VertexFrame* const v[3]) {
   P2 pts[12];
   int n = 0;
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
   for (int i = 0; i < 3; ++i) {
     const double xs[2] = {lower(v[i]->band.x), upper(v[i]->band.x)};
     const double ys[2] = {lower(v[i]->band.y), upper(v[i]->band.y)};
+    if (xs[0] <= 0 && xs[1] >= 0 && ys[0] <= 0 && ys[1] >= 0) return false;
+    lo[0] = std::min(lo[0], xs[0]), hi[0] = std::max(hi[0], xs[1]);
+    lo[1] = std::min(lo[1], ys[0]), hi[1] = std::max(hi[1], ys[1]);
     for (double x : xs)
       for (double y : ys) pts[n++] = P2(x, y);
   }
-  const P2 O(0, 0);
-  for (int i = 0; i < n; ++i)
-    if (pts[i] == O) return false;
+  if (lo[0] > 0 || hi[0] < 0 || lo[1] > 0 || hi[1] < 0) return true;
+  // (A corner at the origin is in its box: decided above.)
   int e = 0;
   for (int j = 1; j < n; ++j)
-    if (CGAL::orientation(O, pts[e], pts[j]) == CGAL::RIGHT_TURN) e = j;
+    if (sign_cross2(pts[e], pts[j]) < 0) e = j;
   for (int j = 0; j < n; ++j) {
-    const CGAL::Orientation o = CGAL::orientation(O, pts[e], pts[j]);
-    if (o == CGAL::RIGHT_TURN) return false;
-    if (o == CGAL::COLLINEAR && CGAL::angle(pts[e], O, pts[j]) == CGAL::OBTUSE) return false;
+    const int o = sign_cross2(pts[e], pts[j]);
+    if (o < 0) return false;
+    if (o == 0 && sign_dot2(pts[e], pts[j]) < 0) return false;
   }
   return true;
 }

@@ -20,6 +20,7 @@ endfunction()
 
 wtcheck_test(test_oracle test_oracle.cpp)
 wtcheck_test(test_oracle_frames test_oracle_frames.cpp)
+wtcheck_test(test_exact_det test_exact_det.cpp)
 wtcheck_test(test_premise test_premise.cpp)
 wtcheck_test(test_crosscheck test_crosscheck.cpp)
 wtcheck_test(test_kernels test_kernels.cpp)

@@ -1,0 +1,167 @@
+// Exact signs of the small determinants the oracle decides with (a 3x3 determinant of
+// three vectors, a 2D cross product and a 2D dot product), in double arithmetic: a
+// filter whose error bound is derived first, then, where it cannot decide, the exact
+// value, in 128-bit integers when the inputs span at most 41 bits (62 for the 2D ones)
+// and otherwise as a floating-point expansion (sums of TwoSum and TwoProduct terms,
+// docs/band.md "Exact signs"). Valid when every input is 0 or of magnitude in [2^-200, 2^200]: then no
+// product or product error underflows or overflows and every step is exact. `nullopt`
+// outside that range (the caller asks CGAL). No CGAL in this header.
+#pragma once
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+
+namespace wtcheck::oracle::exact_det {
+
+// Inputs as integers of one common scale: x = m * 2^e exactly with an integer m. When
+// the inputs of a determinant span few enough bits (the usual case: coordinates of one
+// scene), its value is computed exactly in 128-bit integers, much faster than an
+// expansion.
+struct Bits {
+  int lowest = 1 << 20, highest = -(1 << 20);  // lowest set bit, one past the highest, over the nonzero inputs
+  void add(double x) {
+    if (x == 0.0) return;
+    const std::uint64_t b = std::bit_cast<std::uint64_t>(x);
+    const int e = int((b >> 52) & 0x7ff) - 1075;  // normal: x = M 2^e, 2^52 <= M < 2^53
+    const std::uint64_t M = (b & ((std::uint64_t(1) << 52) - 1)) | (std::uint64_t(1) << 52);
+    lowest = std::min(lowest, e + std::countr_zero(M));
+    highest = std::max(highest, e + 53);
+  }
+  int span() const { return highest - lowest; }  // <= 0 when every input is 0
+  // x / 2^lowest, an integer of magnitude below 2^span() (x normal).
+  std::int64_t scaled(double x) const {
+    if (x == 0.0) return 0;
+    const std::uint64_t b = std::bit_cast<std::uint64_t>(x);
+    const int e = int((b >> 52) & 0x7ff) - 1075;
+    const std::uint64_t M = (b & ((std::uint64_t(1) << 52) - 1)) | (std::uint64_t(1) << 52);
+    const int tz = std::countr_zero(M);
+    const std::int64_t m = std::int64_t((M >> tz) << (e + tz - lowest));
+    return (b >> 63) ? -m : m;
+  }
+};
+
+inline int sign_of(__int128 v) { return v > 0 ? 1 : v < 0 ? -1 : 0; }
+
+// Every input 0 or of magnitude in [2^-200, 2^200].
+inline bool in_range(double x) {
+  const double a = std::fabs(x);
+  return a == 0.0 || (a >= 0x1p-200 && a <= 0x1p200);
+}
+
+// s + e = a + b exactly, s = fl(a + b) (Knuth's TwoSum, any order of magnitudes).
+inline void two_sum(double a, double b, double& s, double& e) {
+  s = a + b;
+  const double bv = s - a;
+  const double av = s - bv;
+  e = (a - av) + (b - bv);
+}
+
+// h + l = a * b exactly, h = fl(a * b) (Dekker's product: no fused multiply-add).
+inline void two_product(double a, double b, double& h, double& l) {
+  constexpr double kSplit = 134217729.0;  // 2^27 + 1
+  h = a * b;
+  const double ca = kSplit * a, cb = kSplit * b;
+  const double ah = ca - (ca - a), al = a - ah;
+  const double bh = cb - (cb - b), bl = b - bh;
+  l = ((ah * bh - h) + ah * bl + al * bh) + al * bl;
+}
+
+// An expansion: nonzero components, nonoverlapping, in increasing magnitude; its sum is
+// the exact value, and its sign is the sign of its last component.
+struct Expansion {
+  static constexpr int kCapacity = 64;
+  double c[kCapacity];
+  int n = 0;
+  // Adds b exactly (growing with zero elimination). Each call adds at most one component.
+  void add(double b) {
+    double q = b;
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+      double s, e;
+      two_sum(q, c[i], s, e);
+      if (e != 0.0) c[m++] = e;
+      q = s;
+    }
+    if (q != 0.0) c[m++] = q;
+    n = m;
+  }
+  void add_product(double a, double b) {
+    double h, l;
+    two_product(a, b, h, l);
+    add(l);
+    add(h);
+  }
+  // a * b * c exactly: b * c = h + l, then a * h and a * l each as two terms.
+  void add_product(double a, double b, double c3) {
+    double h, l;
+    two_product(b, c3, h, l);
+    add_product(a, l);
+    add_product(a, h);
+  }
+  int sign() const { return n == 0 ? 0 : c[n - 1] > 0.0 ? 1 : -1; }
+};
+
+// Relative error of a short sum of products evaluated in double, generously: a sum of k
+// products errs by at most gamma(k + 1) of the sum of their magnitudes (u = 2^-53); 2^-48
+// covers k <= 6 with room for the rounding of the bound itself.
+constexpr double kFilter = 0x1p-48;
+
+inline int sign_of(double value, double bound) { return value > bound ? 1 : value < -bound ? -1 : 0; }
+
+// sign(ax * by - ay * bx).
+inline std::optional<int> cross2(double ax, double ay, double bx, double by) {
+  if (!in_range(ax) || !in_range(ay) || !in_range(bx) || !in_range(by)) return std::nullopt;
+  const double p = ax * by, q = ay * bx;
+  if (const int s = sign_of(p - q, kFilter * (std::fabs(p) + std::fabs(q)))) return s;
+  // Integers below 2^62: each product below 2^124, their difference below 2^125.
+  Bits bits;
+  for (double x : {ax, ay, bx, by}) bits.add(x);
+  if (bits.span() <= 62)
+    return sign_of(__int128(bits.scaled(ax)) * bits.scaled(by) - __int128(bits.scaled(ay)) * bits.scaled(bx));
+  Expansion e;
+  e.add_product(ax, by);
+  e.add_product(-ay, bx);
+  return e.sign();
+}
+
+// sign(ax * bx + ay * by).
+inline std::optional<int> dot2(double ax, double ay, double bx, double by) { return cross2(ax, ay, -by, bx); }
+
+// sign det[a, b, c] (rows a, b, c) = sign a . (b x c).
+inline std::optional<int> det3(const double a[3], const double b[3], const double c[3]) {
+  for (int k = 0; k < 3; ++k)
+    if (!in_range(a[k]) || !in_range(b[k]) || !in_range(c[k])) return std::nullopt;
+  double value = 0.0, magnitude = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    const double p = b[j] * c[k], q = b[k] * c[j];
+    value += a[i] * (p - q);
+    magnitude += std::fabs(a[i]) * (std::fabs(p) + std::fabs(q));
+  }
+  if (const int s = sign_of(value, kFilter * magnitude)) return s;
+  // Integers below 2^41: each triple product below 2^123, the six of them below 2^126.
+  Bits bits;
+  for (int k = 0; k < 3; ++k) bits.add(a[k]), bits.add(b[k]), bits.add(c[k]);
+  if (bits.span() <= 41) {
+    std::int64_t A[3], B[3], C[3];
+    for (int k = 0; k < 3; ++k) A[k] = bits.scaled(a[k]), B[k] = bits.scaled(b[k]), C[k] = bits.scaled(c[k]);
+    __int128 v = 0;
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3, k = (i + 2) % 3;
+      v += __int128(A[i]) * (__int128(B[j]) * C[k] - __int128(B[k]) * C[j]);
+    }
+    return sign_of(v);
+  }
+  Expansion e;
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    e.add_product(a[i], b[j], c[k]);
+    e.add_product(-a[i], b[k], c[j]);
+  }
+  return e.sign();
+}
+
+}  // namespace wtcheck::oracle::exact_det
