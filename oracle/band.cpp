@@ -70,20 +70,24 @@ Band compute_band(const Ray& ray, const Triangle& tri, bool premise) {
   return compute_band(ray, pv, premise);
 }
 
+Enc band_edge(const BandVertex& a, const BandVertex& b) { return cross2(a.x, b.y, a.y, b.x); }
+
 Band compute_band(const Ray& ray, const BandVertex* const v[3], bool premise) {
+  // U, V, W on the perturbed boxes (edges opposite vertices 0, 1, 2).
+  const Enc e[3] = {band_edge(*v[2], *v[1]), band_edge(*v[0], *v[2]), band_edge(*v[1], *v[0])};
+  return compute_band(ray, v, e, premise);
+}
+
+Band compute_band(const Ray& ray, const BandVertex* const v[3], const Enc e[3], bool premise) {
   const Enc x[3] = {v[0]->x, v[1]->x, v[2]->x};
   const Enc y[3] = {v[0]->y, v[1]->y, v[2]->y};
   const Enc z[3] = {v[0]->z, v[1]->z, v[2]->z};
   Band b;
-  // U, V, W on the perturbed boxes (edges opposite vertices 0, 1, 2).
-  const Enc e[3] = {cross2(x[2], y[1], y[2], x[1]), cross2(x[0], y[2], y[0], x[2]), cross2(x[1], y[0], y[1], x[0])};
   for (int k = 0; k < 3; ++k) {
     b.robust[k] = sign(e[k]);
     b.zero_count += b.robust[k] == 0;
   }
-  const double det_m = e[0].m + e[1].m + e[2].m;
-  const Enc det{det_m, (e[0].r + e[1].r + e[2].r + 2 * kU * (std::fabs(e[0].m) + std::fabs(e[1].m) +
-                                                            std::fabs(e[2].m))) * kGrow};
+  const Enc det = band_det(e);
   b.det_sign = sign(det);
   // With two robustly opposite edge signs no perturbation is hit: the depth is moot.
   const bool opposite = (b.robust[0] > 0 || b.robust[1] > 0 || b.robust[2] > 0) &&

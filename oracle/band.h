@@ -41,5 +41,16 @@ struct BandVertex {
 BandRay band_ray(const Ray& ray, const ShearAxes& ax);
 BandVertex band_vertex(const Ray& ray, const ShearAxes& ax, const BandRay& s, const Vec3f& p);
 Band compute_band(const Ray& ray, const BandVertex* const v[3], bool premise);
+// The edge function x_a y_b - y_a x_b over the boxes of vertices a and b; the triangle's
+// edge k (opposite vertex k) is band_edge(v[k + 2], v[k + 1]), indices mod 3.
+Enc band_edge(const BandVertex& a, const BandVertex& b);
+// U + V + W from the three edge enclosures (the midpoint sum errs by at most 2u of the
+// midpoints' magnitudes).
+inline Enc band_det(const Enc e[3]) {
+  return {e[0].m + e[1].m + e[2].m,
+          (e[0].r + e[1].r + e[2].r + 2 * kU * (std::fabs(e[0].m) + std::fabs(e[1].m) + std::fabs(e[2].m))) * kGrow};
+}
+// The band from the three edge enclosures, e[k] = band_edge(*v[k + 2], *v[k + 1]).
+Band compute_band(const Ray& ray, const BandVertex* const v[3], const Enc e[3], bool premise);
 
 }  // namespace wtcheck::oracle

@@ -76,23 +76,28 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<Pai
   }
 }
 
-void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<const std::array<int, 3>> vertex_id,
-                   int vertex_count, std::span<PairResult> out, Stats& stats) {
+void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchIds& ids, std::span<PairResult> out,
+                   Stats& stats) {
   const RayFrame frame = make_ray_frame(ray);
-  const std::size_t capacity = std::size_t(vertex_count);
-  const auto release = [capacity](VertexFrame* p) { std::allocator<VertexFrame>().deallocate(p, capacity); };
-  const std::unique_ptr<VertexFrame, decltype(release)> storage(std::allocator<VertexFrame>().allocate(capacity), release);
-  VertexFrame* const frames = storage.get();
-  std::vector<char> made(capacity, 0);
+  // One frame per vertex id, made at its first use; the storage is the thread's, kept
+  // from case to case (frames are trivially destructible and are constructed over the
+  // previous case's). Edge enclosures are made per triangle: sharing them between the
+  // two triangles of an edge was measured slower than computing them again.
+  thread_local std::vector<VertexFrame> vertices;
+  thread_local std::vector<char> made_vertex;
+  const std::size_t nv = std::size_t(ids.vertices);
+  if (vertices.size() < nv) vertices.resize(nv);
+  made_vertex.assign(nv, 0);
   for (std::size_t t = 0; t < tris.size(); ++t) {
+    const std::array<int, 3>& vid = ids.vertex[t];
     const VertexFrame* pv[3];
     for (int i = 0; i < 3; ++i) {
-      const std::size_t id = std::size_t(vertex_id[t][std::size_t(i)]);
-      if (!made[id]) {
-        ::new (static_cast<void*>(&frames[id])) VertexFrame(make_vertex_frame(ray, frame, tris[t][i]));
-        made[id] = 1;
+      const std::size_t id = std::size_t(vid[std::size_t(i)]);
+      if (!made_vertex[id]) {
+        ::new (static_cast<void*>(&vertices[id])) VertexFrame(make_vertex_frame(ray, frame, tris[t][i]));
+        made_vertex[id] = 1;
       }
-      pv[i] = &frames[id];
+      pv[i] = &vertices[id];
     }
     ::new (static_cast<void*>(&out[t])) PairResult(classify(ray, tris[t], frame, pv, stats));
   }

@@ -10,6 +10,7 @@
 #include "geometry/shear_axes.h"
 #include "geometry/vec3.h"
 #include "oracle/band.h"
+#include "oracle/oracle.h"
 #include "oracle/premise.h"
 
 namespace wtcheck::oracle {
@@ -52,5 +53,15 @@ inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Ve
   for (int k = 0; k < 3; ++k) exact &= exact_difference(p[k], ray.org[k], offset);
   return VertexFrame{band_vertex(ray, f.ax, f.band, p), premise_vertex(ray, f.ax, f.premise, p), exact};
 }
+
+// The decision from the frames and the triangle's three edge enclosures, e[k] for the
+// edge opposite vertex k (band_edge(v[k + 2], v[k + 1])); `edges_exact`: B - A and C - A
+// are exact in double. Equal to `classify(ray, tri, frame, v, stats)`.
+PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
+                    const Enc e[3], bool edges_exact, Stats& stats);
+// The same without the shortcut for robust misses by opposite signs (oracle.cpp), which
+// the tests hold it to.
+PairResult classify_general(const Ray& ray, const Triangle& tri, const RayFrame& frame,
+                            const VertexFrame* const v[3], const Enc e[3], bool edges_exact, Stats& stats);
 
 }  // namespace wtcheck::oracle

@@ -86,20 +86,15 @@ Signs signs_exact(const Ray& ray, const Triangle& tri) {
   return s;
 }
 
-// Filtered predicates on exact double points; false when some difference is inexact.
-// A sign the band already fixes is taken from it: the band's enclosures contain the
-// unperturbed sheared values, whose signs are those of the world-space predicates
-// (U = |1/Dz| det[d, c, b], and U + V + W = -|1/Dz| d.n). Only undecided signs cost a
-// CGAL predicate, and only they need the vertices' offsets from the origin.
-bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* const v[3], const Band& band, Signs& s) {
-  if (!v[0]->offset_exact || !v[1]->offset_exact || !v[2]->offset_exact) return false;
-  double e1[3], e2[3];
-  bool exact = true;
-  for (int k = 0; k < 3; ++k) {
-    exact &= exact_difference(tri[1][k], tri[0][k], e1[k]);
-    exact &= exact_difference(tri[2][k], tri[0][k], e2[k]);
-  }
-  if (!exact) return false;
+// Filtered predicates on exact double points; false when some difference is inexact
+// (a vertex minus the origin, or B - A or C - A: `edges_exact`). A sign the band already
+// fixes is taken from it: the band's enclosures contain the unperturbed sheared values,
+// whose signs are those of the world-space predicates (U = |1/Dz| det[d, c, b], and
+// U + V + W = -|1/Dz| d.n). Only undecided signs cost an exact predicate, and only they
+// need the differences themselves.
+bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* const v[3], bool edges_exact,
+                    const Band& band, Signs& s) {
+  if (!v[0]->offset_exact || !v[1]->offset_exact || !v[2]->offset_exact || !edges_exact) return false;
   // d . n != 0 implies n != 0: only a parallel pair can be degenerate.
   if (band.det_sign != 0 && band.robust[0] != 0 && band.robust[1] != 0 && band.robust[2] != 0) {
     s.dn = -band.det_sign;
@@ -107,7 +102,16 @@ bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* cons
     return true;
   }
   const double D[3] = {ray.dir[0], ray.dir[1], ray.dir[2]};
-  s.dn = band.det_sign != 0 ? -band.det_sign : sign_det3(D, e1, e2);
+  if (band.det_sign != 0) {
+    s.dn = -band.det_sign;
+  } else {
+    double e1[3], e2[3];  // exact (edges_exact)
+    for (int k = 0; k < 3; ++k) {
+      e1[k] = double(tri[1][k]) - double(tri[0][k]);
+      e2[k] = double(tri[2][k]) - double(tri[0][k]);
+    }
+    s.dn = sign_det3(D, e1, e2);
+  }
   s.degenerate = s.dn == 0 && CGAL::collinear(P3(tri[0][0], tri[0][1], tri[0][2]),
                                               P3(tri[1][0], tri[1][1], tri[1][2]),
                                               P3(tri[2][0], tri[2][1], tri[2][2]));
@@ -228,13 +232,67 @@ PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
 
 PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
                     Stats& stats) {
+  const Enc e[3] = {band_edge(v[2]->band, v[1]->band), band_edge(v[0]->band, v[2]->band),
+                    band_edge(v[1]->band, v[0]->band)};
+  bool edges_exact = true;
+  for (int k = 0; k < 3; ++k) {
+    double d;
+    edges_exact &= exact_difference(tri[1][k], tri[0][k], d);
+    edges_exact &= exact_difference(tri[2][k], tri[0][k], d);
+  }
+  return classify(ray, tri, frame, v, e, edges_exact, stats);
+}
+
+namespace {
+
+// Most pairs of a campaign are robust misses by two opposite edge signs, with all three
+// edge signs and the determinant's fixed by the band, inside the paper's premise by its
+// moderate-range shortcut and with every difference exact. Their result follows from the
+// band's signs alone: this is the general decision below (`classify_general`) followed
+// through for them, which tests/test_oracle_frames.cpp checks pair by pair.
+bool robust_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3], const Enc e[3], bool edges_exact,
+                          PairResult& r) {
+  const int s[3] = {sign(e[0]), sign(e[1]), sign(e[2])};
+  const bool pos = s[0] > 0 || s[1] > 0 || s[2] > 0, neg = s[0] < 0 || s[1] < 0 || s[2] < 0;
+  if (!(pos && neg) || s[0] == 0 || s[1] == 0 || s[2] == 0) return false;
+  bool plain = edges_exact && frame.premise.moderate_range && !frame.premise.tiny;
+  for (int i = 0; i < 3; ++i)
+    plain = plain && v[i]->offset_exact && v[i]->premise.moderate && !v[i]->premise.tiny;
+  if (!plain) return false;
+  const int det = sign(band_det(e));
+  if (det == 0) return false;
+  // The signs are exact (signs_filtered); a fixed opposite pair puts the line outside.
+  r.category = Category::outside;
+  for (int k = 0; k < 3; ++k) {
+    r.edge_sign[k] = std::int8_t(s[k]);
+    r.edge_robust[k] = robust_sign_of(s[k]);
+  }
+  r.facing = std::int8_t(det);
+  r.facing_robust = true;
+  return true;
+}
+
+}  // namespace
+
+PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
+                    const Enc e[3], bool edges_exact, Stats& stats) {
+  PairResult r;
+  if (robust_opposite_miss(frame, v, e, edges_exact, r)) {
+    ++stats.pairs;
+    return r;
+  }
+  return classify_general(ray, tri, frame, v, e, edges_exact, stats);
+}
+
+PairResult classify_general(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
+                            const Enc e[3], bool edges_exact, Stats& stats) {
   ++stats.pairs;
   const PremiseVertex* const pv[3] = {&v[0]->premise, &v[1]->premise, &v[2]->premise};
   const Premise premise = paper_premise(ray, tri, frame.premise, pv);
   const BandVertex* const bv[3] = {&v[0]->band, &v[1]->band, &v[2]->band};
-  const Band b = compute_band(ray, bv, premise.holds());
+  const Band b = compute_band(ray, bv, e, premise.holds());
   Signs s;
-  if (!signs_filtered(ray, tri, v, b, s)) {
+  if (!signs_filtered(ray, tri, v, edges_exact, b, s)) {
     ++stats.exact_path;
     s = signs_exact(ray, tri);
   }

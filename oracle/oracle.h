@@ -92,11 +92,17 @@ PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, 
 // Every triangle against one ray, `out[i]` for `tris[i]`: the ray's frame is made once
 // and each distinct vertex's (equal bits) once. Equal to `classify` pair by pair.
 void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<PairResult> out, Stats& stats);
-// The same with the vertices already identified, as a patch topology identifies them:
-// `vertex_id[i][c]` is corner c of `tris[i]`, equal bits share an id, ids run from 0 to
-// `vertex_count - 1`. No vertex is compared again.
-void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<const std::array<int, 3>> vertex_id,
-                   int vertex_count, std::span<PairResult> out, Stats& stats);
+// A patch's vertices already identified, as a patch topology identifies them:
+// `vertex[i][c]` is corner c of triangle i, equal bits share an id, and ids run from 0
+// to `vertices - 1`.
+struct PatchIds {
+  std::span<const std::array<int, 3>> vertex;
+  int vertices = 0;
+};
+// The same with the ids given: each vertex's frame is made once, and no vertex is
+// compared again.
+void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchIds& ids, std::span<PairResult> out,
+                   Stats& stats);
 
 // The exact parameter t where the ray's line meets the triangle's plane, as a
 // rational "p/q", or nullopt when the triangle is degenerate or parallel.

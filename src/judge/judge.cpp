@@ -7,8 +7,9 @@ void CaseFacts::identify_vertices(const Case& c) { analyze_patch(c.triangles, {}
 
 void CaseFacts::classify(const Case& c, oracle::Stats& stats) {
   oracle_.resize(c.triangles.size());
-  oracle::classify_each(c.ray, c.triangles, context_.all.vertex_id, int(context_.all.vertex_use.size()), oracle_,
-                        stats);
+  const PatchTopology& p = context_.all;
+  const oracle::PatchIds ids{p.vertex_id, int(p.vertex_use.size())};
+  oracle::classify_each(c.ray, c.triangles, ids, oracle_, stats);
 }
 
 void CaseFacts::build_context(const Case& c) { finish_case_context(c.triangles, oracle_, context_); }
