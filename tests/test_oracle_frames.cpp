@@ -11,6 +11,7 @@
 #include "oracle/frame.h"
 #include "oracle/oracle.h"
 #include "oracle/premise.h"
+#include "judge/patch_topology.h"
 
 namespace wtcheck {
 namespace {
@@ -60,6 +61,55 @@ TEST(OracleFrames, SharedVertexFramesDecideEveryPairAsAlone) {
     }
   }
   EXPECT_GT(shared, 0u);  // some cases have vertices to share
+}
+
+// The judge's path: vertex frames by the patch topology's ids, each pair through the
+// shortcut for robust misses by opposite signs where it applies. Both must decide as the
+// general path does, pair by pair, and the shortcut must have been taken.
+TEST(OracleFrames, PatchIdsAndTheOppositeMissShortcutDecideAsTheGeneralPath) {
+  std::uint64_t shortcut_shaped = 0, pairs = 0;
+  for (const GeneratorInfo& g : all_generators()) {
+    for (std::uint64_t i = 0; i < 300; ++i) {
+      const Case c = g.make(5, i);
+      PatchTopology topo;
+      analyze_patch(c.triangles, {}, topo);
+      std::vector<oracle::PairResult> by_ids(c.triangles.size());
+      oracle::Stats s1, s2;
+      oracle::classify_each(c.ray, c.triangles, oracle::PatchIds{topo.vertex_id, int(topo.vertex_use.size())}, by_ids,
+                            s1);
+      const oracle::RayFrame f = oracle::make_ray_frame(c.ray);
+      for (std::size_t t = 0; t < c.triangles.size(); ++t) {
+        const Triangle& tri = c.triangles[t];
+        const oracle::VertexFrame v[3] = {oracle::make_vertex_frame(c.ray, f, tri[0]),
+                                          oracle::make_vertex_frame(c.ray, f, tri[1]),
+                                          oracle::make_vertex_frame(c.ray, f, tri[2])};
+        const oracle::VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
+        const oracle::Enc e[3] = {oracle::band_edge(v[2].band, v[1].band), oracle::band_edge(v[0].band, v[2].band),
+                                  oracle::band_edge(v[1].band, v[0].band)};
+        bool exact = true;
+        for (int k = 0; k < 3; ++k) {
+          double d;
+          exact &= oracle::exact_difference(tri[1][k], tri[0][k], d);
+          exact &= oracle::exact_difference(tri[2][k], tri[0][k], d);
+        }
+        const oracle::PairResult general = oracle::classify_general(c.ray, tri, f, pv, e, exact, s2);
+        const std::string where = std::string(g.name) + " case " + std::to_string(i) + " triangle " + std::to_string(t);
+        expect_same(by_ids[t], general, where);
+        expect_same(oracle::classify(c.ray, tri, f, pv, e, exact, s2), general, where);
+        const auto& r = general;
+        bool opposite = false, fixed = true;
+        for (int a = 0; a < 3; ++a) {
+          fixed &= r.edge_robust[a] != oracle::RobustSign::undecided;
+          for (int b = 0; b < 3; ++b) opposite |= oracle::robustly(r.edge_robust[a], 1) && oracle::robustly(r.edge_robust[b], -1);
+        }
+        shortcut_shaped += opposite && fixed && r.facing_robust && r.premise.holds();
+        ++pairs;
+      }
+      EXPECT_EQ(s1.pairs, c.triangles.size());
+      EXPECT_EQ(s1.exact_path + s1.exact_t, (s2.exact_path + s2.exact_t) / 2);
+    }
+  }
+  EXPECT_GT(shortcut_shaped, pairs / 2);  // most pairs are of the shortcut's shape
 }
 
 TEST(OracleFrames, StagedPremiseEqualsTheFullReplayOnEveryGenerator) {
