@@ -1,9 +1,10 @@
-// The exact classification of one pair (CGAL's predicates and exact rationals).
+// The exact classification of one pair.
 //
-// Decision path: CGAL's statically filtered orientation predicates on points
-// that are exact in double (float inputs and float-float differences); when a
-// difference is not exact in double (exponent gaps), every sign is computed
-// with exact rationals instead. No constructed point enters a decision.
+// Decision path: the signs the band fixes, then exact determinant signs
+// (oracle/exact_det.h, CGAL's predicates beyond its range) on points that are exact
+// in double (float inputs and float-float differences); when a difference is not
+// exact in double (exponent gaps), every sign is computed with CGAL's exact
+// rationals instead. No constructed point enters a decision.
 #include "oracle/oracle.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
