@@ -6,6 +6,8 @@
 // bytes); what the rarer exact paths need is computed there from the pair.
 #pragma once
 
+#include <utility>
+
 #include "geometry/ray.h"
 #include "geometry/shear_axes.h"
 #include "geometry/vec3.h"
@@ -63,5 +65,10 @@ PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, 
 // the tests hold it to.
 PairResult classify_general(const Ray& ray, const Triangle& tri, const RayFrame& frame,
                             const VertexFrame* const v[3], const Enc e[3], bool edges_exact, Stats& stats);
+
+// An enclosure of t = (a . n) / (d . n) in double under the default rounding mode, for a
+// pair whose differences a = A - o, B - A and C - A are exact in double (docs/band.md,
+// "The exact t"); [-1, 1] when d . n or a . n may be 0 or their bounds are too wide.
+std::pair<double, double> t_enclosure(const Ray& ray, const Triangle& tri);
 
 }  // namespace wtcheck::oracle

@@ -221,6 +221,45 @@ bool origin_outside_boxes_hull(const VertexFrame* const v[3]) {
 
 }  // namespace
 
+// The inputs are floats and exact differences of floats, multiples of 2^-149 below 2^130
+// in magnitude: no product underflows or overflows.
+std::pair<double, double> t_enclosure(const Ray& ray, const Triangle& tri) {
+  constexpr double u = 0x1p-53;
+  double a[3], e1[3], e2[3];
+  for (int k = 0; k < 3; ++k) {
+    a[k] = double(tri[0][k]) - double(ray.org[k]);
+    e1[k] = double(tri[1][k]) - double(tri[0][k]);
+    e2[k] = double(tri[2][k]) - double(tri[0][k]);
+  }
+  // n = e1 x e2, each component within (2u + u^2) N_k of its computed value.
+  double n[3], N[3];
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    const double p = e1[j] * e2[k], q = e1[k] * e2[j];
+    n[i] = p - q;
+    N[i] = std::fabs(p) + std::fabs(q);
+  }
+  // A dot product with n errs by at most 6u sum |x_k| N_k; with the rounding of the
+  // bound and of the value's own subtraction below, 6u of the bound plus 2u of the value.
+  auto dot = [&](const double* x, double& value, double& err) {
+    value = x[0] * n[0] + x[1] * n[1] + x[2] * n[2];
+    err = (6 * u * (std::fabs(x[0]) * N[0] + std::fabs(x[1]) * N[1] + std::fabs(x[2]) * N[2]) +
+           2 * u * std::fabs(value)) * (1 + 0x1p-48);
+  };
+  const double d[3] = {ray.dir[0], ray.dir[1], ray.dir[2]};
+  double an, ea, dn, ed;
+  dot(a, an, ea);
+  dot(d, dn, ed);
+  const double ra = ea / std::fabs(an), rd = ed / std::fabs(dn);
+  if (!(an != 0.0 && rd <= 0.5 && ra <= 0.5)) return {-1.0, 1.0};
+  // t = (an / dn) (1 + alpha) / (1 + beta), |alpha| <= ra, |beta| <= rd: within
+  // 2 (ra + rd) of the quotient, which rounds by u; 4u more covers the rounding of the
+  // radius and of the two ends.
+  const double t = an / dn;
+  const double w = ((2 * (ra + rd) + 6 * u) * std::fabs(t)) * (1 + 0x1p-48);
+  return {t - w, t + w};
+}
+
 std::string_view to_string(Category c) { return kNames[int(c)]; }
 
 PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
@@ -293,7 +332,8 @@ PairResult classify_general(const Ray& ray, const Triangle& tri, const RayFrame&
   const BandVertex* const bv[3] = {&v[0]->band, &v[1]->band, &v[2]->band};
   const Band b = compute_band(ray, bv, e, premise.holds());
   Signs s;
-  if (!signs_filtered(ray, tri, v, edges_exact, b, s)) {
+  const bool differences_exact = signs_filtered(ray, tri, v, edges_exact, b, s);
+  if (!differences_exact) {
     ++stats.exact_path;
     s = signs_exact(ray, tri);
   }
@@ -337,12 +377,17 @@ PairResult classify_general(const Ray& ray, const Triangle& tri, const RayFrame&
   }
 
   if (need_t) {
-    // Rounded to float only once the rounding mode is back to nearest.
-    const std::pair<double, double> t_iv = t_interval(ray, tri);
-    const float lo = float(t_iv.first), hi = float(t_iv.second);
-    if (lo == hi) {
+    // The double enclosure first, where the differences are exact; then CGAL's interval
+    // arithmetic (tighter where every step is exact, as at a t halfway between two
+    // floats), rounded to float only once the rounding mode is back to nearest; then
+    // exact rationals.
+    const auto rounds_to_one_float = [&r](std::pair<double, double> t_iv) {
+      const float lo = float(t_iv.first), hi = float(t_iv.second);
       r.t = lo;
-    } else {
+      return lo == hi;
+    };
+    if (!(differences_exact && rounds_to_one_float(t_enclosure(ray, tri))) &&
+        !rounds_to_one_float(t_interval(ray, tri))) {
       ++stats.exact_t;
       r.t = round_to_float(exact_t(ray, tri));
     }

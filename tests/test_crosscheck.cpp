@@ -9,6 +9,7 @@
 #include "adversarial_cases.h"
 #include "boost_oracle.h"
 #include "io/case_io.h"
+#include "oracle/frame.h"
 #include "oracle/oracle.h"
 
 namespace wtcheck {
@@ -66,6 +67,40 @@ TEST(CrossCheck, CgalOracleAgreesWithBoostRationalsOnAdversarialCases) {
     std::printf(" %s=%llu", std::string(oracle::to_string(oracle::Category(k))).c_str(),
                 (unsigned long long)seen[k]);
   std::printf("\n");
+}
+
+// The oracle's double enclosure of t holds the exact t (Boost rationals) on every hit of
+// the adversarial cases whose differences are exact, and is not loose to the point of
+// proving nothing: a sixteenth of it misses the exact t on some of them.
+TEST(CrossCheck, DoubleEnclosureOfTHoldsTheExactT) {
+  const std::uint64_t n = crosscheck_cases() / 10;
+  std::uint64_t bounded = 0, held = 0, sixteenth_missed = 0;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const Case c = testing::adversarial_case(11, i);
+    for (const Triangle& tri : c.triangles) {
+      const crosscheck::BoostVerdict b = crosscheck::classify(c.ray, tri);
+      if (!b.has_t) continue;
+      bool exact = true;
+      for (int k = 0; k < 3; ++k) {
+        double d;
+        exact &= oracle::exact_difference(tri[0][k], c.ray.org[k], d);
+        exact &= oracle::exact_difference(tri[1][k], tri[0][k], d);
+        exact &= oracle::exact_difference(tri[2][k], tri[0][k], d);
+      }
+      if (!exact) continue;
+      const auto [lo, hi] = oracle::t_enclosure(c.ray, tri);
+      if (lo == -1.0 && hi == 1.0) continue;
+      ++bounded;
+      held += crosscheck::Rational(lo) <= b.t && b.t <= crosscheck::Rational(hi);
+      const double mid = lo / 2 + hi / 2, quarter = (hi / 2 - lo / 2) / 16;
+      sixteenth_missed += !(crosscheck::Rational(mid - quarter) <= b.t && b.t <= crosscheck::Rational(mid + quarter));
+    }
+  }
+  EXPECT_GT(bounded, n / 2);
+  EXPECT_EQ(held, bounded);
+  EXPECT_GT(sixteenth_missed, 0u);
+  std::printf("t enclosures %llu, a sixteenth of them missed %llu\n", (unsigned long long)bounded,
+              (unsigned long long)sixteenth_missed);
 }
 
 }  // namespace
