@@ -8,17 +8,6 @@
 namespace wtcheck::oracle {
 namespace {
 
-// The range of x1 * y1 - x2 * y2 over the boxes, the four variables independent
-// (each occurs once, so this is the exact range up to rounding). The computed
-// midpoint fl(fl(x1 y1) - fl(x2 y2)) is within 2u (1 + u) (|x1 y1| + |x2 y2|) of the
-// exact midpoint value.
-[[gnu::always_inline]] inline Enc cross2(const Enc& x1, const Enc& y1, const Enc& x2, const Enc& y2) {
-  const double p1 = x1.m * y1.m, p2 = x2.m * y2.m;
-  const double ax1 = std::fabs(x1.m), ay1 = std::fabs(y1.m), ax2 = std::fabs(x2.m), ay2 = std::fabs(y2.m);
-  const double spread = ax1 * y1.r + ay1 * x1.r + x1.r * y1.r + ax2 * y2.r + ay2 * x2.r + x2.r * y2.r;
-  return {p1 - p2, (spread + 2.01 * kU * (std::fabs(p1) + std::fabs(p2))) * kGrow};
-}
-
 // An upper bound on |x1 y1| + |x2 y2| over the boxes: the magnitude of the two products
 // of an edge function, which its float evaluation errs relative to.
 [[gnu::always_inline]] inline double magnitude(const Enc& x1, const Enc& y1, const Enc& x2, const Enc& y2) {
@@ -69,8 +58,6 @@ Band compute_band(const Ray& ray, const Triangle& tri, bool premise) {
   const BandVertex* const pv[3] = {&v[0], &v[1], &v[2]};
   return compute_band(ray, pv, premise);
 }
-
-Enc band_edge(const BandVertex& a, const BandVertex& b) { return cross2(a.x, b.y, a.y, b.x); }
 
 Band compute_band(const Ray& ray, const BandVertex* const v[3], bool premise) {
   // U, V, W on the perturbed boxes (edges opposite vertices 0, 1, 2).

@@ -8,6 +8,8 @@
 #include "geometry/triangle.h"
 #include "oracle/enclosure.h"
 
+#include <cmath>
+
 namespace wtcheck::oracle {
 
 enum class RangeState { inside, outside, uncertain };
@@ -41,9 +43,21 @@ struct BandVertex {
 BandRay band_ray(const Ray& ray, const ShearAxes& ax);
 BandVertex band_vertex(const Ray& ray, const ShearAxes& ax, const BandRay& s, const Vec3f& p);
 Band compute_band(const Ray& ray, const BandVertex* const v[3], bool premise);
+// The range of x1 * y1 - x2 * y2 over the boxes, the four variables independent
+// (each occurs once, so this is the exact range up to rounding). The computed
+// midpoint fl(fl(x1 y1) - fl(x2 y2)) is within 2u (1 + u) (|x1 y1| + |x2 y2|) of the
+// exact midpoint value.
+[[gnu::always_inline]] inline Enc band_cross2(const Enc& x1, const Enc& y1, const Enc& x2, const Enc& y2) {
+  const double p1 = x1.m * y1.m, p2 = x2.m * y2.m;
+  const double ax1 = std::fabs(x1.m), ay1 = std::fabs(y1.m), ax2 = std::fabs(x2.m), ay2 = std::fabs(y2.m);
+  const double spread = ax1 * y1.r + ay1 * x1.r + x1.r * y1.r + ax2 * y2.r + ay2 * x2.r + x2.r * y2.r;
+  return {p1 - p2, (spread + 2.01 * kU * (std::fabs(p1) + std::fabs(p2))) * kGrow};
+}
+
 // The edge function x_a y_b - y_a x_b over the boxes of vertices a and b; the triangle's
-// edge k (opposite vertex k) is band_edge(v[k + 2], v[k + 1]), indices mod 3.
-Enc band_edge(const BandVertex& a, const BandVertex& b);
+// edge k (opposite vertex k) is band_edge(v[k + 2], v[k + 1]), indices mod 3. Inline: the
+// three edges of a pair are interleaved.
+inline Enc band_edge(const BandVertex& a, const BandVertex& b) { return band_cross2(a.x, b.y, a.y, b.x); }
 // U + V + W from the three edge enclosures (the midpoint sum errs by at most 2u of the
 // midpoints' magnitudes).
 inline Enc band_det(const Enc e[3]) {

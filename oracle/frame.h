@@ -6,6 +6,9 @@
 // bytes); what the rarer exact paths need is computed there from the pair.
 #pragma once
 
+#include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <utility>
 
 #include "geometry/ray.h"
@@ -27,7 +30,9 @@ struct VertexFrame {
   BandVertex band;
   PremiseVertex premise;
   bool offset_exact = false;  // the vertex minus the origin is exact in double, on each axis
+  std::uint8_t scale[3] = {};  // float_scale of each coordinate
 };
+
 
 // a - b in double, and whether that double is exact (the TwoSum error term is zero).
 inline bool exact_difference(double a, double b, double& out) {
@@ -36,6 +41,31 @@ inline bool exact_difference(double a, double b, double& out) {
   const double av = s - bv;
   out = s;
   return (a - av) + (-b - bv) == 0.0;
+}
+
+// A float's binary exponent, biased, with zeros and subnormals at 1 (their last bit is
+// 2^-149, as a normal float's of biased exponent 1). Two floats whose scales differ by
+// at most 28 have an exact difference in double: both are multiples of the smaller's
+// last bit, 2^(s - 150), and the difference is below 2^(S - 125), so it spans at most
+// S - s + 25 <= 53 bits.
+inline std::uint8_t float_scale(float f) {
+  const std::uint32_t biased = (std::bit_cast<std::uint32_t>(f) >> 23) & 0xffu;
+  return std::uint8_t(biased == 0 ? 1 : biased);
+}
+constexpr int kExactScaleGap = 28;
+
+// Whether B - A and C - A are exact in double on every axis: by the scales where they are
+// close enough, by TwoSum otherwise.
+inline bool edges_exact(const Triangle& tri, const VertexFrame* const v[3]) {
+  bool exact = true;
+  for (int k = 0; k < 3; ++k) {
+    const int a = v[0]->scale[k], b = v[1]->scale[k], c = v[2]->scale[k];
+    if (std::max({a, b, c}) - std::min({a, b, c}) <= kExactScaleGap) continue;
+    double d;
+    exact &= exact_difference(tri[1][k], tri[0][k], d);
+    exact &= exact_difference(tri[2][k], tri[0][k], d);
+  }
+  return exact;
 }
 
 inline RayFrame make_ray_frame(const Ray& ray) {
@@ -53,7 +83,8 @@ inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Ve
   double offset;
   bool exact = true;
   for (int k = 0; k < 3; ++k) exact &= exact_difference(p[k], ray.org[k], offset);
-  return VertexFrame{band_vertex(ray, f.ax, f.band, p), premise_vertex(ray, f.ax, f.premise, p), exact};
+  return VertexFrame{band_vertex(ray, f.ax, f.band, p), premise_vertex(ray, f.ax, f.premise, p), exact,
+                     {float_scale(p[0]), float_scale(p[1]), float_scale(p[2])}};
 }
 
 // The decision from the frames and the triangle's three edge enclosures, e[k] for the

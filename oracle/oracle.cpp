@@ -274,13 +274,7 @@ PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, 
                     Stats& stats) {
   const Enc e[3] = {band_edge(v[2]->band, v[1]->band), band_edge(v[0]->band, v[2]->band),
                     band_edge(v[1]->band, v[0]->band)};
-  bool edges_exact = true;
-  for (int k = 0; k < 3; ++k) {
-    double d;
-    edges_exact &= exact_difference(tri[1][k], tri[0][k], d);
-    edges_exact &= exact_difference(tri[2][k], tri[0][k], d);
-  }
-  return classify(ray, tri, frame, v, e, edges_exact, stats);
+  return classify(ray, tri, frame, v, e, edges_exact(tri, v), stats);
 }
 
 namespace {

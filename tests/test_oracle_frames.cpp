@@ -3,6 +3,7 @@
 // moderate-range shortcut never changes the premise.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -110,6 +111,34 @@ TEST(OracleFrames, PatchIdsAndTheOppositeMissShortcutDecideAsTheGeneralPath) {
     }
   }
   EXPECT_GT(shortcut_shaped, pairs / 2);  // most pairs are of the shortcut's shape
+}
+
+// Two floats whose scales differ by at most 28 have an exact difference in double (the
+// rule the oracle skips TwoSum by); at 30 some do not.
+TEST(OracleFrames, CloseFloatScalesMeanAnExactDifference) {
+  std::mt19937_64 rng(29);
+  std::uniform_int_distribution<std::uint32_t> bits(0, 0xff7fffffu);  // finite, either sign
+  int close = 0;
+  for (int n = 0; n < 2000000; ++n) {
+    const float a = std::bit_cast<float>(bits(rng)), b = std::bit_cast<float>(bits(rng));
+    float c = b;
+    // Half the pairs get a b within 0..29 scales of a, a uniform draw almost never does.
+    if (n % 2) c = std::ldexp(std::fabs(b) / std::ldexp(1.0f, std::ilogb(b)), std::ilogb(a) - int(rng() % 30));
+    if (!std::isfinite(a) || !std::isfinite(c)) continue;
+    const int gap = std::abs(int(oracle::float_scale(a)) - int(oracle::float_scale(c)));
+    double d;
+    const bool exact = oracle::exact_difference(a, c, d);
+    if (gap <= oracle::kExactScaleGap) {
+      ++close;
+      ASSERT_TRUE(exact) << a << " - " << c;
+    }
+  }
+  EXPECT_GT(close, 500000);
+  // (1 + 2^-23) - 2^-30 (1 + 2^-23) needs 54 bits.
+  const float a = 0x1.000002p0f, c = 0x1.000002p-30f;
+  double d;
+  EXPECT_EQ(int(oracle::float_scale(a)) - int(oracle::float_scale(c)), 30);
+  EXPECT_FALSE(oracle::exact_difference(a, c, d));
 }
 
 TEST(OracleFrames, StagedPremiseEqualsTheFullReplayOnEveryGenerator) {
