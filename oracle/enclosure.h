@@ -19,8 +19,9 @@ struct Enc {
 };
 
 // +1 / -1 when the whole enclosure is positive / negative; fl(m - r) > 0 implies m > r
-// because rounding is monotone and fl(0) = 0.
-inline int sign(const Enc& e) { return e.m - e.r > 0.0 ? 1 : e.m + e.r < 0.0 ? -1 : 0; }
+// because rounding is monotone and fl(0) = 0. (r >= 0, so the two tests never both hold;
+// a NaN passes neither.)
+inline int sign(const Enc& e) { return int(e.m - e.r > 0.0) - int(e.m + e.r < 0.0); }
 inline double lower(const Enc& e) { return e.m - (e.r + 2 * kU * (std::fabs(e.m) + e.r)) * kGrow; }
 inline double upper(const Enc& e) { return e.m + (e.r + 2 * kU * (std::fabs(e.m) + e.r)) * kGrow; }
 

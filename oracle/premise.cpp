@@ -1,6 +1,8 @@
 #include "oracle/premise.h"
 
+#include <bit>
 #include <cfloat>
+#include <cstdint>
 #include <cmath>
 
 #include "geometry/shear_axes.h"
@@ -16,16 +18,21 @@ namespace {
 // `q * b == a` is exact too; it runs only on pairs the screen did not clear. Overflow
 // needs no per-operation test: an infinity (or the NaN it makes) reaches one of the
 // results that `paper_premise` checks at the end.
+// The screen tests magnitudes on the bits (|x| < FLT_MIN, x != 0, a NaN neither),
+// which is what the float comparisons say, without their unordered-result branches.
+inline std::uint32_t magnitude_bits(float x) { return std::bit_cast<std::uint32_t>(x) & 0x7fffffffu; }
+constexpr std::uint32_t kFltMinBits = 0x00800000u;
+
 struct Screen {
   bool tiny = false;
   float mul(float a, float b) {
     const float p = a * b;
-    tiny |= (std::fabs(p) < FLT_MIN) & (a != 0.0f) & (b != 0.0f);
+    tiny |= (magnitude_bits(p) < kFltMinBits) & (magnitude_bits(a) != 0) & (magnitude_bits(b) != 0);
     return p;
   }
   float div(float a, float b) {
     const float q = a / b;
-    tiny |= (std::fabs(q) < FLT_MIN) & (a != 0.0f);
+    tiny |= (magnitude_bits(q) < kFltMinBits) & (magnitude_bits(a) != 0);
     return q;
   }
   float cast(double w) {
@@ -140,8 +147,8 @@ bool exact_underflow(const Ray& ray, const Triangle& tri) {
 // the three vertices and the ray's tnear and finite tfar are zero or moderate, no
 // operation of the triangle stage can underflow or overflow.
 bool moderate(float v) {
-  const float a = std::fabs(v);
-  return a == 0.0f || (a >= 0x1p-16f && a <= 0x1p16f);
+  const std::uint32_t a = magnitude_bits(v);  // on the bits: a NaN or an infinity is not moderate
+  return (a == 0) | ((a >= std::bit_cast<std::uint32_t>(0x1p-16f)) & (a <= std::bit_cast<std::uint32_t>(0x1p16f)));
 }
 
 }  // namespace
