@@ -68,9 +68,10 @@ inline bool edges_exact(const Triangle& tri, const VertexFrame* const v[3]) {
   return exact;
 }
 
+// The axes are made in place and read from there, not copied (a copy would reload their
+// narrow stores wider, which stalls store forwarding).
 inline RayFrame make_ray_frame(const Ray& ray) {
-  RayFrame f;
-  f.ax = shear_axes(ray.dir);
+  RayFrame f{shear_axes(ray.dir), {}, {}};
   f.band = band_ray(ray, f.ax);
   f.premise = premise_ray(ray, f.ax);
   return f;

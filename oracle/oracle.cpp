@@ -284,18 +284,26 @@ namespace {
 // moderate-range shortcut and with every difference exact. Their result follows from the
 // band's signs alone: this is the general decision below (`classify_general`) followed
 // through for them, which tests/test_oracle_frames.cpp checks pair by pair.
+// The shortcut's test: on success `s` holds the three edge signs and `det` the
+// determinant's.
 bool robust_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3], const Enc e[3], bool edges_exact,
-                          PairResult& r) {
-  const int s[3] = {sign(e[0]), sign(e[1]), sign(e[2])};
+                          int s[3], int& det) {
+  for (int k = 0; k < 3; ++k) s[k] = sign(e[k]);
   const bool pos = s[0] > 0 || s[1] > 0 || s[2] > 0, neg = s[0] < 0 || s[1] < 0 || s[2] < 0;
   if (!(pos && neg) || s[0] == 0 || s[1] == 0 || s[2] == 0) return false;
   bool plain = edges_exact && frame.premise.moderate_range && !frame.premise.tiny;
   for (int i = 0; i < 3; ++i)
     plain = plain && v[i]->offset_exact && v[i]->premise.moderate && !v[i]->premise.tiny;
   if (!plain) return false;
-  const int det = sign(band_det(e));
-  if (det == 0) return false;
-  // The signs are exact (signs_filtered); a fixed opposite pair puts the line outside.
+  det = sign(band_det(e));
+  return det != 0;
+}
+
+// Its result, built where the caller keeps it (a copy of a just-written result would
+// stall on store forwarding). The signs are exact (signs_filtered); a fixed opposite
+// pair puts the line outside.
+PairResult opposite_miss_result(const int s[3], int det) {
+  PairResult r;
   r.category = Category::outside;
   for (int k = 0; k < 3; ++k) {
     r.edge_sign[k] = std::int8_t(s[k]);
@@ -303,17 +311,17 @@ bool robust_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3], 
   }
   r.facing = std::int8_t(det);
   r.facing_robust = true;
-  return true;
+  return r;
 }
 
 }  // namespace
 
 PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
                     const Enc e[3], bool edges_exact, Stats& stats) {
-  PairResult r;
-  if (robust_opposite_miss(frame, v, e, edges_exact, r)) {
+  int s[3], det;
+  if (robust_opposite_miss(frame, v, e, edges_exact, s, det)) {
     ++stats.pairs;
-    return r;
+    return opposite_miss_result(s, det);
   }
   return classify_general(ray, tri, frame, v, e, edges_exact, stats);
 }
