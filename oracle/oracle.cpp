@@ -270,12 +270,6 @@ PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
   return classify(ray, tri, frame, pv, stats);
 }
 
-PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
-                    Stats& stats) {
-  const Enc e[3] = {band_edge(v[2]->band, v[1]->band), band_edge(v[0]->band, v[2]->band),
-                    band_edge(v[1]->band, v[0]->band)};
-  return classify(ray, tri, frame, v, e, edges_exact(tri, v), stats);
-}
 
 namespace {
 
@@ -314,16 +308,30 @@ PairResult opposite_miss_result(const int s[3], int det) {
   return r;
 }
 
-}  // namespace
-
-PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
-                    const Enc e[3], bool edges_exact, Stats& stats) {
+// The shortcut, else the general decision (inlined into both entry points below).
+[[gnu::always_inline]] inline PairResult decide(const Ray& ray, const Triangle& tri, const RayFrame& frame,
+                                                const VertexFrame* const v[3], const Enc e[3], bool edges_exact,
+                                                Stats& stats) {
   int s[3], det;
   if (robust_opposite_miss(frame, v, e, edges_exact, s, det)) {
     ++stats.pairs;
     return opposite_miss_result(s, det);
   }
   return classify_general(ray, tri, frame, v, e, edges_exact, stats);
+}
+
+}  // namespace
+
+PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
+                    const Enc e[3], bool edges_exact, Stats& stats) {
+  return decide(ray, tri, frame, v, e, edges_exact, stats);
+}
+
+PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
+                    Stats& stats) {
+  const Enc e[3] = {band_edge(v[2]->band, v[1]->band), band_edge(v[0]->band, v[2]->band),
+                    band_edge(v[1]->band, v[0]->band)};
+  return decide(ray, tri, frame, v, e, edges_exact(tri, v), stats);
 }
 
 PairResult classify_general(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
