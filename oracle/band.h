@@ -41,7 +41,29 @@ struct BandVertex {
   Enc x, y, z;  // the sheared vertex widened by Section 3.3's bound
 };
 BandRay band_ray(const Ray& ray, const ShearAxes& ax);
-BandVertex band_vertex(const Ray& ray, const ShearAxes& ax, const BandRay& s, const Vec3f& p);
+// Inline: a pair alone makes three, which then interleave.
+inline BandVertex band_vertex(const Ray& ray, const ShearAxes& ax, const BandRay& s, const Vec3f& p) {
+  // Float differences in double: exact or within u of the result.
+  const double X = double(p[ax.kx]) - double(ray.org[ax.kx]);
+  const double Y = double(p[ax.ky]) - double(ray.org[ax.ky]);
+  const double Z = double(p[ax.kz]) - double(ray.org[ax.kz]);
+  const double aX = std::fabs(X), aY = std::fabs(Y), aZ = std::fabs(Z);
+  // Section 3.3: the kernel's float x' is within 5 eps (|x - Px| + |z - Pz|) of the exact
+  // x'; subnormal results of its two rounded products add at most 2^-150 each (scaled by
+  // |z - Pz| for the first). The double midpoint below is within 6.1u (|X| + |Z|) of the
+  // exact x' (rounded differences u each, shear constant 2.01u, product and difference u
+  // each), so 5 eps + 8u covers both.
+  const double floor_xy = kEta * (1.0 + 2.0 * aZ);
+  BandVertex v;
+  v.x = {X - s.sx * Z, ((5 * kEps + 8 * kU) * (aX + aZ) + floor_xy) * kGrow};
+  v.y = {Y - s.sy * Z, ((5 * kEps + 8 * kU) * (aY + aZ) + floor_xy) * kGrow};
+  // z' = Sz (z - Pz): the kernel rounds three times, (1 + eps)^3 - 1 < 4 eps; the double
+  // midpoint Z rz is within 3.1u of the exact z' (Z itself may be rounded by u).
+  const double zm = Z * s.rz;
+  v.z = {zm, ((4 * kEps + 4 * kU) * std::fabs(zm) + kEta * (1.0 + 2.0 * aZ)) * kGrow};
+  return v;
+}
+
 Band compute_band(const Ray& ray, const BandVertex* const v[3], bool premise);
 // The range of x1 * y1 - x2 * y2 over the boxes, the four variables independent
 // (each occurs once, so this is the exact range up to rounding). The computed
