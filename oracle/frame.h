@@ -17,6 +17,7 @@
 #include "oracle/band.h"
 #include "oracle/oracle.h"
 #include "oracle/premise.h"
+#include "oracle/premise_stages.h"
 
 namespace wtcheck::oracle {
 

@@ -1,4 +1,5 @@
 #include "oracle/premise.h"
+#include "oracle/premise_stages.h"
 
 #include <bit>
 #include <cfloat>
@@ -10,6 +11,8 @@
 namespace wtcheck::oracle {
 namespace {
 
+using namespace premise_detail;
+
 // The float operations of the replay, in two versions. `Screen` only notes whether a
 // product, quotient or cast of nonzero operands came out below FLT_MIN (exact subnormal
 // results included): a handful of instructions per operation, enough to clear almost
@@ -17,31 +20,7 @@ namespace {
 // against double, where a product of two floats is exact and a quotient's remainder test
 // `q * b == a` is exact too; it runs only on pairs the screen did not clear. Overflow
 // needs no per-operation test: an infinity (or the NaN it makes) reaches one of the
-// results that `paper_premise` checks at the end.
-// The screen tests magnitudes on the bits (|x| < FLT_MIN, x != 0, a NaN neither),
-// which is what the float comparisons say, without their unordered-result branches.
-inline std::uint32_t magnitude_bits(float x) { return std::bit_cast<std::uint32_t>(x) & 0x7fffffffu; }
-constexpr std::uint32_t kFltMinBits = 0x00800000u;
-
-struct Screen {
-  bool tiny = false;
-  float mul(float a, float b) {
-    const float p = a * b;
-    tiny |= (magnitude_bits(p) < kFltMinBits) & (magnitude_bits(a) != 0) & (magnitude_bits(b) != 0);
-    return p;
-  }
-  float div(float a, float b) {
-    const float q = a / b;
-    tiny |= (magnitude_bits(q) < kFltMinBits) & (magnitude_bits(a) != 0);
-    return q;
-  }
-  float cast(double w) {
-    const float f = float(w);
-    tiny |= (std::fabs(f) < FLT_MIN) & (w != 0.0);
-    return f;
-  }
-};
-
+// results that `paper_premise` checks at the end. `Screen` is in premise_stages.h.
 struct Exact {
   bool underflow = false;
   float mul(float a, float b) {
@@ -65,30 +44,6 @@ struct Exact {
 
 // Appendix A's float computation of the pair through the operations of `Ops`, in the
 // three stages that depend on the ray alone, on one vertex and on the whole triangle.
-
-// The shear constants.
-template <class Ops>
-PremiseRay shear_stage(const Ray& ray, const ShearAxes& ax, Ops& f) {
-  const Vec3f& d = ray.dir;
-  PremiseRay r;
-  r.Sx = f.div(d[ax.kx], d[ax.kz]);
-  r.Sy = f.div(d[ax.ky], d[ax.kz]);
-  r.Sz = f.div(1.0f, d[ax.kz]);
-  return r;
-}
-
-// One vertex relative to the origin, sheared and scaled (differences are exact when
-// subnormal).
-template <class Ops>
-PremiseVertex vertex_stage(const Ray& ray, const ShearAxes& ax, const PremiseRay& s, const Vec3f& p, Ops& f) {
-  const Vec3f& o = ray.org;
-  const float Z = p[ax.kz] - o[ax.kz];
-  PremiseVertex v;
-  v.x = (p[ax.kx] - o[ax.kx]) - f.mul(s.Sx, Z);
-  v.y = (p[ax.ky] - o[ax.ky]) - f.mul(s.Sy, Z);
-  v.z = f.mul(s.Sz, Z);
-  return v;
-}
 
 // The edge functions, the fallback, the determinant and the depth test; returns whether
 // every value that an overflow would reach is finite.
@@ -142,32 +97,7 @@ bool exact_underflow(const Ray& ray, const Triangle& tri) {
   return f.underflow;
 }
 
-// The moderate range of the triangle stage's inputs: a nonzero magnitude in
-// [2^-16, 2^16] (docs/band.md, "A moderate triangle"). When every sheared coordinate of
-// the three vertices and the ray's tnear and finite tfar are zero or moderate, no
-// operation of the triangle stage can underflow or overflow.
-bool moderate(float v) {
-  const std::uint32_t a = magnitude_bits(v);  // on the bits: a NaN or an infinity is not moderate
-  return (a == 0) | ((a >= std::bit_cast<std::uint32_t>(0x1p-16f)) & (a <= std::bit_cast<std::uint32_t>(0x1p16f)));
-}
-
 }  // namespace
-
-PremiseRay premise_ray(const Ray& ray, const ShearAxes& ax) {
-  Screen screen;
-  PremiseRay r = shear_stage(ray, ax, screen);
-  r.tiny = screen.tiny;
-  r.moderate_range = moderate(ray.tnear) && (std::isinf(ray.tfar) || moderate(ray.tfar));
-  return r;
-}
-
-PremiseVertex premise_vertex(const Ray& ray, const ShearAxes& ax, const PremiseRay& s, const Vec3f& p) {
-  Screen screen;
-  PremiseVertex v = vertex_stage(ray, ax, s, p, screen);
-  v.tiny = screen.tiny;
-  v.moderate = moderate(v.x) && moderate(v.y) && moderate(v.z);
-  return v;
-}
 
 Premise paper_premise(const Ray& ray, const Triangle& tri, const PremiseRay& s, const PremiseVertex* const v[3]) {
   Premise p;

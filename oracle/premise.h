@@ -42,8 +42,8 @@ struct PremiseVertex {
   bool tiny = false;
   bool moderate = false;  // x, y and z are each 0 or of magnitude in [2^-16, 2^16]
 };
-PremiseRay premise_ray(const Ray& ray, const ShearAxes& ax);
-PremiseVertex premise_vertex(const Ray& ray, const ShearAxes& ax, const PremiseRay& s, const Vec3f& p);
+// premise_ray(ray, axes) and premise_vertex(ray, axes, ray stage, p) make the first two
+// stages: oracle/premise_stages.h.
 Premise paper_premise(const Ray& ray, const Triangle& tri, const PremiseRay& s, const PremiseVertex* const v[3]);
 
 }  // namespace wtcheck::oracle

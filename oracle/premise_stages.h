@@ -1,0 +1,100 @@
+// The ray's and one vertex's stages of the premise replay (oracle/premise.h), inline: a
+// pair alone makes one ray stage and three vertex stages, which then interleave. Internal
+// to the oracle.
+#pragma once
+
+#include <bit>
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+
+#include "geometry/ray.h"
+#include "geometry/shear_axes.h"
+#include "oracle/premise.h"
+
+namespace wtcheck::oracle {
+namespace premise_detail {
+
+// The screen tests magnitudes on the bits (|x| < FLT_MIN, x != 0, a NaN neither),
+// which is what the float comparisons say, without their unordered-result branches.
+inline std::uint32_t magnitude_bits(float x) { return std::bit_cast<std::uint32_t>(x) & 0x7fffffffu; }
+constexpr std::uint32_t kFltMinBits = 0x00800000u;
+
+struct Screen {
+  bool tiny = false;
+  float mul(float a, float b) {
+    const float p = a * b;
+    tiny |= (magnitude_bits(p) < kFltMinBits) & (magnitude_bits(a) != 0) & (magnitude_bits(b) != 0);
+    return p;
+  }
+  float div(float a, float b) {
+    const float q = a / b;
+    tiny |= (magnitude_bits(q) < kFltMinBits) & (magnitude_bits(a) != 0);
+    return q;
+  }
+  float cast(double w) {
+    const float f = float(w);
+    tiny |= (std::fabs(f) < FLT_MIN) & (w != 0.0);
+    return f;
+  }
+};
+
+// The moderate range of the triangle stage's inputs: a nonzero magnitude in
+// [2^-16, 2^16] (docs/band.md, "A moderate triangle"). When every sheared coordinate of
+// the three vertices and the ray's tnear and finite tfar are zero or moderate, no
+// operation of the triangle stage can underflow or overflow.
+inline bool moderate(float v) {
+  const std::uint32_t a = magnitude_bits(v);  // on the bits: a NaN or an infinity is not moderate
+  return (a == 0) | ((a >= std::bit_cast<std::uint32_t>(0x1p-16f)) & (a <= std::bit_cast<std::uint32_t>(0x1p16f)));
+}
+
+
+// Appendix A's float computation of the pair through the operations of `Ops`: the
+// stages that depend on the ray alone and on one vertex (the triangle's is in
+// premise.cpp).
+
+// The shear constants.
+template <class Ops>
+PremiseRay shear_stage(const Ray& ray, const ShearAxes& ax, Ops& f) {
+  const Vec3f& d = ray.dir;
+  PremiseRay r;
+  r.Sx = f.div(d[ax.kx], d[ax.kz]);
+  r.Sy = f.div(d[ax.ky], d[ax.kz]);
+  r.Sz = f.div(1.0f, d[ax.kz]);
+  return r;
+}
+
+// One vertex relative to the origin, sheared and scaled (differences are exact when
+// subnormal).
+template <class Ops>
+PremiseVertex vertex_stage(const Ray& ray, const ShearAxes& ax, const PremiseRay& s, const Vec3f& p, Ops& f) {
+  const Vec3f& o = ray.org;
+  const float Z = p[ax.kz] - o[ax.kz];
+  PremiseVertex v;
+  v.x = (p[ax.kx] - o[ax.kx]) - f.mul(s.Sx, Z);
+  v.y = (p[ax.ky] - o[ax.ky]) - f.mul(s.Sy, Z);
+  v.z = f.mul(s.Sz, Z);
+  return v;
+}
+
+}  // namespace premise_detail
+
+inline PremiseRay premise_ray(const Ray& ray, const ShearAxes& ax) {
+  using namespace premise_detail;
+  Screen screen;
+  PremiseRay r = shear_stage(ray, ax, screen);
+  r.tiny = screen.tiny;
+  r.moderate_range = moderate(ray.tnear) && (std::isinf(ray.tfar) || moderate(ray.tfar));
+  return r;
+}
+
+inline PremiseVertex premise_vertex(const Ray& ray, const ShearAxes& ax, const PremiseRay& s, const Vec3f& p) {
+  using namespace premise_detail;
+  Screen screen;
+  PremiseVertex v = vertex_stage(ray, ax, s, p, screen);
+  v.tiny = screen.tiny;
+  v.moderate = moderate(v.x) && moderate(v.y) && moderate(v.z);
+  return v;
+}
+
+}  // namespace wtcheck::oracle
