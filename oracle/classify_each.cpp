@@ -78,6 +78,11 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<Pai
 
 void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchIds& ids, std::span<PairResult> out,
                    Stats& stats) {
+  // A lone triangle has nothing to share.
+  if (tris.size() == 1) {
+    ::new (static_cast<void*>(&out[0])) PairResult(classify(ray, tris[0], stats));
+    return;
+  }
   const RayFrame frame = make_ray_frame(ray);
   // One frame per vertex id, made at its first use; the storage is the thread's, kept
   // from case to case (frames are trivially destructible and are constructed over the
