@@ -83,6 +83,8 @@ Band compute_band(const Ray& ray, const BandVertex* const v[3], const Enc e[3], 
   };
   // +1: t > bound robustly, -1: t < bound robustly, 0: undecided.
   auto side = [&](double bound) { return sign(depth(bound)) * b.det_sign; };
+  // T - 0 det, which both the t enclosure and a range starting at 0 need.
+  const Enc T = depth(0.0);
   // The kernel's t = fl(fl(T) * fl(1 / fl(det))): T within depth(0); det within the
   // perturbed range plus, inside the premise, 2 eps M_k per float edge value and 2 eps for
   // its two additions; the reciprocal and the product add (1 + eps)^2 < 1 + 3 eps and,
@@ -93,7 +95,6 @@ Band compute_band(const Ray& ray, const BandVertex* const v[3], const Enc e[3], 
       for (int k = 0; k < 3; ++k) err_det += 2 * kEps * m[k] + 2 * kEps * std::fabs(e[k].m) + 2 * kEps * e[k].r;
     const Enc dk{det.m, (det.r + err_det) * kGrow};
     if (sign(dk) != 0) {
-      const Enc T = depth(0.0);
       const double tl = T.m - T.r, th = T.m + T.r, dl = dk.m - dk.r, dh = dk.m + dk.r;
       const double q[4] = {tl / dl, tl / dh, th / dl, th / dh};
       double lo = q[0], hi = q[0];
@@ -105,7 +106,7 @@ Band compute_band(const Ray& ray, const BandVertex* const v[3], const Enc e[3], 
       b.t_bounded = std::isfinite(b.t_lo) && std::isfinite(b.t_hi);
     }
   }
-  const int near_side = side(ray.tnear);
+  const int near_side = ray.tnear == 0.0f ? sign(T) * b.det_sign : side(ray.tnear);
   const int far_side = std::isfinite(ray.tfar) ? side(ray.tfar) : -1;
   if (near_side > 0 && far_side < 0)
     b.range = RangeState::inside;
