@@ -45,10 +45,11 @@ struct Bits {
 
 inline int sign_of(__int128 v) { return v > 0 ? 1 : v < 0 ? -1 : 0; }
 
-// Every input 0 or of magnitude in [2^-200, 2^200].
+// Every input 0 or of magnitude in [2^-200, 2^200] (on the bits: a NaN or an infinity is
+// outside).
 inline bool in_range(double x) {
-  const double a = std::fabs(x);
-  return a == 0.0 || (a >= 0x1p-200 && a <= 0x1p200);
+  const std::uint64_t a = std::bit_cast<std::uint64_t>(x) & ~(std::uint64_t(1) << 63);
+  return (a == 0) | ((a >= std::bit_cast<std::uint64_t>(0x1p-200)) & (a <= std::bit_cast<std::uint64_t>(0x1p200)));
 }
 
 // s + e = a + b exactly, s = fl(a + b) (Knuth's TwoSum, any order of magnitudes).
