@@ -105,6 +105,23 @@ struct Expansion {
   int sign() const { return n == 0 ? 0 : c[n - 1] > 0.0 ? 1 : -1; }
 };
 
+// The expansions, apart (and not inlined): the common paths keep a small frame.
+[[gnu::noinline]] inline int cross2_expansion(double ax, double ay, double bx, double by) {
+  Expansion e;
+  e.add_product(ax, by);
+  e.add_product(-ay, bx);
+  return e.sign();
+}
+[[gnu::noinline]] inline int det3_expansion(const double a[3], const double b[3], const double c[3]) {
+  Expansion e;
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    e.add_product(a[i], b[j], c[k]);
+    e.add_product(-a[i], b[k], c[j]);
+  }
+  return e.sign();
+}
+
 // Relative error of a short sum of products evaluated in double, generously: a sum of k
 // products errs by at most gamma(k + 1) of the sum of their magnitudes (u = 2^-53); 2^-48
 // covers k <= 6 with room for the rounding of the bound itself.
@@ -122,10 +139,7 @@ inline std::optional<int> cross2(double ax, double ay, double bx, double by) {
   for (double x : {ax, ay, bx, by}) bits.add(x);
   if (bits.span() <= 62)
     return sign_of(__int128(bits.scaled(ax)) * bits.scaled(by) - __int128(bits.scaled(ay)) * bits.scaled(bx));
-  Expansion e;
-  e.add_product(ax, by);
-  e.add_product(-ay, bx);
-  return e.sign();
+  return cross2_expansion(ax, ay, bx, by);
 }
 
 // sign(ax * bx + ay * by).
@@ -156,13 +170,7 @@ inline std::optional<int> det3(const double a[3], const double b[3], const doubl
     }
     return sign_of(v);
   }
-  Expansion e;
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3, k = (i + 2) % 3;
-    e.add_product(a[i], b[j], c[k]);
-    e.add_product(-a[i], b[k], c[j]);
-  }
-  return e.sign();
+  return det3_expansion(a, b, c);
 }
 
 }  // namespace wtcheck::oracle::exact_det
