@@ -239,8 +239,8 @@ std::pair<double, double> t_enclosure(const Ray& ray, const Triangle& tri) {
     n[i] = p - q;
     N[i] = std::fabs(p) + std::fabs(q);
   }
-  // A dot product with n errs by at most 6u sum |x_k| N_k; with the rounding of the
-  // bound and of the value's own subtraction below, 6u of the bound plus 2u of the value.
+  // A dot product with n errs by less than 6u sum |x_k| N_k (gamma(3) for the sum, the
+  // error of n); 2u of the value is added as a margin, and 2^-48 for the bound's rounding.
   auto dot = [&](const double* x, double& value, double& err) {
     value = x[0] * n[0] + x[1] * n[1] + x[2] * n[2];
     err = (6 * u * (std::fabs(x[0]) * N[0] + std::fabs(x[1]) * N[1] + std::fabs(x[2]) * N[2]) +
@@ -252,9 +252,9 @@ std::pair<double, double> t_enclosure(const Ray& ray, const Triangle& tri) {
   dot(d, dn, ed);
   const double ra = ea / std::fabs(an), rd = ed / std::fabs(dn);
   if (!(an != 0.0 && rd <= 0.5 && ra <= 0.5)) return {-1.0, 1.0};
-  // t = (an / dn) (1 + alpha) / (1 + beta), |alpha| <= ra, |beta| <= rd: within
-  // 2 (ra + rd) of the quotient, which rounds by u; 4u more covers the rounding of the
-  // radius and of the two ends.
+  // t = (an / dn) (1 + alpha) / (1 + beta), |alpha| <= ra, |beta| <= rd <= 1/2: within
+  // (ra + rd) / (1 - rd) <= 2 (ra + rd) of the quotient, which rounds by u; the rest of
+  // the 6u covers the rounding of ra, rd, the radius and the two ends.
   const double t = an / dn;
   const double w = ((2 * (ra + rd) + 6 * u) * std::fabs(t)) * (1 + 0x1p-48);
   return {t - w, t + w};
@@ -270,7 +270,6 @@ PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
   return classify(ray, tri, frame, pv, stats);
 }
 
-
 namespace {
 
 // Most pairs of a campaign are robust misses by two opposite edge signs, with all three
@@ -278,6 +277,7 @@ namespace {
 // moderate-range shortcut and with every difference exact. Their result follows from the
 // band's signs alone: this is the general decision below (`classify_general`) followed
 // through for them, which tests/test_oracle_frames.cpp checks pair by pair.
+//
 // The shortcut's test: on success `s` holds the three edge signs and `det` the
 // determinant's.
 bool robust_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3], const Enc e[3], bool edges_exact,
