@@ -117,14 +117,17 @@ TEST(OracleFrames, PatchIdsAndTheOppositeMissShortcutDecideAsTheGeneralPath) {
 // rule the oracle skips TwoSum by); at 30 some do not.
 TEST(OracleFrames, CloseFloatScalesMeanAnExactDifference) {
   std::mt19937_64 rng(29);
-  std::uniform_int_distribution<std::uint32_t> bits(0, 0xff7fffffu);  // finite, either sign
   int close = 0;
   for (int n = 0; n < 2000000; ++n) {
-    const float a = std::bit_cast<float>(bits(rng)), b = std::bit_cast<float>(bits(rng));
-    float c = b;
-    // Half the pairs get a b within 0..29 scales of a, a uniform draw almost never does.
-    if (n % 2) c = std::ldexp(std::fabs(b) / std::ldexp(1.0f, std::ilogb(b)), std::ilogb(a) - int(rng() % 30));
-    if (!std::isfinite(a) || !std::isfinite(c)) continue;
+    // a: any finite float. c: a random float whose biased exponent is a's minus 0..31
+    // (0 is the subnormals and zero), of either sign.
+    const std::uint32_t abits = std::uint32_t(rng());
+    const std::uint32_t ea = (abits >> 23) & 0xffu;
+    if (ea == 0xffu) continue;
+    const std::uint32_t drop = std::uint32_t(rng() % 32);
+    const std::uint32_t ec = ea > drop ? ea - drop : 0;
+    const std::uint32_t cbits = (std::uint32_t(rng()) & 0x807fffffu) | (ec << 23);
+    const float a = std::bit_cast<float>(abits), c = std::bit_cast<float>(cbits);
     const int gap = std::abs(int(oracle::float_scale(a)) - int(oracle::float_scale(c)));
     double d;
     const bool exact = oracle::exact_difference(a, c, d);
