@@ -2,8 +2,8 @@
 // per-ray precalculation apart from the per-triangle decision): the shear axes and
 // constants, and each vertex's band enclosure and float sheared coordinates. Triangles of
 // one case that share a vertex share its frame; the decision made from frames is the one
-// `classify` makes from the pair. A vertex frame holds only what every pair reads (64
-// bytes); what the rarer exact paths need is computed there from the pair.
+// `classify` makes from the pair. A vertex frame holds only what every pair reads;
+// what the rarer exact paths need is computed there from the pair.
 #pragma once
 
 #include <algorithm>
