@@ -28,10 +28,8 @@ const SignViolations& Judge::sign_checks(EdgeProbe probe) {
   const Case& c = *case_;
   SignViolations sv;
   samples_.resize(c.triangles.size());
-  for (std::size_t t = 0; t < c.triangles.size(); ++t) {
-    samples_[t] = probe(c.ray, c.triangles[t]);
-    check_edge_signs(samples_[t], sv);
-  }
+  probe.each(c.ray, c.triangles, samples_);
+  for (const EdgeSample& s : samples_) check_edge_signs(s, sv);
   check_shared_edges(facts_->context().all, samples_, sv);
   signs_.emplace_back(probe, sv);
   return signs_.back().second;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 
 #include "geometry/ray.h"
 #include "geometry/triangle.h"
@@ -18,12 +19,13 @@ struct EdgeSample {
   float U = 0, V = 0, W = 0;                             // what the edge tests use
 };
 
-// A kernel's probe: a plain function, or a function with a context (a kernel built under
-// other compiler flags, reached through src/kernels/variant_abi.h). Empty for kernels
-// without a watertight 2D stage.
+// A kernel's probe: a plain function over one ray and several triangles (the ray's set-up
+// made once, as the kernel makes it), or a function of one pair with a context (a kernel
+// built under other compiler flags, reached through src/kernels/variant_abi.h). Empty for
+// kernels without a watertight 2D stage.
 class EdgeProbe {
  public:
-  using Plain = EdgeSample (*)(const Ray&, const Triangle&);
+  using Plain = void (*)(const Ray&, std::span<const Triangle>, std::span<EdgeSample>);
   using Bound = void (*)(const void* ctx, const Ray&, const Triangle&, EdgeSample&);
   constexpr EdgeProbe() = default;
   constexpr EdgeProbe(std::nullptr_t) {}
@@ -33,10 +35,17 @@ class EdgeProbe {
   // The same probe: kernels that share a 2D stage (watertight and watertight_cull) share it.
   bool operator==(const EdgeProbe&) const = default;
   EdgeSample operator()(const Ray& ray, const Triangle& tri) const {
-    if (plain_) return plain_(ray, tri);
     EdgeSample s;
-    bound_(ctx_, ray, tri, s);
+    if (plain_)
+      plain_(ray, {&tri, 1}, {&s, 1});
+    else
+      bound_(ctx_, ray, tri, s);
     return s;
+  }
+  // `out[i]` for `tris[i]`.
+  void each(const Ray& ray, std::span<const Triangle> tris, std::span<EdgeSample> out) const {
+    if (plain_) return plain_(ray, tris, out);
+    for (std::size_t i = 0; i < tris.size(); ++i) bound_(ctx_, ray, tris[i], out[i]);
   }
 
  private:

@@ -59,7 +59,8 @@ void edges(const void* ray, const void* tri, void* sample) {
   Triangle t;
   std::memcpy(&r, ray, sizeof r);
   std::memcpy(&t, tri, sizeof t);
-  const EdgeSample s = Probe(r, t);
+  EdgeSample s;
+  Probe(r, {&t, 1}, {&s, 1});
   std::memcpy(sample, &s, sizeof s);
 }
 
