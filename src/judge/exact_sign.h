@@ -19,33 +19,6 @@ struct Exact {
   int exp = 0;
 };
 
-// f = sign * m * 2^e with an integer significand m < 2^24.
-inline bool decompose(float f, int& sign, std::uint32_t& m, int& e) {
-  const std::uint32_t bits = std::bit_cast<std::uint32_t>(f);
-  const int biased = int((bits >> 23) & 0xffu);
-  if (biased == 0xff) return false;
-  sign = (bits >> 31) ? -1 : 1;
-  m = bits & 0x7fffffu;
-  if (biased == 0) {
-    e = -149;  // subnormal or zero
-  } else {
-    m |= 0x800000u;
-    e = biased - 150;
-  }
-  if (m == 0) sign = 0;
-  return true;
-}
-
-inline bool product(float a, float b, Exact& p) {
-  int sa, sb, ea, eb;
-  std::uint32_t ma, mb;
-  if (!decompose(a, sa, ma, ea) || !decompose(b, sb, mb, eb)) return false;
-  p.sign = sa * sb;
-  p.mag = std::uint64_t(ma) * mb;
-  p.exp = ea + eb;
-  return true;
-}
-
 inline int bit_length(std::uint64_t x) { return 64 - std::countl_zero(x); }
 
 // Compares x * 2^ex with y * 2^ey for nonzero x, y < 2^48.
@@ -62,15 +35,40 @@ inline int compare_magnitudes(std::uint64_t x, int ex, std::uint64_t y, int ey) 
 
 }  // namespace exact_sign_detail
 
-// -1, 0 or +1; nullopt when an input is infinite or NaN.
-inline std::optional<int> exact_sign_of_difference_of_products(float a, float b, float c, float d) {
+// A finite float as sign * m * 2^e with an integer significand m < 2^24 (sign 0 for a
+// zero); decomposed once, it serves every product it occurs in.
+struct FloatParts {
+  int sign = 0;
+  std::uint32_t m = 0;
+  int e = 0;
+  bool finite = false;  // false for an infinity or a NaN (the other fields then mean nothing)
+};
+
+inline FloatParts decompose(float f) {
+  const std::uint32_t bits = std::bit_cast<std::uint32_t>(f);
+  const std::uint32_t biased = (bits >> 23) & 0xffu;
+  FloatParts p;
+  p.finite = biased != 0xffu;
+  // A normal float's implicit bit; a subnormal or zero has the exponent of biased 1.
+  p.m = (bits & 0x7fffffu) | (std::uint32_t(biased != 0) << 23);
+  p.e = int(biased + (biased == 0)) - 150;
+  p.sign = p.m == 0 ? 0 : (bits >> 31) ? -1 : 1;
+  return p;
+}
+
+// -1, 0 or +1 for a*b - c*d; nullopt when an input is infinite or NaN.
+inline std::optional<int> exact_sign_of_difference_of_products(const FloatParts& a, const FloatParts& b,
+                                                               const FloatParts& c, const FloatParts& d) {
   using namespace exact_sign_detail;
-  Exact p, q;
-  if (!product(a, b, p) || !product(c, d, q)) return std::nullopt;
-  if (p.sign == 0) return -q.sign;
-  if (q.sign == 0) return p.sign;
-  if (p.sign != q.sign) return p.sign;
-  return p.sign * compare_magnitudes(p.mag, p.exp, q.mag, q.exp);
+  if (!(a.finite && b.finite && c.finite && d.finite)) return std::nullopt;
+  const int ps = a.sign * b.sign, qs = c.sign * d.sign;
+  if (ps == 0) return -qs;
+  if (qs == 0 || ps != qs) return ps;
+  return ps * compare_magnitudes(std::uint64_t(a.m) * b.m, a.e + b.e, std::uint64_t(c.m) * d.m, c.e + d.e);
+}
+
+inline std::optional<int> exact_sign_of_difference_of_products(float a, float b, float c, float d) {
+  return exact_sign_of_difference_of_products(decompose(a), decompose(b), decompose(c), decompose(d));
 }
 
 }  // namespace wtcheck

@@ -7,25 +7,20 @@ namespace {
 
 int sign_of(double x) { return x > 0 ? 1 : x < 0 ? -1 : 0; }
 
-// Edge k of a triangle (U, V, W: opposite vertex 0, 1, 2) is the directed edge from
-// vertex k+1 to vertex k+2, with value f(P, Q) = Qx Py - Qy Px on the sheared vertices.
-struct EdgeValues {
-  float x[3], y[3];
-};
-
-EdgeValues sheared(const EdgeSample& s) { return {{s.Ax, s.Bx, s.Cx}, {s.Ay, s.By, s.Cy}}; }
-
-
 }  // namespace
 
+// Edge k of a triangle (U, V, W: opposite vertex 0, 1, 2) is the directed edge from
+// vertex k+1 to vertex k+2, with value f(P, Q) = Qx Py - Qy Px on the sheared vertices.
+// Each sheared coordinate is decomposed once for the two edges it occurs in.
 void check_edge_signs(const EdgeSample& s, SignViolations& out) {
-  const EdgeValues v = sheared(s);
+  const FloatParts x[3] = {decompose(s.Ax), decompose(s.Bx), decompose(s.Cx)};
+  const FloatParts y[3] = {decompose(s.Ay), decompose(s.By), decompose(s.Cy)};
   const float single[3] = {s.U0, s.V0, s.W0};
   const double wide[3] = {s.Uw, s.Vw, s.Ww};
   const float used[3] = {s.U, s.V, s.W};
   for (int k = 0; k < 3; ++k) {
     const int p = (k + 1) % 3, q = (k + 2) % 3;
-    const auto exact = exact_sign_of_difference_of_products(v.x[q], v.y[p], v.y[q], v.x[p]);
+    const auto exact = exact_sign_of_difference_of_products(x[q], y[p], y[q], x[p]);
     if (!exact) continue;  // an infinite transformed vertex: the paper assumes none
     if (*exact == 0) ++out.exact_zero_edges;
     // Claim 1: zero is allowed (a tie the products could not break), a sign is not.
