@@ -93,9 +93,8 @@ SharedFeatureHits shared_feature_hits(const CaseContext& ctx, const PatchTopolog
                                       std::span<const std::optional<KernelHit>> hits) {
   SharedFeatureHits out;
   const std::size_t n = ctx.triangles.size();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (const std::uint32_t i : ctx.feature_pairs) {
     const oracle::PairResult& r = ctx.oracle[i];
-    if (r.category != Category::edge && r.category != Category::vertex) continue;
     if (topo.edge_id[i][0] < 0) continue;  // triangle not part of this topology
     int zero[2], nz = 0;
     for (int k = 0; k < 3; ++k)
@@ -160,10 +159,20 @@ void finish_case_context(std::span<const Triangle> tris, std::span<const oracle:
   ctx.triangles = tris;
   ctx.oracle = oracle;
   ctx.front_flags.resize(tris.size());
+  ctx.pair_flags.resize(tris.size());
+  ctx.feature_pairs.clear();
+  ctx.pairs_outside_premise = 0;
   bool all_front = true;
   for (std::size_t i = 0; i < tris.size(); ++i) {
-    ctx.front_flags[i] = oracle[i].facing > 0;
+    const oracle::PairResult& r = oracle[i];
+    ctx.front_flags[i] = r.facing > 0;
     all_front = all_front && ctx.front_flags[i];
+    const bool hit = oracle::is_hit(r.category), outside_premise = !r.premise.holds();
+    ctx.pair_flags[i] = std::uint8_t((hit ? kExpectedHit : 0) | (hit && r.facing > 0 ? kExpectedHitCull : 0) |
+                                     (r.in_band ? kInBand : 0) | (r.in_band_cull ? kInBandCull : 0) |
+                                     (outside_premise ? kOutsidePremise : 0));
+    if (r.category == Category::edge || r.category == Category::vertex) ctx.feature_pairs.push_back(std::uint32_t(i));
+    ctx.pairs_outside_premise += outside_premise;
   }
   open_edges(ctx.all, oracle, ctx.open_all);
   if (all_front) {
@@ -188,15 +197,18 @@ CaseOutcome decide_verdicts(const CaseContext& ctx, bool cull,
   Counts& c = out.counts;
   c.cases = 1;
   c.pairs = ctx.triangles.size();
+  c.pairs_outside_premise = ctx.pairs_outside_premise;
+  const std::uint8_t expected_bit = cull ? kExpectedHitCull : kExpectedHit, band_bit = cull ? kInBandCull : kInBand;
   bool any_hit = false;
   for (std::size_t i = 0; i < ctx.triangles.size(); ++i) {
-    const oracle::PairResult& r = ctx.oracle[i];
-    const bool expected = oracle::is_hit(r.category) && (!cull || r.facing > 0);
-    const bool in_band = cull ? r.in_band_cull : r.in_band;
+    const std::uint8_t f = ctx.pair_flags[i];
+    const bool expected = f & expected_bit;
     const bool got = hits[i].has_value();
-    const bool outside_premise = !r.premise.holds();
+    // Most pairs are misses the kernel agrees with: nothing to count.
+    if (!got && !expected) continue;
+    const bool in_band = f & band_bit;
+    const bool outside_premise = f & kOutsidePremise;
     any_hit |= got;
-    c.pairs_outside_premise += outside_premise;
     if (got && !expected) {
       ++(in_band ? c.boundary_hits : c.false_positives);
       c.false_positives_outside_premise += !in_band && outside_premise;
@@ -209,8 +221,8 @@ CaseOutcome decide_verdicts(const CaseContext& ctx, bool cull,
       const KernelHit& h = *hits[i];
       if (!std::isfinite(h.t) || !std::isfinite(h.u) || !std::isfinite(h.v) || !std::isfinite(h.w)) {
         ++c.nonfinite_results;
-      } else if (oracle::is_hit(r.category)) {
-        const std::uint64_t e = ulps_between(h.t, r.t);
+      } else if (f & kExpectedHit) {
+        const std::uint64_t e = ulps_between(h.t, ctx.oracle[i].t);
         if (e > c.t_error_ulps_max) c.t_error_ulps_max = e;
       }
     }

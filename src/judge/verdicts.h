@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -30,7 +31,21 @@ struct CaseContext {
   // edges used once, and for shared edges whose two triangles project to the same
   // side of the edge along the ray (a fold seen edge-on: a silhouette).
   std::vector<std::array<bool, 3>> open_all, open_front;
+  // What every kernel's verdicts read of each pair, in a byte (PairFlag bits), and the
+  // pairs that meet an edge or a vertex exactly (the shared-feature checks look at no
+  // other); pairs outside the paper's premise, counted once.
+  std::vector<std::uint8_t> pair_flags;
+  std::vector<std::uint32_t> feature_pairs;
+  std::uint64_t pairs_outside_premise = 0;
   std::vector<char> front_flags;  // scratch
+};
+// The bits of CaseContext::pair_flags.
+enum PairFlag : std::uint8_t {
+  kExpectedHit = 1,       // the oracle's hit, both faces
+  kExpectedHitCull = 2,   // the oracle's hit, front faces only
+  kInBand = 4,            // PairResult::in_band
+  kInBandCull = 8,        // PairResult::in_band_cull
+  kOutsidePremise = 16,   // !PairResult::premise.holds()
 };
 // Fills `ctx`, reusing its storage (campaigns keep one per thread).
 void make_case_context(std::span<const Triangle> tris, std::span<const oracle::PairResult> oracle,
