@@ -45,9 +45,8 @@ Judgement Judge::judge(const KernelInfo& kernel, std::span<const std::optional<K
   for (int v = 0; v < kVerdictCount; ++v)
     if (verdicts.failed[v]) out.failures |= 1u << v;
   // The metamorphic relations, forgiven where the pair is in this kernel's band.
-  band_.resize(n);
-  for (std::size_t t = 0; t < n; ++t) band_[t] = kernel.culls_backfaces ? ctx.oracle[t].in_band_cull : ctx.oracle[t].in_band;
-  const MetamorphicResult m = out.metamorphic = metamorphic_.check_relations(kernel, hits, band_);
+  const MetamorphicResult m = out.metamorphic =
+      metamorphic_.check_relations(kernel, hits, kernel.culls_backfaces ? ctx.in_band_cull : ctx.in_band);
   out.counts.metamorphic_outside_band += m.outside_band != 0;
   out.counts.metamorphic_violations += m.violated != 0;
   for (int rel = 0; rel < kRelationCount; ++rel) out.counts.metamorphic_by_relation[std::size_t(rel)] += (m.violated >> rel) & 1u;

@@ -89,7 +89,6 @@ class Judge {
   std::vector<std::pair<EdgeProbe, SignViolations>> signs_;
   std::vector<EdgeSample> samples_;
   std::vector<std::optional<KernelHit>> hits_;
-  std::vector<char> band_;
 };
 
 // From the case alone: oracle, kernel, judgement (replay, the shrinker, the corpus).

@@ -33,19 +33,15 @@ int projected_side(const PatchTopology& topo, std::span<const oracle::PairResult
 // kernel's view, making the edge a silhouette.
 void open_edges(const PatchTopology& topo, std::span<const oracle::PairResult> oracle,
                 std::vector<std::array<bool, 3>>& open) {
-  const std::size_t n = topo.edge_id.size();
-  open.assign(n, {true, true, true});
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k) {
-      const int e = topo.edge_id[i][k];
-      if (e < 0 || topo.edge_use[e] != 2) continue;
-      const auto [s0, s1] = topo.edge_slots[e];
-      const int other = s0 == int(3 * i + k) ? s1 : s0;
-      if (!oracle[i].facing_robust || !oracle[std::size_t(other / 3)].facing_robust) continue;
-      const int si = projected_side(topo, oracle, i, k);
-      const int sj = projected_side(topo, oracle, std::size_t(other / 3), other % 3);
-      open[i][k] = !(si * sj < 0);
-    }
+  open.assign(topo.edge_id.size(), {true, true, true});
+  // Each edge used twice once, for both of its slots.
+  for (std::size_t e = 0; e < topo.edge_use.size(); ++e) {
+    if (topo.edge_use[e] != 2) continue;
+    const auto [s0, s1] = topo.edge_slots[e];
+    const std::size_t i = std::size_t(s0 / 3), j = std::size_t(s1 / 3);
+    if (!oracle[i].facing_robust || !oracle[j].facing_robust) continue;
+    const bool inner = projected_side(topo, oracle, i, s0 % 3) * projected_side(topo, oracle, j, s1 % 3) < 0;
+    open[i][std::size_t(s0 % 3)] = open[j][std::size_t(s1 % 3)] = !inner;
   }
 }
 
@@ -160,6 +156,8 @@ void finish_case_context(std::span<const Triangle> tris, std::span<const oracle:
   ctx.oracle = oracle;
   ctx.front_flags.resize(tris.size());
   ctx.pair_flags.resize(tris.size());
+  ctx.in_band.resize(tris.size());
+  ctx.in_band_cull.resize(tris.size());
   ctx.feature_pairs.clear();
   ctx.pairs_outside_premise = 0;
   bool all_front = true;
@@ -171,6 +169,8 @@ void finish_case_context(std::span<const Triangle> tris, std::span<const oracle:
     ctx.pair_flags[i] = std::uint8_t((hit ? kExpectedHit : 0) | (hit && r.facing > 0 ? kExpectedHitCull : 0) |
                                      (r.in_band ? kInBand : 0) | (r.in_band_cull ? kInBandCull : 0) |
                                      (outside_premise ? kOutsidePremise : 0));
+    ctx.in_band[i] = r.in_band;
+    ctx.in_band_cull[i] = r.in_band_cull;
     if (r.category == Category::edge || r.category == Category::vertex) ctx.feature_pairs.push_back(std::uint32_t(i));
     ctx.pairs_outside_premise += outside_premise;
   }

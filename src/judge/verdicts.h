@@ -35,6 +35,9 @@ struct CaseContext {
   // pairs that meet an edge or a vertex exactly (the shared-feature checks look at no
   // other); pairs outside the paper's premise, counted once.
   std::vector<std::uint8_t> pair_flags;
+  // Per pair: in band for a two-sided kernel, for a backface-culling one (what the
+  // metamorphic relations forgive).
+  std::vector<char> in_band, in_band_cull;
   std::vector<std::uint32_t> feature_pairs;
   std::uint64_t pairs_outside_premise = 0;
   std::vector<char> front_flags;  // scratch
