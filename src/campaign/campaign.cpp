@@ -108,26 +108,18 @@ struct ChunkScratch {
   Judge judge;
 };
 
-// Judges cases [first, first + n) of generator g with every kernel into `a`: the oracle
-// once per case, each kernel timed alone over the whole chunk, then the judge, case by
-// case (what the kernels share of a case is made once).
-void judge_chunk(const CampaignConfig& cfg, std::size_t g, std::uint64_t first, std::uint64_t n, ChunkScratch& w,
-                 ChunkTally& a) {
+// Judges cases [b0, b1) of the chunk that starts at case `first` (generated into `w`).
+void judge_batch(const CampaignConfig& cfg, std::size_t g, std::uint64_t first, std::uint64_t b0, std::uint64_t b1,
+                 ChunkScratch& w, ChunkTally& a) {
   const std::size_t NK = cfg.kernels.size();
-  a.reset(g, NK);
-  w.cases.resize(n);
-  w.hits.resize(NK);
-  const auto g0 = Clock::now();
-  for (std::uint64_t i = 0; i < n; ++i) cfg.generators[g]->fill(cfg.seed, first + i, w.cases[i]);
-  a.timing.generation_seconds += seconds(Clock::now() - g0);
-  for (std::uint64_t i = 0; i < n; ++i) w.facts[i].identify_vertices(w.cases[i]);
+  for (std::uint64_t i = b0; i < b1; ++i) w.facts[i].identify_vertices(w.cases[i]);
   const auto t0 = Clock::now();
-  for (std::uint64_t i = 0; i < n; ++i) w.facts[i].classify(w.cases[i], a.oracle_stats);
+  for (std::uint64_t i = b0; i < b1; ++i) w.facts[i].classify(w.cases[i], a.oracle_stats);
   const double oracle_s = seconds(Clock::now() - t0);
   a.oracle_time += oracle_s;
   a.timing.oracle_seconds += oracle_s;
-  for (std::uint64_t i = 0; i < n; ++i) w.facts[i].build_context(w.cases[i]);
-  for (std::uint64_t i = 0; i < n; ++i) {
+  for (std::uint64_t i = b0; i < b1; ++i) w.facts[i].build_context(w.cases[i]);
+  for (std::uint64_t i = b0; i < b1; ++i) {
     ++a.gen.cases;
     for (const oracle::PairResult& r : w.facts[i].oracle()) {
       ++a.gen.pairs;
@@ -139,15 +131,15 @@ void judge_chunk(const CampaignConfig& cfg, std::size_t g, std::uint64_t first, 
   for (std::size_t k = 0; k < NK; ++k) {
     const KernelInfo& kern = *cfg.kernels[k];
     std::vector<std::vector<std::optional<KernelHit>>>& hits = w.hits[k];
-    hits.resize(n);
+    hits.resize(w.cases.size());
     KernelStats stats;
-    for (std::uint64_t i = 0; i < n; ++i) hits[i].resize(w.cases[i].triangles.size());
+    for (std::uint64_t i = b0; i < b1; ++i) hits[i].resize(w.cases[i].triangles.size());
     const auto k0 = Clock::now();
-    for (std::uint64_t i = 0; i < n; ++i) kern.impl->intersect(w.cases[i].ray, w.cases[i].triangles, hits[i], stats);
+    for (std::uint64_t i = b0; i < b1; ++i) kern.impl->intersect(w.cases[i].ray, w.cases[i].triangles, hits[i], stats);
     a.kernel_time[k] += seconds(Clock::now() - k0);
     a.counts[k].fallbacks += stats.fallbacks;
   }
-  for (std::uint64_t i = 0; i < n; ++i) {
+  for (std::uint64_t i = b0; i < b1; ++i) {
     w.judge.start(w.cases[i], w.facts[i]);
     for (std::size_t k = 0; k < NK; ++k) {
       const Judgement j = w.judge.judge(*cfg.kernels[k], w.hits[k][i]);
@@ -155,6 +147,29 @@ void judge_chunk(const CampaignConfig& cfg, std::size_t g, std::uint64_t first, 
       for (int kind = 0; kind < kFailureKinds; ++kind)
         if (j.fails(kind)) keep_smallest(a.failures[k * kFailureKinds + kind], {g, first + i}, cfg.max_failures);
     }
+  }
+}
+
+// Cases are judged in batches of about this many pairs (whole cases), so that what one
+// batch's oracle and kernels write is still in cache when the judge reads it.
+constexpr std::size_t kBatchPairs = 2048;
+
+// Judges cases [first, first + n) of generator g with every kernel into `a`, batch by
+// batch: the oracle once per case, each kernel timed alone over the batch, then the judge,
+// case by case (what the kernels share of a case is made once).
+void judge_chunk(const CampaignConfig& cfg, std::size_t g, std::uint64_t first, std::uint64_t n, ChunkScratch& w,
+                 ChunkTally& a) {
+  const std::size_t NK = cfg.kernels.size();
+  a.reset(g, NK);
+  w.cases.resize(n);
+  w.hits.resize(NK);
+  const auto g0 = Clock::now();
+  for (std::uint64_t i = 0; i < n; ++i) cfg.generators[g]->fill(cfg.seed, first + i, w.cases[i]);
+  a.timing.generation_seconds += seconds(Clock::now() - g0);
+  for (std::uint64_t b0 = 0, b1 = 0; b0 < n; b0 = b1) {
+    // The batch [b0, b1): whole cases until they hold kBatchPairs pairs or more.
+    for (std::size_t pairs = 0; b1 < n && pairs < kBatchPairs; ++b1) pairs += w.cases[b1].triangles.size();
+    judge_batch(cfg, g, first, b0, b1, w, a);
   }
   a.timing.total_seconds += seconds(Clock::now() - g0);
 }
