@@ -1,6 +1,6 @@
 // Exact sign of a*b - c*d for floats a, b, c, d, in integer arithmetic: each product of
 // two 24-bit significands is a 48-bit integer times a power of two, and two such values
-// are compared exactly after aligning them. No floating-point operation is involved, so
+// are compared exactly through keys that order them. No floating-point operation is involved, so
 // this is independent of the double fallback whose exactness it checks.
 #pragma once
 
@@ -13,24 +13,14 @@ namespace wtcheck {
 // (Inline: the campaign's sign checks call it three times per pair and kernel.)
 namespace exact_sign_detail {
 
-struct Exact {
-  int sign = 0;             // -1, 0, +1
-  std::uint64_t mag = 0;    // |value| = mag * 2^exp, mag < 2^48
-  int exp = 0;
-};
-
-inline int bit_length(std::uint64_t x) { return 64 - std::countl_zero(x); }
-
-// Compares x * 2^ex with y * 2^ey for nonzero x, y < 2^48.
-inline int compare_magnitudes(std::uint64_t x, int ex, std::uint64_t y, int ey) {
-  const int lx = bit_length(x) + ex, ly = bit_length(y) + ey;
-  if (lx != ly) return lx < ly ? -1 : 1;
-  // Same leading bit position: the exponents differ by less than 48, so aligning fits
-  // in 96 bits.
-  unsigned __int128 X = x, Y = y;
-  if (ex > ey) X <<= (ex - ey);
-  if (ey > ex) Y <<= (ey - ex);
-  return X < Y ? -1 : X > Y ? 1 : 0;
+// A key that orders the magnitudes of exact products, mag * 2^exp with mag < 2^48, as
+// unsigned integers: the position of the leading bit (offset to be positive), then the
+// significand shifted to 48 bits, which is exact. Zero for a zero product. Products of two
+// finite floats have leading bits in [-297, 256], so a key is below 2^58.
+inline std::int64_t magnitude_key(std::uint64_t mag, int exp) {
+  const int length = 64 - std::countl_zero(mag);
+  const std::uint64_t key = (std::uint64_t(length + exp + 512) << 48) | (mag << (48 - length));
+  return mag == 0 ? 0 : std::int64_t(key);
 }
 
 }  // namespace exact_sign_detail
@@ -61,10 +51,11 @@ inline std::optional<int> exact_sign_of_difference_of_products(const FloatParts&
                                                                const FloatParts& c, const FloatParts& d) {
   using namespace exact_sign_detail;
   if (!(a.finite && b.finite && c.finite && d.finite)) return std::nullopt;
-  const int ps = a.sign * b.sign, qs = c.sign * d.sign;
-  if (ps == 0) return -qs;
-  if (qs == 0 || ps != qs) return ps;
-  return ps * compare_magnitudes(std::uint64_t(a.m) * b.m, a.e + b.e, std::uint64_t(c.m) * d.m, c.e + d.e);
+  // The signed keys order the products as the products themselves: the difference of the
+  // keys has the sign of a*b - c*d (no branch on the data, whose signs are random).
+  const std::int64_t p = a.sign * b.sign * magnitude_key(std::uint64_t(a.m) * b.m, a.e + b.e);
+  const std::int64_t q = c.sign * d.sign * magnitude_key(std::uint64_t(c.m) * d.m, c.e + d.e);
+  return int(p > q) - int(p < q);
 }
 
 inline std::optional<int> exact_sign_of_difference_of_products(float a, float b, float c, float d) {
