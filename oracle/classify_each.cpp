@@ -93,16 +93,20 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchId
   const std::size_t nv = std::size_t(ids.vertices);
   if (vertices.size() < nv) vertices.resize(nv);
   made_vertex.assign(nv, 0);
+  // The storage through plain pointers: the loop then does not compute the thread's
+  // address of the vectors again around each call.
+  VertexFrame* const frames = vertices.data();
+  char* const made = made_vertex.data();
   for (std::size_t t = 0; t < tris.size(); ++t) {
     const std::array<int, 3>& vid = ids.vertex[t];
     const VertexFrame* pv[3];
     for (int i = 0; i < 3; ++i) {
       const std::size_t id = std::size_t(vid[std::size_t(i)]);
-      if (!made_vertex[id]) {
-        ::new (static_cast<void*>(&vertices[id])) VertexFrame(make_vertex_frame(ray, frame, tris[t][i]));
-        made_vertex[id] = 1;
+      if (!made[id]) {
+        ::new (static_cast<void*>(&frames[id])) VertexFrame(make_vertex_frame(ray, frame, tris[t][i]));
+        made[id] = 1;
       }
-      pv[i] = &vertices[id];
+      pv[i] = &frames[id];
     }
     ::new (static_cast<void*>(&out[t])) PairResult(classify(ray, tris[t], frame, pv, stats));
   }

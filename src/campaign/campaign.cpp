@@ -152,7 +152,7 @@ void judge_batch(const CampaignConfig& cfg, std::size_t g, std::uint64_t first, 
 
 // Cases are judged in batches of about this many pairs (whole cases), so that what one
 // batch's oracle and kernels write is still in cache when the judge reads it.
-constexpr std::size_t kBatchPairs = 2048;
+constexpr std::size_t kBatchPairs = 1024;
 
 // Judges cases [first, first + n) of generator g with every kernel into `a`, batch by
 // batch: the oracle once per case, each kernel timed alone over the batch, then the judge,
