@@ -27,10 +27,21 @@ const SignViolations& Judge::sign_checks(EdgeProbe probe) {
   // Claims 1-3 on the instrumented 2D stage: every pair, then every shared edge.
   const Case& c = *case_;
   SignViolations sv;
-  samples_.resize(c.triangles.size());
+  const std::size_t n = c.triangles.size();
+  samples_.resize(n);
+  exact_.resize(n);
   probe.each(c.ray, c.triangles, samples_);
-  for (const EdgeSample& s : samples_) check_edge_signs(s, sv);
+  // A pair whose sheared vertices equal, bit for bit, those of the case's previous probe
+  // has its exact edge signs already.
+  const bool have_previous = !signs_.empty();
+  for (std::size_t t = 0; t < n; ++t) {
+    exact_[t] = have_previous && same_sheared_vertices(samples_[t], previous_samples_[t]) ? previous_exact_[t]
+                                                                                        : exact_edge_signs(samples_[t]);
+    check_edge_signs(samples_[t], exact_[t], sv);
+  }
   check_shared_edges(facts_->context().all, samples_, sv);
+  samples_.swap(previous_samples_);
+  exact_.swap(previous_exact_);
   signs_.emplace_back(probe, sv);
   return signs_.back().second;
 }

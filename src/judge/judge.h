@@ -87,7 +87,10 @@ class Judge {
   MetamorphicChecker metamorphic_;
   // The sign checks of this case, per instrumented 2D stage (kernels may share one).
   std::vector<std::pair<EdgeProbe, SignViolations>> signs_;
-  std::vector<EdgeSample> samples_;
+  // The samples and exact edge signs of the probe being checked, and of the case's
+  // previous probe.
+  std::vector<EdgeSample> samples_, previous_samples_;
+  std::vector<ExactEdgeSigns> exact_, previous_exact_;
   std::vector<std::optional<KernelHit>> hits_;
 };
 

@@ -1,5 +1,7 @@
 #include "judge/sign_checks.h"
 
+#include <bit>
+
 #include "judge/exact_sign.h"
 
 namespace wtcheck {
@@ -12,15 +14,29 @@ int sign_of(double x) { return x > 0 ? 1 : x < 0 ? -1 : 0; }
 // Edge k of a triangle (U, V, W: opposite vertex 0, 1, 2) is the directed edge from
 // vertex k+1 to vertex k+2, with value f(P, Q) = Qx Py - Qy Px on the sheared vertices.
 // Each sheared coordinate is decomposed once for the two edges it occurs in.
-void check_edge_signs(const EdgeSample& s, SignViolations& out) {
+ExactEdgeSigns exact_edge_signs(const EdgeSample& s) {
   const FloatParts x[3] = {decompose(s.Ax), decompose(s.Bx), decompose(s.Cx)};
   const FloatParts y[3] = {decompose(s.Ay), decompose(s.By), decompose(s.Cy)};
+  ExactEdgeSigns out;
+  for (int k = 0; k < 3; ++k) {
+    const int p = (k + 1) % 3, q = (k + 2) % 3;
+    if (const auto e = exact_sign_of_difference_of_products(x[q], y[p], y[q], x[p])) out[std::size_t(k)] = std::int8_t(*e);
+  }
+  return out;
+}
+
+bool same_sheared_vertices(const EdgeSample& a, const EdgeSample& b) {
+  const auto bits = [](float f) { return std::bit_cast<std::uint32_t>(f); };
+  return bits(a.Ax) == bits(b.Ax) && bits(a.Ay) == bits(b.Ay) && bits(a.Bx) == bits(b.Bx) &&
+         bits(a.By) == bits(b.By) && bits(a.Cx) == bits(b.Cx) && bits(a.Cy) == bits(b.Cy);
+}
+
+void check_edge_signs(const EdgeSample& s, const ExactEdgeSigns& exact_signs, SignViolations& out) {
   const float single[3] = {s.U0, s.V0, s.W0};
   const double wide[3] = {s.Uw, s.Vw, s.Ww};
   const float used[3] = {s.U, s.V, s.W};
   for (int k = 0; k < 3; ++k) {
-    const int p = (k + 1) % 3, q = (k + 2) % 3;
-    const auto exact = exact_sign_of_difference_of_products(x[q], y[p], y[q], x[p]);
+    const std::optional<std::int8_t>& exact = exact_signs[std::size_t(k)];
     if (!exact) continue;  // an infinite transformed vertex: the paper assumes none
     if (*exact == 0) ++out.exact_zero_edges;
     // Claim 1: zero is allowed (a tie the products could not break), a sign is not.
@@ -31,6 +47,8 @@ void check_edge_signs(const EdgeSample& s, SignViolations& out) {
     }
   }
 }
+
+void check_edge_signs(const EdgeSample& s, SignViolations& out) { check_edge_signs(s, exact_edge_signs(s), out); }
 
 void check_shared_edge(const EdgeSample& a, int ka, const EdgeSample& b, int kb, bool opposite, SignViolations& out) {
   auto used = [](const EdgeSample& s, int k) { return k == 0 ? s.U : k == 1 ? s.V : s.W; };

@@ -9,7 +9,9 @@
 //     the edge tests then use (the paper's cast back to float) keeps it.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 
 #include "geometry/triangle.h"
@@ -43,7 +45,17 @@ struct SignViolations {
 // The single-precision value of edge k (0, 1, 2: U, V, W) before any fallback.
 inline float single_edge_value(const EdgeSample& s, int k) { return k == 0 ? s.U0 : k == 1 ? s.V0 : s.W0; }
 
-// Claims 1 and 3 on one pair.
+// The exact signs (-1, 0, +1) of a pair's three edge functions on its float sheared
+// vertices; none where a vertex is infinite or NaN (the paper assumes none).
+using ExactEdgeSigns = std::array<std::optional<std::int8_t>, 3>;
+ExactEdgeSigns exact_edge_signs(const EdgeSample& s);
+// Whether two samples have the same sheared vertices, bit for bit, and so the same exact
+// edge signs (two probes of one case mostly do: they share the shear and differ in the
+// fallback).
+bool same_sheared_vertices(const EdgeSample& a, const EdgeSample& b);
+
+// Claims 1 and 3 on one pair, given its exact edge signs or computing them.
+void check_edge_signs(const EdgeSample& s, const ExactEdgeSigns& exact, SignViolations& out);
 void check_edge_signs(const EdgeSample& s, SignViolations& out);
 
 // Claim 2 on one shared edge: edge `ka` of the triangle sampled in `a` and edge `kb` of
