@@ -9,6 +9,7 @@
 #include "campaign/campaign.h"
 #include "judge/judge.h"
 #include "judge/verdicts.h"
+#include "generators/generator.h"
 #include "io/case_io.h"
 #include "oracle/oracle.h"
 
@@ -130,6 +131,42 @@ TEST(Campaign, WatertightHasNoFalseNegativesOnAdversarialMix) {
   EXPECT_GT(in_domain, 50000u);
   EXPECT_EQ(total.false_negatives, 0u);
   EXPECT_EQ(total.cracks, 0u);
+}
+
+// The judge reuses a case's exact edge signs from one probe to the next where the sheared
+// vertices are equal bit for bit; the next probe's sign checks must equal what it finds
+// alone. watertight_nofallback shares watertight's shear, watertight@fma (contracted) often
+// does not: both branches are taken.
+TEST(Judge, ALaterProbesSignChecksEqualItsOwnAlone) {
+  const KernelInfo* const kernels[3] = {find_kernel("watertight"), find_kernel("watertight_nofallback"),
+                                        find_kernel("watertight@fma")};
+  for (const KernelInfo* k : kernels) ASSERT_TRUE(k && k->edges);
+  oracle::Stats st;
+  Judge shared, alone;
+  SignViolations total;
+  std::uint64_t equal_shear = 0, other_shear = 0;
+  for (const GeneratorInfo& g : all_generators())
+    for (std::uint64_t i = 0; i < 200; ++i) {
+      const Case c = g.make(7, i);
+      CaseFacts facts;
+      facts.establish(c, st);
+      std::vector<std::vector<std::optional<KernelHit>>> hits(3, std::vector<std::optional<KernelHit>>(c.triangles.size()));
+      KernelStats ks;
+      for (int k = 0; k < 3; ++k) kernels[k]->impl->intersect(c.ray, c.triangles, hits[std::size_t(k)], ks);
+      shared.start(c, facts);
+      for (int k = 0; k < 3; ++k) {
+        const Judgement j = shared.judge(*kernels[k], hits[std::size_t(k)]);
+        const Judgement a = alone.judge(*kernels[k], c, facts, hits[std::size_t(k)]);
+        ASSERT_EQ(j.counts.sign, a.counts.sign) << kernels[k]->name << " on " << g.name << " case " << i;
+        total += j.counts.sign;
+      }
+      for (const Triangle& t : c.triangles)
+        ++(same_sheared_vertices(kernels[1]->edges(c.ray, t), kernels[2]->edges(c.ray, t)) ? equal_shear : other_shear);
+    }
+  EXPECT_GT(equal_shear, 0u);
+  EXPECT_GT(other_shear, 0u);
+  // Exact ties, for the reused signs to get right.
+  EXPECT_GT(total.exact_zero_edges, 0u);
 }
 
 }  // namespace
