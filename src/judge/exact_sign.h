@@ -1,7 +1,7 @@
 // Exact sign of a*b - c*d for floats a, b, c, d, in integer arithmetic: each product of
 // two 24-bit significands is a 48-bit integer times a power of two, and two such values
-// are compared exactly through keys that order them. No floating-point operation is involved, so
-// this is independent of the double fallback whose exactness it checks.
+// are compared exactly through keys that order them. No floating-point operation is
+// involved, so this is independent of the double fallback whose exactness it checks.
 #pragma once
 
 #include <bit>
@@ -14,7 +14,7 @@ namespace wtcheck {
 namespace exact_sign_detail {
 
 // A key that orders the magnitudes of exact products, mag * 2^exp with mag < 2^48, as
-// unsigned integers: the position of the leading bit (offset to be positive), then the
+// integers: the position of the leading bit (offset to be positive), then the
 // significand shifted to 48 bits, which is exact. Zero for a zero product. Products of two
 // finite floats have leading bits in [-297, 256], so a key is below 2^58.
 inline std::int64_t magnitude_key(std::uint64_t mag, int exp) {

@@ -167,7 +167,6 @@ void finish_case_context(std::span<const Triangle> tris, std::span<const oracle:
     all_front = all_front && ctx.front_flags[i];
     const bool hit = oracle::is_hit(r.category), outside_premise = !r.premise.holds();
     ctx.pair_flags[i] = std::uint8_t((hit ? kExpectedHit : 0) | (hit && r.facing > 0 ? kExpectedHitCull : 0) |
-                                     (r.in_band ? kInBand : 0) | (r.in_band_cull ? kInBandCull : 0) |
                                      (outside_premise ? kOutsidePremise : 0));
     ctx.in_band[i] = r.in_band;
     ctx.in_band_cull[i] = r.in_band_cull;
@@ -198,7 +197,8 @@ CaseOutcome decide_verdicts(const CaseContext& ctx, bool cull,
   c.cases = 1;
   c.pairs = ctx.triangles.size();
   c.pairs_outside_premise = ctx.pairs_outside_premise;
-  const std::uint8_t expected_bit = cull ? kExpectedHitCull : kExpectedHit, band_bit = cull ? kInBandCull : kInBand;
+  const std::uint8_t expected_bit = cull ? kExpectedHitCull : kExpectedHit;
+  const std::vector<char>& band = cull ? ctx.in_band_cull : ctx.in_band;
   bool any_hit = false;
   for (std::size_t i = 0; i < ctx.triangles.size(); ++i) {
     const std::uint8_t f = ctx.pair_flags[i];
@@ -206,7 +206,7 @@ CaseOutcome decide_verdicts(const CaseContext& ctx, bool cull,
     const bool got = hits[i].has_value();
     // Most pairs are misses the kernel agrees with: nothing to count.
     if (!got && !expected) continue;
-    const bool in_band = f & band_bit;
+    const bool in_band = band[i] != 0;
     const bool outside_premise = f & kOutsidePremise;
     any_hit |= got;
     if (got && !expected) {

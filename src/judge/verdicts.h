@@ -31,12 +31,12 @@ struct CaseContext {
   // edges used once, and for shared edges whose two triangles project to the same
   // side of the edge along the ray (a fold seen edge-on: a silhouette).
   std::vector<std::array<bool, 3>> open_all, open_front;
-  // What every kernel's verdicts read of each pair, in a byte (PairFlag bits), and the
-  // pairs that meet an edge or a vertex exactly (the shared-feature checks look at no
-  // other); pairs outside the paper's premise, counted once.
+  // What every kernel's verdicts read of each pair, in a byte (PairFlag bits) and in the
+  // band flags (in band for a two-sided kernel, for a backface-culling one; what the
+  // metamorphic relations forgive too); the pairs that meet an edge or a vertex exactly
+  // (the shared-feature checks look at no other); pairs outside the paper's premise,
+  // counted once.
   std::vector<std::uint8_t> pair_flags;
-  // Per pair: in band for a two-sided kernel, for a backface-culling one (what the
-  // metamorphic relations forgive).
   std::vector<char> in_band, in_band_cull;
   std::vector<std::uint32_t> feature_pairs;
   std::uint64_t pairs_outside_premise = 0;
@@ -44,11 +44,9 @@ struct CaseContext {
 };
 // The bits of CaseContext::pair_flags.
 enum PairFlag : std::uint8_t {
-  kExpectedHit = 1,       // the oracle's hit, both faces
-  kExpectedHitCull = 2,   // the oracle's hit, front faces only
-  kInBand = 4,            // PairResult::in_band
-  kInBandCull = 8,        // PairResult::in_band_cull
-  kOutsidePremise = 16,   // !PairResult::premise.holds()
+  kExpectedHit = 1,      // the oracle's hit, both faces
+  kExpectedHitCull = 2,  // the oracle's hit, front faces only
+  kOutsidePremise = 4,   // !PairResult::premise.holds()
 };
 // Fills `ctx`, reusing its storage (campaigns keep one per thread).
 void make_case_context(std::span<const Triangle> tris, std::span<const oracle::PairResult> oracle,
