@@ -128,19 +128,19 @@ std::optional<Vec3d> watertight_hit_point_bound(const Ray& ray, const Triangle& 
   if (!std::isfinite(r.Sx) || !std::isfinite(r.Sy) || !std::isfinite(r.Sz)) return std::nullopt;
   KernelStats unused;
   const WatertightEdges<float> e = watertight_edges<float, false>(r, tri, unused);
-  const Vec3f* rel[3] = {&e.A, &e.B, &e.C};
+  const Vec3f* rel[3] = {&e.Ak, &e.Bk, &e.Ck};  // components in the order kx, ky, kz
   const double x[3] = {e.Ax, e.Bx, e.Cx}, y[3] = {e.Ay, e.By, e.Cy};
   // Errors of the sheared coordinates against the exact shear of the exact differences:
   // x = fl(A_x - fl(Sx A_z)) is within g1 |A_x| + g4 |fl(Sx A_z)| + g1 |x| (plus the
   // underflow of Sx and of the product) of (a_x - Sx* a_z); z = fl(Sz A_z) within g4 |z|.
   double ex[3], ey[3], ez[3], zbar[3];
   for (int i = 0; i < 3; ++i) {
-    const float Az = (*rel[i])[r.kz];
+    const float Az = (*rel[i])[2];
     const double tiny = 4 * kEta * (1 + std::fabs(double(Az)));
     const float Px = r.Sx * Az, Py = r.Sy * Az, z = r.Sz * Az;
     if (!std::isfinite(z) || !std::isfinite(x[i]) || !std::isfinite(y[i])) return std::nullopt;
-    ex[i] = gamma(1) * std::fabs((*rel[i])[r.kx]) + gamma(4) * std::fabs(Px) + gamma(1) * std::fabs(x[i]) + tiny;
-    ey[i] = gamma(1) * std::fabs((*rel[i])[r.ky]) + gamma(4) * std::fabs(Py) + gamma(1) * std::fabs(y[i]) + tiny;
+    ex[i] = gamma(1) * std::fabs((*rel[i])[0]) + gamma(4) * std::fabs(Px) + gamma(1) * std::fabs(x[i]) + tiny;
+    ey[i] = gamma(1) * std::fabs((*rel[i])[1]) + gamma(4) * std::fabs(Py) + gamma(1) * std::fabs(y[i]) + tiny;
     ez[i] = gamma(4) * std::fabs(z) + tiny;
     zbar[i] = std::fabs(z) * (1 + gamma(8)) + tiny;  // bounds |z*| and the kernel's z in float or double
   }

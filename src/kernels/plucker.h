@@ -10,6 +10,7 @@
 #include "geometry/ray.h"
 #include "geometry/triangle.h"
 #include "kernels/kernel.h"
+#include "kernels/one_branch.h"
 
 namespace wtcheck {
 
@@ -27,23 +28,23 @@ Real plucker_side(const PluckerRay<Real>& r, const Vec3<Real>& p, const Vec3<Rea
   return dot(r.dir, cross(p, q)) + dot(q - p, r.moment);
 }
 
+// The tests are combined and decided by one branch; the plane's normal, made for every
+// pair, changes no value.
 template <class Real>
-std::optional<KernelHit> plucker_intersect(const PluckerRay<Real>& r, const Triangle& tri,
-                                           KernelStats&) {
+[[gnu::always_inline]] inline std::optional<KernelHit> plucker_intersect(const PluckerRay<Real>& r,
+                                                                        const Triangle& tri, KernelStats&) {
   const Vec3<Real> a(tri[0]), b(tri[1]), c(tri[2]);
   // Side of the ray against each edge; opposite signs mean the ray passes outside.
   const Real sab = plucker_side(r, a, b);
   const Real sbc = plucker_side(r, b, c);
   const Real sca = plucker_side(r, c, a);
-  const bool any_neg = sab < Real(0) || sbc < Real(0) || sca < Real(0);
-  const bool any_pos = sab > Real(0) || sbc > Real(0) || sca > Real(0);
-  if (any_neg && any_pos) return std::nullopt;
+  const bool any_neg = (sab < Real(0)) | (sbc < Real(0)) | (sca < Real(0));
+  const bool any_pos = (sab > Real(0)) | (sbc > Real(0)) | (sca > Real(0));
   const Real sum = sab + sbc + sca;
-  if (sum == Real(0)) return std::nullopt;
   // Distance from the plane equation.
   const Vec3<Real> n = cross(b - a, c - a);
   const Real nd = dot(n, r.dir);
-  if (nd == Real(0)) return std::nullopt;
+  if (one_branch((any_neg & any_pos) | (sum == Real(0)) | (nd == Real(0)))) return std::nullopt;
   const Real t = dot(n, a - r.org) / nd;
   if (!(t > r.tnear && t < r.tfar)) return std::nullopt;
   // The weight of b is the side against the opposite edge c -> a, likewise for c and a.

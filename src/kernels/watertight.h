@@ -11,6 +11,7 @@
 #include "geometry/shear_axes.h"
 #include "geometry/triangle.h"
 #include "kernels/kernel.h"
+#include "kernels/one_branch.h"
 
 namespace wtcheck {
 
@@ -29,6 +30,7 @@ template <class Real>
 struct WatertightRay {
   Vec3<Real> org;
   int kx = 0, ky = 1, kz = 2;
+  Vec3<Real> org_k;  // org's components in the order kx, ky, kz
   Real Sx = 0, Sy = 0, Sz = 1;
   typename WiderThan<Real>::type Sz_wide = 1;  // 1 / Dz in the wider type (FallbackMode::wide)
   Real tnear = 0, tfar = 0;
@@ -46,6 +48,7 @@ WatertightRay<Real> watertight_prepare(const Ray& ray) {
   r.kx = axes.kx;
   r.ky = axes.ky;
   r.kz = axes.kz;
+  r.org_k = Vec3<Real>(r.org[r.kx], r.org[r.ky], r.org[r.kz]);
   // Shear constants.
   r.Sx = dir[r.kx] / dir[r.kz];
   r.Sy = dir[r.ky] / dir[r.kz];
@@ -61,7 +64,7 @@ WatertightRay<Real> watertight_prepare(const Ray& ray) {
 template <class Real>
 struct WatertightEdges {
   using Wide = typename WiderThan<Real>::type;
-  Vec3<Real> A, B, C;            // vertices relative to the ray origin
+  Vec3<Real> Ak, Bk, Ck;         // vertices relative to the ray origin, in the order kx, ky, kz
   Real Ax, Ay, Bx, By, Cx, Cy;   // sheared x and y
   Real U0, V0, W0;               // edge functions in Real
   bool fell_back = false;        // some edge function was exactly 0 in Real
@@ -70,27 +73,30 @@ struct WatertightEdges {
 };
 
 template <class Real, bool Fallback>
-WatertightEdges<Real> watertight_edges(const WatertightRay<Real>& r, const Triangle& tri, KernelStats& stats) {
+[[gnu::always_inline]] inline WatertightEdges<Real> watertight_edges(const WatertightRay<Real>& r, const Triangle& tri, KernelStats& stats) {
   using Wide = typename WiderThan<Real>::type;
   WatertightEdges<Real> e;
-  // Vertices relative to the ray origin.
-  e.A = Vec3<Real>(tri[0]) - r.org;
-  e.B = Vec3<Real>(tri[1]) - r.org;
-  e.C = Vec3<Real>(tri[2]) - r.org;
+  // Vertices relative to the ray origin, each component read in the shear's axis order.
+  const auto relative = [&r](const Vec3f& p) {
+    return Vec3<Real>(Real(p[r.kx]) - r.org_k[0], Real(p[r.ky]) - r.org_k[1], Real(p[r.kz]) - r.org_k[2]);
+  };
+  e.Ak = relative(tri[0]);
+  e.Bk = relative(tri[1]);
+  e.Ck = relative(tri[2]);
   // Shear and scale of the vertices.
-  e.Ax = e.A[r.kx] - r.Sx * e.A[r.kz];
-  e.Ay = e.A[r.ky] - r.Sy * e.A[r.kz];
-  e.Bx = e.B[r.kx] - r.Sx * e.B[r.kz];
-  e.By = e.B[r.ky] - r.Sy * e.B[r.kz];
-  e.Cx = e.C[r.kx] - r.Sx * e.C[r.kz];
-  e.Cy = e.C[r.ky] - r.Sy * e.C[r.kz];
+  e.Ax = e.Ak[0] - r.Sx * e.Ak[2];
+  e.Ay = e.Ak[1] - r.Sy * e.Ak[2];
+  e.Bx = e.Bk[0] - r.Sx * e.Bk[2];
+  e.By = e.Bk[1] - r.Sy * e.Bk[2];
+  e.Cx = e.Ck[0] - r.Sx * e.Ck[2];
+  e.Cy = e.Ck[1] - r.Sy * e.Ck[2];
   // Scaled barycentric coordinates (2D edge functions).
   e.U = e.U0 = e.Cx * e.By - e.Cy * e.Bx;
   e.V = e.V0 = e.Ax * e.Cy - e.Ay * e.Cx;
   e.W = e.W0 = e.Bx * e.Ay - e.By * e.Ax;
   // Fall back to the wider type, where each product is exact, when an edge is exactly 0.
   if constexpr (Fallback) {
-    if (e.U0 == Real(0) || e.V0 == Real(0) || e.W0 == Real(0)) {
+    if (one_branch((e.U0 == Real(0)) | (e.V0 == Real(0)) | (e.W0 == Real(0)))) {
       ++stats.fallbacks;
       e.fell_back = true;
       e.Uw = Wide(e.Cx) * Wide(e.By) - Wide(e.Cy) * Wide(e.Bx);
@@ -108,7 +114,7 @@ WatertightEdges<Real> watertight_edges(const WatertightRay<Real>& r, const Trian
 // determinant, the depth test and the normalisation. `Az`, `Bz`, `Cz` are the vertices'
 // z relative to the origin, `Sz` the scale 1 / Dz in `S`.
 template <class S, class Real>
-std::optional<KernelHit> watertight_finish(S U, S V, S W, Real Az, Real Bz, Real Cz, S Sz, S tnear, S tfar) {
+[[gnu::always_inline]] inline std::optional<KernelHit> watertight_finish(S U, S V, S W, Real Az, Real Bz, Real Cz, S Sz, S tnear, S tfar) {
   // Determinant; zero when the ray is in the triangle's plane or the triangle is degenerate.
   const S det = U + V + W;
   if (det == S(0)) return std::nullopt;
@@ -126,12 +132,15 @@ std::optional<KernelHit> watertight_finish(S U, S V, S W, Real Az, Real Bz, Real
 
 // The decision after the 2D stage: the edge tests, then `watertight_finish`.
 template <class S, bool Cull, class Real>
-std::optional<KernelHit> watertight_decide(S U, S V, S W, Real Az, Real Bz, Real Cz, S Sz, S tnear, S tfar) {
-  // Edge tests: a zero edge value counts as inside, on both sides of the triangle.
+[[gnu::always_inline]] inline std::optional<KernelHit> watertight_decide(S U, S V, S W, Real Az, Real Bz, Real Cz, S Sz, S tnear, S tfar) {
+  // Edge tests: a zero edge value counts as inside, on both sides of the triangle; one
+  // branch decides (most pairs are misses).
+  const bool any_negative = (U < S(0)) | (V < S(0)) | (W < S(0));
   if constexpr (Cull) {
-    if (U < S(0) || V < S(0) || W < S(0)) return std::nullopt;
+    if (one_branch(any_negative)) return std::nullopt;
   } else {
-    if ((U < S(0) || V < S(0) || W < S(0)) && (U > S(0) || V > S(0) || W > S(0))) return std::nullopt;
+    const bool any_positive = (U > S(0)) | (V > S(0)) | (W > S(0));
+    if (one_branch(any_negative & any_positive)) return std::nullopt;
   }
   return watertight_finish(U, V, W, Az, Bz, Cz, Sz, tnear, tfar);
 }
@@ -146,11 +155,11 @@ enum class FallbackMode {
 // The per-triangle test. `Cull` rejects back faces (U, V, W must all be >= 0);
 // `Mode` says what happens when an edge function is exactly 0 in `Real`.
 template <class Real, bool Cull, FallbackMode Mode>
-std::optional<KernelHit> watertight_intersect(const WatertightRay<Real>& r, const Triangle& tri,
+[[gnu::always_inline]] inline std::optional<KernelHit> watertight_intersect(const WatertightRay<Real>& r, const Triangle& tri,
                                               KernelStats& stats) {
   using Wide = typename WiderThan<Real>::type;
   const WatertightEdges<Real> e = watertight_edges<Real, Mode != FallbackMode::none>(r, tri, stats);
-  const Real Az = e.A[r.kz], Bz = e.B[r.kz], Cz = e.C[r.kz];
+  const Real Az = e.Ak[2], Bz = e.Bk[2], Cz = e.Ck[2];
   // After a fallback, the wider type all the way, with its own 1 / Dz (the float one
   // overflows for |Dz| below 2^-128).
   if constexpr (Mode == FallbackMode::wide) {

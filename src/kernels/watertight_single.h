@@ -36,7 +36,7 @@ int sign_of(Real x) {
 // whose signs are exact); the ray is inside when the three signs agree (front faces:
 // are positive). The displaced ray is never on an edge.
 template <bool Cull, class S, class Real>
-bool displaced_ray_inside(S U, S V, S W, const WatertightEdges<Real>& e) {
+[[gnu::always_inline]] inline bool displaced_ray_inside(S U, S V, S W, const WatertightEdges<Real>& e) {
   int su = sign_of(U), sv = sign_of(V), sw = sign_of(W);
   if (su == 0) su = displaced_sign(e.Bx - e.Cx, e.By - e.Cy);  // U: C -> B
   if (sv == 0) sv = displaced_sign(e.Cx - e.Ax, e.Cy - e.Ay);  // V: A -> C
@@ -51,11 +51,11 @@ bool displaced_ray_inside(S U, S V, S W, const WatertightEdges<Real>& e) {
 // that reaches the tie-break is an exact zero of the edge function of the float sheared
 // vertices, which both triangles sharing the edge compute alike.
 template <class Real, bool Cull>
-std::optional<KernelHit> watertight_single_intersect(const WatertightRay<Real>& r, const Triangle& tri,
+[[gnu::always_inline]] inline std::optional<KernelHit> watertight_single_intersect(const WatertightRay<Real>& r, const Triangle& tri,
                                                      KernelStats& stats) {
   using Wide = typename WiderThan<Real>::type;
   const WatertightEdges<Real> e = watertight_edges<Real, true>(r, tri, stats);
-  const Real Az = e.A[r.kz], Bz = e.B[r.kz], Cz = e.C[r.kz];
+  const Real Az = e.Ak[2], Bz = e.Bk[2], Cz = e.Ck[2];
   if (e.fell_back) {
     if (!displaced_ray_inside<Cull>(e.Uw, e.Vw, e.Ww, e)) return std::nullopt;
     return watertight_finish(e.Uw, e.Vw, e.Ww, Az, Bz, Cz, r.Sz_wide, Wide(r.tnear), Wide(r.tfar));

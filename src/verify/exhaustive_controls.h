@@ -50,7 +50,7 @@ EdgeTrace<Real> from_kernel(const WatertightRay<Real>& r, const WatertightEdges<
   EdgeTrace<Real> t;
   t.x[0] = e.Ax, t.x[1] = e.Bx, t.x[2] = e.Cx;
   t.y[0] = e.Ay, t.y[1] = e.By, t.y[2] = e.Cy;
-  t.z[0] = e.A[r.kz], t.z[1] = e.B[r.kz], t.z[2] = e.C[r.kz];
+  t.z[0] = e.Ak[2], t.z[1] = e.Bk[2], t.z[2] = e.Ck[2];
   t.pre[0] = e.U0, t.pre[1] = e.V0, t.pre[2] = e.W0;
   t.fin[0] = e.U, t.fin[1] = e.V, t.fin[2] = e.W;
   t.fallback = e.fell_back;

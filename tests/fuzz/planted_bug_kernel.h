@@ -25,7 +25,7 @@ struct WatertightPlantedBug {
     if ((U <= 0.0f || V < 0.0f || W < 0.0f) && (U > 0.0f || V > 0.0f || W > 0.0f)) return std::nullopt;  // planted
     const float det = U + V + W;
     if (det == 0.0f) return std::nullopt;
-    const float T = U * (r.Sz * e.A[r.kz]) + V * (r.Sz * e.B[r.kz]) + W * (r.Sz * e.C[r.kz]);
+    const float T = U * (r.Sz * e.Ak[2]) + V * (r.Sz * e.Bk[2]) + W * (r.Sz * e.Ck[2]);
     const float sT = det < 0.0f ? -T : T;
     const float sdet = det < 0.0f ? -det : det;
     if (sT <= r.tnear * sdet || sT >= r.tfar * sdet) return std::nullopt;
