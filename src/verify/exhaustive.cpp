@@ -281,7 +281,7 @@ struct Runner {
       [[maybe_unused]] WatertightEdges<R> e;
       if constexpr (kKernelEdges) {
         e = watertight_edges<R, kFallback>(wr, tris[f], st);
-        t = from_kernel(wr, e);
+        t = from_kernel(e);
       } else {
         t = control_edges<R, W, kArith>(wr, tris[f]);
       }

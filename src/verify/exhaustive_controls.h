@@ -46,7 +46,7 @@ struct EdgeTrace {
 };
 
 template <class Real>
-EdgeTrace<Real> from_kernel(const WatertightRay<Real>& r, const WatertightEdges<Real>& e) {
+EdgeTrace<Real> from_kernel(const WatertightEdges<Real>& e) {
   EdgeTrace<Real> t;
   t.x[0] = e.Ax, t.x[1] = e.Bx, t.x[2] = e.Cx;
   t.y[0] = e.Ay, t.y[1] = e.By, t.y[2] = e.Cy;
