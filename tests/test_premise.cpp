@@ -91,11 +91,14 @@ TEST(Premise, CentroidRayOfSubnormalLatticeTriangleIsRobust) {
     // Judged: a false negative, outside the premise.
     const CaseContext ctx = make_case_context(std::span(&c.tri, 1), std::span(&r, 1));
     const std::optional<KernelHit> miss;
-    const CaseOutcome o = decide_verdicts(ctx, false, std::span(&miss, 1));
-    EXPECT_EQ(o.counts.false_negatives, 1u);
-    EXPECT_EQ(o.counts.false_negatives_outside_premise, 1u);
-    EXPECT_EQ(o.counts.pairs_outside_premise, 1u);
-    EXPECT_EQ(o.counts.boundary_misses, 0u);
+    Counts counts;
+    const VerdictMask failed = decide_verdicts(ctx, false, std::span(&miss, 1), counts);
+    // A lone triangle's robust interior miss is also a crack.
+    EXPECT_EQ(failed, (VerdictMask(1) << int(Verdict::false_negative)) | (VerdictMask(1) << int(Verdict::crack)));
+    EXPECT_EQ(counts.false_negatives, 1u);
+    EXPECT_EQ(counts.false_negatives_outside_premise, 1u);
+    EXPECT_EQ(counts.pairs_outside_premise, 1u);
+    EXPECT_EQ(counts.boundary_misses, 0u);
   }
 }
 

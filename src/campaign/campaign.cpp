@@ -142,10 +142,9 @@ void judge_batch(const CampaignConfig& cfg, std::size_t g, std::uint64_t first, 
   for (std::uint64_t i = b0; i < b1; ++i) {
     w.judge.start(w.cases[i], w.facts[i]);
     for (std::size_t k = 0; k < NK; ++k) {
-      const Judgement j = w.judge.judge(*cfg.kernels[k], w.hits[k][i]);
-      a.counts[k] += j.counts;
+      const FailureMask failures = w.judge.judge(*cfg.kernels[k], w.hits[k][i], a.counts[k]);
       for (int kind = 0; kind < kFailureKinds; ++kind)
-        if (j.fails(kind)) keep_smallest(a.failures[k * kFailureKinds + kind], {g, first + i}, cfg.max_failures);
+        if ((failures >> kind) & 1u) keep_smallest(a.failures[k * kFailureKinds + kind], {g, first + i}, cfg.max_failures);
     }
   }
 }

@@ -46,27 +46,31 @@ const SignViolations& Judge::sign_checks(EdgeProbe probe) {
   return signs_.back().second;
 }
 
-Judgement Judge::judge(const KernelInfo& kernel, std::span<const std::optional<KernelHit>> hits) {
+FailureMask Judge::judge(const KernelInfo& kernel, std::span<const std::optional<KernelHit>> hits, Counts& into,
+                         MetamorphicResult* relations) {
   const std::size_t n = case_->triangles.size();
   const CaseContext& ctx = facts_->context();
-  Judgement out;
   // The verdicts.
-  const CaseOutcome verdicts = decide_verdicts(ctx, kernel.culls_backfaces, hits);
-  out.counts = verdicts.counts;
-  for (int v = 0; v < kVerdictCount; ++v)
-    if (verdicts.failed[v]) out.failures |= 1u << v;
+  FailureMask failures = decide_verdicts(ctx, kernel.culls_backfaces, hits, into);
   // The metamorphic relations, forgiven where the pair is in this kernel's band.
-  const MetamorphicResult m = out.metamorphic =
+  const MetamorphicResult m =
       metamorphic_.check_relations(kernel, hits, kernel.culls_backfaces ? ctx.in_band_cull : ctx.in_band);
-  out.counts.metamorphic_outside_band += m.outside_band != 0;
-  out.counts.metamorphic_violations += m.violated != 0;
-  for (int rel = 0; rel < kRelationCount; ++rel) out.counts.metamorphic_by_relation[std::size_t(rel)] += (m.violated >> rel) & 1u;
-  out.failures |= m.violated << kVerdictCount;
+  if (relations) *relations = m;
+  into.metamorphic_outside_band += m.outside_band != 0;
+  into.metamorphic_violations += m.violated != 0;
+  for (int rel = 0; rel < kRelationCount; ++rel) into.metamorphic_by_relation[std::size_t(rel)] += (m.violated >> rel) & 1u;
+  failures |= m.violated << kVerdictCount;
   // The sign checks, for an instrumented kernel.
   if (kernel.edges) {
-    out.counts.sign += sign_checks(kernel.edges);
-    out.counts.sign_checked_pairs += n;
+    into.sign += sign_checks(kernel.edges);
+    into.sign_checked_pairs += n;
   }
+  return failures;
+}
+
+Judgement Judge::judge(const KernelInfo& kernel, std::span<const std::optional<KernelHit>> hits) {
+  Judgement out;
+  out.failures = judge(kernel, hits, out.counts, &out.metamorphic);
   return out;
 }
 

@@ -72,6 +72,10 @@ class Judge {
   void start(const Case& c, const CaseFacts& facts);
   // Judges `hits`, the kernel's answers on the started case (one per triangle).
   Judgement judge(const KernelInfo& kernel, std::span<const std::optional<KernelHit>> hits);
+  // The same, the case's counts added to `into` (a campaign's tally of the kernel); the
+  // relations' result goes to `relations` if given.
+  FailureMask judge(const KernelInfo& kernel, std::span<const std::optional<KernelHit>> hits, Counts& into,
+                    MetamorphicResult* relations = nullptr);
   // start(c, facts), then judge(kernel, hits).
   Judgement judge(const KernelInfo& kernel, const Case& c, const CaseFacts& facts,
                   std::span<const std::optional<KernelHit>> hits);

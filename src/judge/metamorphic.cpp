@@ -14,16 +14,17 @@ Vec3f relabel(const Vec3f& v) { return Vec3f(v[2], v[0], v[1]); }
 // Whether any triangle's answer changed, and whether one whose pair is outside the band did.
 struct Diff {
   bool any = false, outside = false;
-  void add(bool differs, bool in_band) {
-    any = any || differs;
-    outside = outside || (differs && !in_band);
-  }
 };
 
-Diff decisions(std::span<const std::optional<KernelHit>> a, std::span<const std::optional<KernelHit>> b,
-               std::span<const char> in_band) {
-  Diff d;
-  for (std::size_t i = 0; i < a.size(); ++i) d.add(a[i].has_value() != b[i].has_value(), in_band[i] != 0);
+// `differs(i)` for every triangle i; most cases have no difference, and the band is read
+// only when there is one.
+template <class Differs>
+Diff compare(std::size_t n, std::span<const char> in_band, Differs differs) {
+  bool any = false;
+  for (std::size_t i = 0; i < n; ++i) any |= differs(i);
+  if (!any) return {};
+  Diff d{true, false};
+  for (std::size_t i = 0; i < n; ++i) d.outside |= differs(i) && in_band[i] == 0;
   return d;
 }
 
@@ -84,37 +85,33 @@ MetamorphicResult MetamorphicChecker::check_relations(const KernelInfo& kernel,
   KernelStats stats;
   auto run = [&](const Ray& ray, const std::vector<Triangle>& tris) { kernel.impl->intersect(ray, tris, out_, stats); };
 
+  // The decisions alone.
+  const auto decisions = [&](std::size_t i) { return hits[i].has_value() != out_[i].has_value(); };
   run(c.ray, cyclic_);
-  record(Relation::cyclic, decisions(hits, out_, in_band));
+  record(Relation::cyclic, compare(n, in_band, decisions));
 
   if (!kernel.culls_backfaces) {
     run(c.ray, winding_);
-    record(Relation::winding, decisions(hits, out_, in_band));
+    record(Relation::winding, compare(n, in_band, decisions));
   }
 
   if (scaled_ray_) {
     const float s = scale_;
     kernel.impl->intersect(*scaled_ray_, c.triangles, out_, stats);
-    Diff d;
-    for (std::size_t i = 0; i < n; ++i) {
-      bool differs = hits[i].has_value() != out_[i].has_value();
-      if (!differs && hits[i] && std::isfinite(hits[i]->t) && std::isfinite(out_[i]->t))
-        differs = !same_bits(out_[i]->t * s, hits[i]->t) || out_[i]->t * s / s != out_[i]->t;
-      d.add(differs, in_band[i] != 0);
-    }
-    record(Relation::scale, d);
+    record(Relation::scale, compare(n, in_band, [&](std::size_t i) {
+             if (decisions(i)) return true;
+             if (!hits[i] || !std::isfinite(hits[i]->t) || !std::isfinite(out_[i]->t)) return false;
+             return !same_bits(out_[i]->t * s, hits[i]->t) || out_[i]->t * s / s != out_[i]->t;
+           }));
   }
 
   run(relabel_ray_, relabel_);
-  Diff d;
-  for (std::size_t i = 0; i < n; ++i) {
-    bool differs = hits[i].has_value() != out_[i].has_value();
-    if (!differs && hits[i])
-      differs = !same_bits(hits[i]->t, out_[i]->t) || !same_bits(hits[i]->u, out_[i]->u) ||
-                !same_bits(hits[i]->v, out_[i]->v);
-    d.add(differs, in_band[i] != 0);
-  }
-  record(Relation::relabel, d);
+  record(Relation::relabel, compare(n, in_band, [&](std::size_t i) {
+           if (decisions(i)) return true;
+           if (!hits[i]) return false;
+           return !same_bits(hits[i]->t, out_[i]->t) || !same_bits(hits[i]->u, out_[i]->u) ||
+                  !same_bits(hits[i]->v, out_[i]->v);
+         }));
   return res;
 }
 

@@ -1,5 +1,6 @@
 #include "judge/verdicts.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -190,15 +191,13 @@ CaseContext make_case_context(std::span<const Triangle> tris,
   return ctx;
 }
 
-CaseOutcome decide_verdicts(const CaseContext& ctx, bool cull,
-                       std::span<const std::optional<KernelHit>> hits) {
-  CaseOutcome out;
-  Counts& c = out.counts;
-  c.cases = 1;
-  c.pairs = ctx.triangles.size();
-  c.pairs_outside_premise = ctx.pairs_outside_premise;
+VerdictMask decide_verdicts(const CaseContext& ctx, bool cull, std::span<const std::optional<KernelHit>> hits,
+                            Counts& into) {
   const std::uint8_t expected_bit = cull ? kExpectedHitCull : kExpectedHit;
   const std::vector<char>& band = cull ? ctx.in_band_cull : ctx.in_band;
+  // This case's counts, added to `into` at the end.
+  std::uint64_t false_negatives = 0, false_positives = 0, boundary_misses = 0, boundary_hits = 0;
+  std::uint64_t fn_outside_premise = 0, fp_outside_premise = 0, nonfinite_results = 0, t_error_ulps_max = 0;
   bool any_hit = false;
   for (std::size_t i = 0; i < ctx.triangles.size(); ++i) {
     const std::uint8_t f = ctx.pair_flags[i];
@@ -210,45 +209,54 @@ CaseOutcome decide_verdicts(const CaseContext& ctx, bool cull,
     const bool outside_premise = f & kOutsidePremise;
     any_hit |= got;
     if (got && !expected) {
-      ++(in_band ? c.boundary_hits : c.false_positives);
-      c.false_positives_outside_premise += !in_band && outside_premise;
+      ++(in_band ? boundary_hits : false_positives);
+      fp_outside_premise += !in_band && outside_premise;
     }
     if (!got && expected) {
-      ++(in_band ? c.boundary_misses : c.false_negatives);
-      c.false_negatives_outside_premise += !in_band && outside_premise;
+      ++(in_band ? boundary_misses : false_negatives);
+      fn_outside_premise += !in_band && outside_premise;
     }
     if (got) {
       const KernelHit& h = *hits[i];
       if (!std::isfinite(h.t) || !std::isfinite(h.u) || !std::isfinite(h.v) || !std::isfinite(h.w)) {
-        ++c.nonfinite_results;
+        ++nonfinite_results;
       } else if (f & kExpectedHit) {
-        const std::uint64_t e = ulps_between(h.t, ctx.oracle[i].t);
-        if (e > c.t_error_ulps_max) c.t_error_ulps_max = e;
+        t_error_ulps_max = std::max(t_error_ulps_max, ulps_between(h.t, ctx.oracle[i].t));
       }
     }
   }
   const PatchTopology& topo = cull ? ctx.front : ctx.all;
   const auto& open = cull ? ctx.open_front : ctx.open_all;
-  if (!any_hit && must_hit(ctx, open, cull)) {
-    c.cracks = 1;
-    c.cracks_outside_premise = crack_outside_premise(ctx, cull);
-  }
+  const bool crack = !any_hit && must_hit(ctx, open, cull);
   const SharedFeatureHits shared = shared_feature_hits(ctx, topo, open, hits);
-  c.double_hits_inner_edge = shared.inner_edge_double;
-  c.double_hits_silhouette_edge = shared.silhouette_double;
-  c.double_hits_inner_vertex = shared.inner_vertex_double;
-  c.double_hits_boundary_vertex = shared.boundary_vertex_double;
   // One crossing counted twice; two hits at a silhouette, where the ray touches the
   // surface, are reported apart and are not one.
-  c.double_hits = shared.inner_edge_double || shared.inner_vertex_double || shared.boundary_vertex_double;
-  c.single_hit_violations = shared.single_hit_violation;
-  out.failed[int(Verdict::false_negative)] = c.false_negatives > 0;
-  out.failed[int(Verdict::false_positive)] = c.false_positives > 0;
-  out.failed[int(Verdict::crack)] = c.cracks > 0;
-  out.failed[int(Verdict::double_hit)] = c.double_hits > 0;
-  out.failed[int(Verdict::nonfinite_result)] = c.nonfinite_results > 0;
-  out.failed[int(Verdict::single_hit_violation)] = c.single_hit_violations > 0;
-  return out;
+  const bool double_hit = shared.inner_edge_double || shared.inner_vertex_double || shared.boundary_vertex_double;
+  Counts& c = into;
+  c.cases += 1;
+  c.pairs += ctx.triangles.size();
+  c.pairs_outside_premise += ctx.pairs_outside_premise;
+  c.false_negatives += false_negatives;
+  c.false_positives += false_positives;
+  c.boundary_misses += boundary_misses;
+  c.boundary_hits += boundary_hits;
+  c.false_negatives_outside_premise += fn_outside_premise;
+  c.false_positives_outside_premise += fp_outside_premise;
+  c.nonfinite_results += nonfinite_results;
+  c.t_error_ulps_max = std::max(c.t_error_ulps_max, t_error_ulps_max);
+  c.cracks += crack;
+  c.cracks_outside_premise += crack && crack_outside_premise(ctx, cull);
+  c.double_hits_inner_edge += shared.inner_edge_double;
+  c.double_hits_silhouette_edge += shared.silhouette_double;
+  c.double_hits_inner_vertex += shared.inner_vertex_double;
+  c.double_hits_boundary_vertex += shared.boundary_vertex_double;
+  c.double_hits += double_hit;
+  c.single_hit_violations += shared.single_hit_violation;
+  auto bit = [](Verdict v, bool failed) { return VerdictMask(failed) << int(v); };
+  return bit(Verdict::false_negative, false_negatives > 0) | bit(Verdict::false_positive, false_positives > 0) |
+         bit(Verdict::crack, crack) | bit(Verdict::double_hit, double_hit) |
+         bit(Verdict::nonfinite_result, nonfinite_results > 0) |
+         bit(Verdict::single_hit_violation, shared.single_hit_violation);
 }
 
 }  // namespace wtcheck

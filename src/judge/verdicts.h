@@ -58,12 +58,12 @@ CaseContext make_case_context(std::span<const Triangle> tris,
 void finish_case_context(std::span<const Triangle> tris, std::span<const oracle::PairResult> oracle,
                          CaseContext& ctx);
 
-struct CaseOutcome {
-  Counts counts;                          // this case's contribution (cases = 1)
-  std::array<bool, kVerdictCount> failed{};  // which failure verdicts occurred
-};
+// Which failure verdicts occurred on a case: bit v for Verdict v.
+using VerdictMask = std::uint32_t;
 
-CaseOutcome decide_verdicts(const CaseContext& ctx, bool culls_backfaces,
-                       std::span<const std::optional<KernelHit>> hits);
+// Adds the case's counts (cases = 1) to `into` and returns which failure verdicts
+// occurred. A campaign adds every case of a kernel into one tally.
+VerdictMask decide_verdicts(const CaseContext& ctx, bool culls_backfaces,
+                            std::span<const std::optional<KernelHit>> hits, Counts& into);
 
 }  // namespace wtcheck
