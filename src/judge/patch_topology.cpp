@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstring>
 
 namespace wtcheck {
 namespace {
@@ -23,21 +24,26 @@ std::uint64_t mix(std::uint64_t h) {
   return h;
 }
 
-// Assigns dense vertex ids to keys in order of first appearance: a linear scan for the
-// few keys of a small patch, an open-addressing table (keys kept in the slots, grown at
-// half load) for large ones (fans, closed meshes).
-class VertexIds {
+// Assigns dense ids to keys in order of first appearance: a linear scan for the few keys
+// of a small patch, an open-addressing table for large ones (fans, closed meshes). The
+// table keeps each key beside its id and is sized for at most half load; an all-zero slot
+// is empty, so clearing it is one memset.
+template <class K, std::size_t (*Hash)(const K&)>
+class IdTable {
  public:
-  void reset(std::size_t corners) {
+  void reset(std::size_t expected) {
     count_ = 0;
     keys_.clear();
-    hashed_ = corners > kLinearLimit;
+    hashed_ = expected > kLinearLimit;
     if (!hashed_) return;
-    slots_.assign(kFirstCapacity, Slot{});
-    mask_ = kFirstCapacity - 1;
+    std::size_t cap = 64;
+    while (cap < 2 * expected) cap *= 2;
+    slots_.resize(cap);
+    std::memset(static_cast<void*>(slots_.data()), 0, cap * sizeof(Slot));
+    mask_ = cap - 1;
   }
   // The id of `k`, new or not.
-  int find_or_add(const Key& k, bool& added) {
+  int find_or_add(const K& k, bool& added) {
     added = false;
     if (!hashed_) {
       for (std::size_t i = 0; i < keys_.size(); ++i)
@@ -46,110 +52,39 @@ class VertexIds {
       keys_.push_back(k);
       return int(keys_.size() - 1);
     }
-    std::size_t s = hash(k) & mask_;
-    for (; slots_[s].id >= 0; s = (s + 1) & mask_)
-      if (slots_[s].key == k) return slots_[s].id;
+    std::size_t s = Hash(k) & mask_;
+    for (; slots_[s].id_plus_one != 0; s = (s + 1) & mask_)
+      if (slots_[s].key == k) return slots_[s].id_plus_one - 1;
     added = true;
-    slots_[s] = {k, count_};
-    if (2 * std::size_t(++count_) > slots_.size()) resize(2 * slots_.size());
+    slots_[s] = {k, ++count_};
     return count_ - 1;
   }
 
  private:
   struct Slot {
-    Key key{};
-    int id = -1;
+    K key;
+    int id_plus_one;  // 0: empty
   };
-  static std::size_t hash(const Key& k) {
-    return std::size_t(mix((std::uint64_t(k.x) << 32 | k.y) ^ mix(k.z + 0x9e3779b97f4a7c15ull)));
-  }
-  void resize(std::size_t capacity) {
-    old_.swap(slots_);
-    slots_.assign(capacity, Slot{});
-    mask_ = capacity - 1;
-    for (const Slot& o : old_) {
-      if (o.id < 0) continue;
-      std::size_t s = hash(o.key) & mask_;
-      while (slots_[s].id >= 0) s = (s + 1) & mask_;
-      slots_[s] = o;
-    }
-    old_.clear();
-  }
   static constexpr std::size_t kLinearLimit = 24;
-  static constexpr std::size_t kFirstCapacity = 256;
-  std::vector<Key> keys_;          // the linear scan's keys
-  std::vector<Slot> slots_, old_;  // the table's (old_: while it grows)
+  std::vector<K> keys_;  // the linear scan's keys
+  std::vector<Slot> slots_;
   std::size_t mask_ = 0;
   int count_ = 0;
   bool hashed_ = false;
 };
 
+std::size_t hash_key(const Key& k) {
+  return std::size_t(mix((std::uint64_t(k.x) << 32 | k.y) ^ mix(k.z + 0x9e3779b97f4a7c15ull)));
+}
+std::size_t hash_edge(const std::uint64_t& e) { return std::size_t(mix(e)); }
+
 // Scratch space reused across calls on the same thread.
 struct Scratch {
-  VertexIds vertices;
-  std::vector<int> bucket_start, bucket_slots, first_slot, edge_of_first, seen, first_by_hi;
+  IdTable<Key, hash_key> vertices;
+  IdTable<std::uint64_t, hash_edge> edges;
   std::vector<int> uses;  // the slots of one edge used three or more times
 };
 thread_local Scratch scratch;
-
-// Edge ids for the included slots of `p`, whose vertex ids are given: slots with equal
-// (lower id, higher id) vertex pairs share an id, numbered in order of first use. The
-// slots are bucketed by their lower vertex (a counting sort that keeps slot order); in a
-// bucket, a short scan finds the earlier slot with the same higher vertex.
-void assign_edge_ids(PatchTopology& p, std::size_t vertices) {
-  const std::size_t slots = 3 * p.vertex_id.size();
-  auto included = [&](std::size_t slot) { return p.vertex_id[slot / 3][0] >= 0; };
-  auto ends = [&](std::size_t slot) {
-    const auto& ids = p.vertex_id[slot / 3];
-    const int a = ids[(slot % 3 + 1) % 3], b = ids[(slot % 3 + 2) % 3];
-    return std::pair{std::size_t(std::min(a, b)), std::max(a, b)};
-  };
-  std::vector<int>& start = scratch.bucket_start;
-  std::vector<int>& bucket = scratch.bucket_slots;
-  std::vector<int>& first = scratch.first_slot;  // per slot: the first slot of its edge
-  start.assign(vertices + 1, 0);
-  first.assign(slots, -1);
-  for (std::size_t slot = 0; slot < slots; ++slot)
-    if (included(slot)) ++start[ends(slot).first + 1];
-  for (std::size_t v = 0; v < vertices; ++v) start[v + 1] += start[v];
-  bucket.resize(std::size_t(start[vertices]));
-  for (std::size_t slot = 0; slot < slots; ++slot)
-    if (included(slot)) bucket[std::size_t(start[ends(slot).first]++)] = int(slot);
-  // start[v] is now the end of bucket v and the beginning of bucket v + 1. In bucket v,
-  // seen[hi] == v marks a higher vertex already met, first_by_hi[hi] its first slot.
-  std::vector<int>& seen = scratch.seen;
-  std::vector<int>& first_by_hi = scratch.first_by_hi;
-  seen.assign(vertices, -1);
-  first_by_hi.resize(vertices);
-  for (std::size_t v = 0, b0 = 0; v < vertices; b0 = std::size_t(start[v]), ++v) {
-    for (std::size_t i = b0; i < std::size_t(start[v]); ++i) {
-      const std::size_t slot = std::size_t(bucket[i]);
-      const int hi = ends(slot).second;
-      if (seen[std::size_t(hi)] != int(v)) {
-        seen[std::size_t(hi)] = int(v);
-        first_by_hi[std::size_t(hi)] = int(slot);
-      }
-      first[slot] = first_by_hi[std::size_t(hi)];
-    }
-  }
-  // Ids in slot order: a slot that is its edge's first use opens a new edge.
-  std::vector<int>& edge_of_first = scratch.edge_of_first;
-  edge_of_first.assign(slots, -1);
-  for (std::size_t slot = 0; slot < slots; ++slot) {
-    const int f = first[slot];
-    if (f < 0) continue;
-    if (f == int(slot)) {
-      edge_of_first[slot] = int(p.edge_use.size());
-      p.edge_use.push_back(0);
-      p.edge_slots.push_back({-1, -1});
-    }
-    const int e = edge_of_first[std::size_t(f)];
-    p.edge_id[slot / 3][slot % 3] = e;
-    int& use = p.edge_use[std::size_t(e)];
-    if (use < 2) p.edge_slots[std::size_t(e)][std::size_t(use)] = int(slot);
-    ++use;
-  }
-}
 
 // The shared-edge matching: every pair of uses of a proper edge by two triangles. A
 // manifold edge's two uses are its edge_slots; the rare edge used three or more times
@@ -199,7 +134,25 @@ void analyze_patch(std::span<const Triangle> tris, std::span<const char> include
       ++p.vertex_use[std::size_t(id)];
     }
   }
-  assign_edge_ids(p, p.vertex_use.size());
+  // Edge ids: equal (lower id, higher id) pairs share an id; slots are visited in order.
+  scratch.edges.reset(corners);
+  for (std::size_t t = 0; t < n; ++t) {
+    if (!included(t)) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int a = p.vertex_id[t][(k + 1) % 3], b = p.vertex_id[t][(k + 2) % 3];
+      const std::uint64_t key = std::uint64_t(std::uint32_t(std::min(a, b))) << 32 | std::uint32_t(std::max(a, b));
+      bool added = false;
+      const int e = scratch.edges.find_or_add(key, added);
+      if (added) {
+        p.edge_use.push_back(0);
+        p.edge_slots.push_back({-1, -1});
+      }
+      p.edge_id[t][k] = e;
+      int& use = p.edge_use[std::size_t(e)];
+      if (use < 2) p.edge_slots[std::size_t(e)][std::size_t(use)] = int(3 * t + std::size_t(k));
+      ++use;
+    }
+  }
   match_shared_edges(p);
 }
 
