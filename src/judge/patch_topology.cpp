@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstring>
 
 namespace wtcheck {
 namespace {
@@ -25,21 +24,17 @@ std::uint64_t mix(std::uint64_t h) {
 }
 
 // Assigns dense ids to keys in order of first appearance: a linear scan for the few keys
-// of a small patch, an open-addressing table for large ones (fans, closed meshes). The
-// table keeps each key beside its id and is sized for at most half load; an all-zero slot
-// is empty, so clearing it is one memset.
-template <class K, std::size_t (*Hash)(const K&)>
+// of a small patch, an open-addressing table for large ones (fans, closed meshes).
+template <class K, class Hash>
 class IdTable {
  public:
   void reset(std::size_t expected) {
-    count_ = 0;
     keys_.clear();
     hashed_ = expected > kLinearLimit;
     if (!hashed_) return;
-    std::size_t cap = 64;
+    std::size_t cap = 16;
     while (cap < 2 * expected) cap *= 2;
-    slots_.resize(cap);
-    std::memset(static_cast<void*>(slots_.data()), 0, cap * sizeof(Slot));
+    slots_.assign(cap, -1);
     mask_ = cap - 1;
   }
   // The id of `k`, new or not.
@@ -48,40 +43,41 @@ class IdTable {
     if (!hashed_) {
       for (std::size_t i = 0; i < keys_.size(); ++i)
         if (keys_[i] == k) return int(i);
-      added = true;
-      keys_.push_back(k);
-      return int(keys_.size() - 1);
+    } else {
+      for (std::size_t s = Hash{}(k) & mask_;; s = (s + 1) & mask_) {
+        if (slots_[s] < 0) {
+          slots_[s] = int(keys_.size());
+          break;
+        }
+        if (keys_[std::size_t(slots_[s])] == k) return slots_[s];
+      }
     }
-    std::size_t s = Hash(k) & mask_;
-    for (; slots_[s].id_plus_one != 0; s = (s + 1) & mask_)
-      if (slots_[s].key == k) return slots_[s].id_plus_one - 1;
     added = true;
-    slots_[s] = {k, ++count_};
-    return count_ - 1;
+    keys_.push_back(k);
+    return int(keys_.size() - 1);
   }
 
  private:
-  struct Slot {
-    K key;
-    int id_plus_one;  // 0: empty
-  };
   static constexpr std::size_t kLinearLimit = 24;
-  std::vector<K> keys_;  // the linear scan's keys
-  std::vector<Slot> slots_;
+  std::vector<K> keys_;
+  std::vector<int> slots_;
   std::size_t mask_ = 0;
-  int count_ = 0;
   bool hashed_ = false;
 };
 
-std::size_t hash_key(const Key& k) {
-  return std::size_t(mix((std::uint64_t(k.x) << 32 | k.y) ^ mix(k.z + 0x9e3779b97f4a7c15ull)));
-}
-std::size_t hash_edge(const std::uint64_t& e) { return std::size_t(mix(e)); }
+struct HashKey {
+  std::size_t operator()(const Key& k) const {
+    return std::size_t(mix((std::uint64_t(k.x) << 32 | k.y) ^ mix(k.z + 0x9e3779b97f4a7c15ull)));
+  }
+};
+struct HashEdge {
+  std::size_t operator()(std::uint64_t e) const { return std::size_t(mix(e)); }
+};
 
 // Scratch space reused across calls on the same thread.
 struct Scratch {
-  IdTable<Key, hash_key> vertices;
-  IdTable<std::uint64_t, hash_edge> edges;
+  IdTable<Key, HashKey> vertices;
+  IdTable<std::uint64_t, HashEdge> edges;
   std::vector<int> uses;  // the slots of one edge used three or more times
 };
 thread_local Scratch scratch;
