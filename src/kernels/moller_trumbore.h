@@ -8,7 +8,6 @@
 #include "geometry/ray.h"
 #include "geometry/triangle.h"
 #include "kernels/kernel.h"
-#include "kernels/one_branch.h"
 
 namespace wtcheck {
 
@@ -18,12 +17,9 @@ struct MollerTrumboreRay {
   Real tnear = 0, tfar = 0;
 };
 
-// The published tests, each on the value it reads there; they are combined and decided
-// by one branch (the division and the products a published early exit would skip are made
-// for every pair, and change no value).
 template <class Real>
-[[gnu::always_inline]] inline std::optional<KernelHit> moller_trumbore_intersect(const MollerTrumboreRay<Real>& r,
-                                                                                const Triangle& tri, KernelStats&) {
+std::optional<KernelHit> moller_trumbore_intersect(const MollerTrumboreRay<Real>& r,
+                                                   const Triangle& tri, KernelStats&) {
   // The published constant.
   const Real kEpsilon = Real(0.000001);
   // Two edges sharing vertex 0.
@@ -33,20 +29,19 @@ template <class Real>
   // Determinant; near zero means the ray lies in (or near) the triangle's plane.
   const Vec3<Real> pvec = cross(r.dir, edge2);
   const Real det = dot(edge1, pvec);
-  const bool parallel = (det > -kEpsilon) & (det < kEpsilon);
+  if (det > -kEpsilon && det < kEpsilon) return std::nullopt;
   const Real inv_det = Real(1) / det;
   // First barycentric coordinate and its bounds.
   const Vec3<Real> tvec = r.org - v0;
   const Real u = dot(tvec, pvec) * inv_det;
-  const bool outside_u = (u < Real(0)) | (u > Real(1));
+  if (u < Real(0) || u > Real(1)) return std::nullopt;
   // Second barycentric coordinate; the third edge is tested as u + v <= 1.
   const Vec3<Real> qvec = cross(tvec, edge1);
   const Real v = dot(r.dir, qvec) * inv_det;
-  const bool outside_v = (v < Real(0)) | (u + v > Real(1));
+  if (v < Real(0) || u + v > Real(1)) return std::nullopt;
   // Distance; the 1997 code returns it unchecked, the harness applies the ray's open range.
   const Real t = dot(edge2, qvec) * inv_det;
-  const bool out_of_range = !((t > r.tnear) & (t < r.tfar));
-  if (one_branch(parallel | outside_u | outside_v | out_of_range)) return std::nullopt;
+  if (!(t > r.tnear && t < r.tfar)) return std::nullopt;
   return KernelHit{float(t), float(u), float(v), float(Real(1) - u - v)};
 }
 
