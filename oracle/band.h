@@ -86,6 +86,29 @@ inline Enc band_det(const Enc e[3]) {
   return {e[0].m + e[1].m + e[2].m,
           (e[0].r + e[1].r + e[2].r + 2 * kU * (std::fabs(e[0].m) + std::fabs(e[1].m) + std::fabs(e[2].m))) * kGrow};
 }
+// The screen: a coarser radius for each edge function from two numbers per vertex
+// (docs/band.md, "The screen"). `mu` bounds |x| and |y| over the vertex's box, `rho2` is
+// twice the larger of its two radii. An edge's screened radius is never below the radius
+// band_edge computes for it, and its midpoint is band_edge's, bit for bit: a sign the
+// screen fixes is the sign band_edge fixes.
+struct BandSummary {
+  double mu = 0.0, rho2 = 0.0;
+};
+inline BandSummary band_summary(const BandVertex& v) {
+  return {std::fmax(std::fabs(v.x.m) + v.x.r, std::fabs(v.y.m) + v.y.r), 2 * std::fmax(v.x.r, v.y.r)};
+}
+// The screen's widening: the rounding of the summaries, of the bound below and of
+// band_cross2's own radius (about 20u in all) many times over.
+constexpr double kScreenGrow = 1.0 + 0x1p-40;
+// band_cross2 on the boxes of band_edge(a, b), with the screened radius
+// 2 (mu_a rho_b + mu_b rho_a) + 4.03u mu_a mu_b (rounded: 5u) covering its spread and
+// its products' rounding term.
+[[gnu::always_inline]] inline Enc screen_edge(const BandVertex& a, const BandSummary& sa, const BandVertex& b,
+                                              const BandSummary& sb) {
+  const double p1 = a.x.m * b.y.m, p2 = a.y.m * b.x.m;
+  return {p1 - p2, (sa.mu * sb.rho2 + sb.mu * sa.rho2 + 5 * kU * (sa.mu * sb.mu)) * kScreenGrow};
+}
+
 // The band from the three edge enclosures, e[k] = band_edge(*v[k + 2], *v[k + 1]).
 Band compute_band(const Ray& ray, const BandVertex* const v[3], const Enc e[3], bool premise);
 

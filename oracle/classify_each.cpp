@@ -33,6 +33,10 @@ std::uint64_t hash_of(const VertexBits& k) {
 // them wider than they were written, which stalls store forwarding.
 static_assert(std::is_trivially_destructible_v<VertexFrame> && std::is_trivially_destructible_v<PairResult>);
 
+// The smallest patch the screen is run over (a cost measured, not a result: the results
+// are the same either way).
+constexpr std::size_t kScreenedPatch = 8;
+
 }  // namespace
 
 void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<PairResult> out, Stats& stats) {
@@ -84,31 +88,67 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchId
     return;
   }
   const RayFrame frame = make_ray_frame(ray);
-  // One frame per vertex id, made at its first use; the storage is the thread's, kept
-  // from case to case (frames are trivially destructible and are constructed over the
-  // previous case's). Edge enclosures are made per triangle: sharing them between the
-  // two triangles of an edge was measured slower than computing them again.
+  // One frame per vertex id, made from any of its uses (equal bits share an id) in one
+  // straight pass over the ids: making each at its first use branched on a flag that a
+  // mesh's vertex order makes unpredictable. The storage is the thread's, kept from case
+  // to case (frames are trivially destructible and are constructed over the previous
+  // case's). Edge enclosures are made per triangle: sharing them between the two
+  // triangles of an edge was measured slower than computing them again.
   thread_local std::vector<VertexFrame> vertices;
-  thread_local std::vector<char> made_vertex;
+  thread_local std::vector<const Vec3f*> position;
   const std::size_t nv = std::size_t(ids.vertices);
   if (vertices.size() < nv) vertices.resize(nv);
-  made_vertex.assign(nv, 0);
-  // The storage through plain pointers: the loop then does not compute the thread's
+  if (position.size() < nv) position.resize(nv);
+  // The storage through plain pointers: the loops then do not compute the thread's
   // address of the vectors again around each call.
   VertexFrame* const frames = vertices.data();
-  char* const made = made_vertex.data();
-  for (std::size_t t = 0; t < tris.size(); ++t) {
-    const std::array<int, 3>& vid = ids.vertex[t];
-    const VertexFrame* pv[3];
-    for (int i = 0; i < 3; ++i) {
-      const std::size_t id = std::size_t(vid[std::size_t(i)]);
-      if (!made[id]) {
-        ::new (static_cast<void*>(&frames[id])) VertexFrame(make_vertex_frame(ray, frame, tris[t][i]));
-        made[id] = 1;
-      }
-      pv[i] = &frames[id];
+  const Vec3f** const where = position.data();
+  for (std::size_t t = 0; t < tris.size(); ++t)
+    for (int i = 0; i < 3; ++i) where[ids.vertex[t][std::size_t(i)]] = &tris[t][i];
+  for (std::size_t id = 0; id < nv; ++id)
+    ::new (static_cast<void*>(&frames[id])) VertexFrame(make_vertex_frame(ray, frame, *where[id]));
+  // A small patch goes pair by pair: its pairs are mostly near the ray, where the screen
+  // would seldom decide.
+  if (tris.size() < kScreenedPatch) {
+    for (std::size_t t = 0; t < tris.size(); ++t) {
+      const std::array<int, 3>& vid = ids.vertex[t];
+      const VertexFrame* const pv[3] = {&frames[std::size_t(vid[0])], &frames[std::size_t(vid[1])],
+                                        &frames[std::size_t(vid[2])]};
+      ::new (static_cast<void*>(&out[t])) PairResult(classify(ray, tris[t], frame, pv, stats));
     }
-    ::new (static_cast<void*>(&out[t])) PairResult(classify(ray, tris[t], frame, pv, stats));
+    return;
+  }
+  // A larger one through the screen over every triangle first, a loop without a branch
+  // that lets the pairs' long chains of products overlap; then each result, the screen's
+  // or the band's.
+  thread_local std::vector<BandSummary> summaries;
+  thread_local std::vector<ScreenedMiss> screened;
+  if (summaries.size() < nv) summaries.resize(nv);
+  if (screened.size() < tris.size()) screened.resize(tris.size());
+  BandSummary* const summary = summaries.data();
+  ScreenedMiss* const screen = screened.data();
+  for (std::size_t id = 0; id < nv; ++id) summary[id] = band_summary(frames[id].band);
+  const auto vertices_of = [&](std::size_t t, const VertexFrame* pv[3]) {
+    const std::array<int, 3>& vid = ids.vertex[t];
+    for (int i = 0; i < 3; ++i) pv[i] = &frames[std::size_t(vid[std::size_t(i)])];
+  };
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    const VertexFrame* pv[3];
+    vertices_of(t, pv);
+    const std::array<int, 3>& vid = ids.vertex[t];
+    const BandSummary* const sm[3] = {&summary[vid[0]], &summary[vid[1]], &summary[vid[2]]};
+    screen[t] = screen_opposite_miss(frame, pv, sm, edges_exact(tris[t], pv));
+  }
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    if (screen[t].applies) {
+      ++stats.pairs;
+      ::new (static_cast<void*>(&out[t])) PairResult(opposite_miss_result(screen[t]));
+      continue;
+    }
+    const VertexFrame* pv[3];
+    vertices_of(t, pv);
+    ::new (static_cast<void*>(&out[t]))
+        PairResult(classify_unscreened(ray, tris[t], frame, pv, screen[t].edges_exact, stats));
   }
 }
 

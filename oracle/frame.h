@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <utility>
 
+#include "geometry/one_branch.h"
 #include "geometry/ray.h"
 #include "geometry/shear_axes.h"
 #include "geometry/vec3.h"
@@ -31,6 +32,9 @@ struct VertexFrame {
   BandVertex band;
   PremiseVertex premise;
   bool offset_exact = false;  // the vertex minus the origin is exact in double, on each axis
+  // offset_exact, and the vertex stage of the paper's float computation stays normal and of
+  // moderate magnitude (premise.moderate and not premise.tiny)
+  bool plain = false;
   std::uint8_t scale[3] = {};  // float_scale of each coordinate
 };
 
@@ -78,16 +82,75 @@ inline RayFrame make_ray_frame(const Ray& ray) {
   return f;
 }
 
-// Built as one prvalue, its parts initialised in place: the callers construct it where
-// it is kept (no copy of a just-written frame, whose narrow stores a wide reload would
-// stall on).
+// Built in place, its parts initialised there (the returned object is the caller's): no
+// copy of a just-written frame, whose narrow stores a wide reload would stall on.
 inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Vec3f& p) {
   double offset;
   bool exact = true;
   for (int k = 0; k < 3; ++k) exact &= exact_difference(p[k], ray.org[k], offset);
-  return VertexFrame{band_vertex(ray, f.ax, f.band, p), premise_vertex(ray, f.ax, f.premise, p), exact,
-                     {float_scale(p[0]), float_scale(p[1]), float_scale(p[2])}};
+  VertexFrame v{band_vertex(ray, f.ax, f.band, p), premise_vertex(ray, f.ax, f.premise, p), exact, false,
+                {float_scale(p[0]), float_scale(p[1]), float_scale(p[2])}};
+  v.plain = exact && v.premise.moderate && !v.premise.tiny;
+  return v;
 }
+
+// Most pairs of a campaign are robust misses by two opposite edge signs, with all three
+// edge signs and the determinant's fixed by the band, inside the paper's premise by its
+// moderate-range shortcut and with every difference exact. Their result follows from the
+// band's signs alone: it is the general decision (`classify_general`) followed through
+// for them, which tests/test_oracle_frames.cpp checks pair by pair.
+//
+// The screen (band.h) finds most of them without the band's own radii: each edge's
+// midpoint is band_edge's and its radius no smaller, so where the screen fixes every sign
+// and the determinant's, they are the band's, and the result is the same. What it leaves
+// goes to the band itself (`classify_unscreened`).
+struct ScreenedMiss {
+  bool applies = false;
+  bool edges_exact = false;  // B - A and C - A are exact in double
+  std::int8_t s[3] = {0, 0, 0};  // the edge signs, when it applies
+  std::int8_t det = 0;           // the determinant's sign, when it applies
+};
+// `sm[i]` is band_summary(v[i]->band).
+[[gnu::always_inline]] inline ScreenedMiss screen_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3],
+                                                                const BandSummary* const sm[3], bool edges_exact) {
+  const Enc e[3] = {screen_edge(v[2]->band, *sm[2], v[1]->band, *sm[1]),
+                    screen_edge(v[0]->band, *sm[0], v[2]->band, *sm[2]),
+                    screen_edge(v[1]->band, *sm[1], v[0]->band, *sm[0])};
+  ScreenedMiss m;
+  m.edges_exact = edges_exact;
+  bool p[3], n[3];
+  for (int k = 0; k < 3; ++k) {
+    p[k] = e[k].m - e[k].r > 0.0;
+    n[k] = e[k].m + e[k].r < 0.0;
+    m.s[k] = std::int8_t(int(p[k]) - int(n[k]));
+  }
+  const Enc d = band_det(e);
+  const bool dp = d.m - d.r > 0.0, dn = d.m + d.r < 0.0;
+  m.det = std::int8_t(int(dp) - int(dn));
+  // Computed whole, without a branch per term: the signs look random from triangle to
+  // triangle of a mesh (geometry/one_branch.h).
+  m.applies = one_branch(edges_exact & frame.premise.moderate_range & !frame.premise.tiny & v[0]->plain &
+                         v[1]->plain & v[2]->plain & (p[0] | p[1] | p[2]) & (n[0] | n[1] | n[2]) &
+                         (p[0] | n[0]) & (p[1] | n[1]) & (p[2] | n[2]) & (dp | dn));
+  return m;
+}
+// Its result: the signs are exact (the band's enclosures contain the exact values), and a
+// fixed opposite pair puts the line outside. Built as one prvalue, where the caller keeps it.
+inline PairResult opposite_miss_result(const ScreenedMiss& m) {
+  PairResult r;
+  r.category = Category::outside;
+  for (int k = 0; k < 3; ++k) {
+    r.edge_sign[k] = m.s[k];
+    r.edge_robust[k] = robust_sign_of(m.s[k]);
+  }
+  r.facing = m.det;
+  r.facing_robust = true;
+  return r;
+}
+// The decision for a pair the screen leaves: the shortcut on the band's own enclosures,
+// else the general decision.
+PairResult classify_unscreened(const Ray& ray, const Triangle& tri, const RayFrame& frame,
+                               const VertexFrame* const v[3], bool edges_exact, Stats& stats);
 
 // The decision from the frames and the triangle's three edge enclosures, e[k] for the
 // edge opposite vertex k (band_edge(v[k + 2], v[k + 1])); `edges_exact`: B - A and C - A

@@ -192,5 +192,86 @@ TEST(OracleFrames, ModerateRangeShortcutHoldsAtItsEnds) {
   EXPECT_TRUE(staged_premise(ray, tiny).underflow);
 }
 
+// The screen (oracle/band.h): on every generator's pairs, and on random boxes over the
+// magnitudes the band produces, an edge's screened midpoint is band_edge's bit for bit
+// and its radius no smaller, and so is the determinant's.
+TEST(OracleFrames, TheScreenNeverNarrowsTheBand) {
+  std::uint64_t edges = 0;
+  auto check = [&](const oracle::BandVertex v[3], const std::string& where) {
+    const oracle::BandSummary sm[3] = {oracle::band_summary(v[0]), oracle::band_summary(v[1]),
+                                       oracle::band_summary(v[2])};
+    oracle::Enc band[3], screen[3];
+    for (int k = 0; k < 3; ++k) {
+      const int a = (k + 2) % 3, b = (k + 1) % 3;
+      band[k] = oracle::band_edge(v[a], v[b]);
+      screen[k] = oracle::screen_edge(v[a], sm[a], v[b], sm[b]);
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(screen[k].m), std::bit_cast<std::uint64_t>(band[k].m)) << where;
+      ASSERT_GE(screen[k].r, band[k].r) << where;
+      ++edges;
+    }
+    ASSERT_GE(oracle::band_det(screen).r, oracle::band_det(band).r) << where;
+  };
+  for (const GeneratorInfo& g : all_generators())
+    for (std::uint64_t i = 0; i < 300; ++i) {
+      const Case c = g.make(9, i);
+      const oracle::RayFrame f = oracle::make_ray_frame(c.ray);
+      for (const Triangle& t : c.triangles) {
+        const oracle::BandVertex v[3] = {oracle::make_vertex_frame(c.ray, f, t[0]).band,
+                                         oracle::make_vertex_frame(c.ray, f, t[1]).band,
+                                         oracle::make_vertex_frame(c.ray, f, t[2]).band};
+        check(v, std::string(g.name) + " case " + std::to_string(i));
+      }
+    }
+  // Random boxes: midpoints of either sign with exponents from -160 to 130 (or zero), radii
+  // a random fraction 2^-10 to 2^-60 of them plus the band's floor 2^-149, so that each
+  // term of band_cross2's radius dominates somewhere.
+  std::mt19937_64 rng(41);
+  std::uniform_int_distribution<int> exponent(-160, 130), fraction(10, 60), coin(0, 7);
+  std::uniform_real_distribution<double> mantissa(1.0, 2.0);
+  auto value = [&] { return coin(rng) == 0 ? 0.0 : (coin(rng) < 4 ? -1 : 1) * std::ldexp(mantissa(rng), exponent(rng)); };
+  auto enc = [&] {
+    const double m = value();
+    return oracle::Enc{m, std::ldexp(std::fabs(m), -fraction(rng)) + 0x1p-149};
+  };
+  for (int n = 0; n < 200000; ++n) {
+    oracle::BandVertex v[3];
+    for (auto& x : v) x = {enc(), enc(), enc()};
+    check(v, "random boxes " + std::to_string(n));
+  }
+  EXPECT_GT(edges, 600000u);
+}
+
+// On a closed mesh the screen decides most pairs, and each as the general decision does.
+TEST(OracleFrames, TheScreenDecidesMostPairsOfAMeshAsTheGeneralPath) {
+  const GeneratorInfo* g = find_generator("closed_small");
+  ASSERT_NE(g, nullptr);
+  std::uint64_t pairs = 0, screened = 0;
+  for (std::uint64_t i = 0; i < 40; ++i) {
+    const Case c = g->make(13, i);
+    const oracle::RayFrame f = oracle::make_ray_frame(c.ray);
+    for (std::size_t t = 0; t < c.triangles.size(); ++t) {
+      const Triangle& tri = c.triangles[t];
+      const oracle::VertexFrame v[3] = {oracle::make_vertex_frame(c.ray, f, tri[0]),
+                                        oracle::make_vertex_frame(c.ray, f, tri[1]),
+                                        oracle::make_vertex_frame(c.ray, f, tri[2])};
+      const oracle::VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
+      const oracle::BandSummary sm[3] = {oracle::band_summary(v[0].band), oracle::band_summary(v[1].band),
+                                         oracle::band_summary(v[2].band)};
+      const oracle::BandSummary* const psm[3] = {&sm[0], &sm[1], &sm[2]};
+      const oracle::ScreenedMiss m = oracle::screen_opposite_miss(f, pv, psm, oracle::edges_exact(tri, pv));
+      ++pairs;
+      if (!m.applies) continue;
+      ++screened;
+      const oracle::Enc e[3] = {oracle::band_edge(v[2].band, v[1].band), oracle::band_edge(v[0].band, v[2].band),
+                                oracle::band_edge(v[1].band, v[0].band)};
+      oracle::Stats stats;
+      expect_same(oracle::opposite_miss_result(m), oracle::classify_general(c.ray, tri, f, pv, e, m.edges_exact, stats),
+                  "closed_small case " + std::to_string(i) + " triangle " + std::to_string(t));
+      EXPECT_EQ(stats.exact_path + stats.exact_t, 0u);
+    }
+  }
+  EXPECT_GT(screened, pairs * 9 / 10) << screened << " of " << pairs;
+}
+
 }  // namespace
 }  // namespace wtcheck

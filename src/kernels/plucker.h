@@ -10,7 +10,7 @@
 #include "geometry/ray.h"
 #include "geometry/triangle.h"
 #include "kernels/kernel.h"
-#include "kernels/one_branch.h"
+#include "geometry/one_branch.h"
 
 namespace wtcheck {
 

@@ -11,7 +11,7 @@
 #include "geometry/shear_axes.h"
 #include "geometry/triangle.h"
 #include "kernels/kernel.h"
-#include "kernels/one_branch.h"
+#include "geometry/one_branch.h"
 
 namespace wtcheck {
 
