@@ -90,6 +90,12 @@ SharedFeatureHits shared_feature_hits(const CaseContext& ctx, const PatchTopolog
                                       std::span<const std::optional<KernelHit>> hits) {
   SharedFeatureHits out;
   const std::size_t n = ctx.triangles.size();
+  // The vertices already counted: every pair through one vertex (a fan's hub) finds the
+  // same count and the same inner flag, so each vertex is counted once. A list this short
+  // holds the vertices of almost every case; past it a vertex is counted again, which
+  // changes nothing.
+  constexpr int kSeen = 8;
+  int seen[kSeen], seen_count = 0;
   for (const std::uint32_t i : ctx.feature_pairs) {
     const oracle::PairResult& r = ctx.oracle[i];
     if (topo.edge_id[i][0] < 0) continue;  // triangle not part of this topology
@@ -109,7 +115,8 @@ SharedFeatureHits shared_feature_hits(const CaseContext& ctx, const PatchTopolog
       }
     } else if (nz == 2) {
       const int v = topo.vertex_id[i][3 - zero[0] - zero[1]];
-      if (topo.vertex_use[v] < 2) continue;
+      if (topo.vertex_use[v] < 2 || std::find(seen, seen + seen_count, v) != seen + seen_count) continue;
+      if (seen_count < kSeen) seen[seen_count++] = v;
       int count = 0;
       bool inner = true;
       for (std::size_t j = 0; j < n; ++j) {
