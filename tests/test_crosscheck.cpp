@@ -7,6 +7,8 @@
 #include <cstdlib>
 
 #include "adversarial_cases.h"
+#include "generators/generator.h"
+#include "judge/judge.h"
 #include "boost_oracle.h"
 #include "io/case_io.h"
 #include "oracle/frame.h"
@@ -18,6 +20,20 @@ namespace {
 std::uint64_t crosscheck_cases() {
   if (const char* env = std::getenv("WTCHECK_CROSSCHECK_CASES")) return std::strtoull(env, nullptr, 10);
   return 1'000'000;
+}
+
+// Whether the oracle's result on a pair agrees with the Boost classifier's: the category,
+// the facing, the edge signs where the line meets the plane, and the float t of a hit.
+bool agrees(const oracle::PairResult& r, const crosscheck::BoostVerdict& b) {
+  bool agree = oracle::to_string(r.category) == b.category;
+  if (b.category != "degenerate") {
+    agree = agree && r.facing == -b.det_sign;
+    if (b.has_t)
+      for (int k = 0; k < 3; ++k) agree = agree && r.edge_sign[k] == b.bary_sign[k] * r.facing;
+  }
+  if (oracle::is_hit(r.category))
+    agree = agree && std::bit_cast<std::uint32_t>(r.t) == std::bit_cast<std::uint32_t>(crosscheck::to_float_nearest(b.t));
+  return agree;
 }
 
 TEST(CrossCheck, CgalOracleAgreesWithBoostRationalsOnAdversarialCases) {
@@ -32,15 +48,7 @@ TEST(CrossCheck, CgalOracleAgreesWithBoostRationalsOnAdversarialCases) {
       const oracle::PairResult r = oracle::classify(c.ray, tri, stats);
       const crosscheck::BoostVerdict b = crosscheck::classify(c.ray, tri);
       ++seen[int(r.category)];
-      bool agree = oracle::to_string(r.category) == b.category;
-      if (b.category != "degenerate") {
-        agree = agree && r.facing == -b.det_sign;
-        if (b.has_t)
-          for (int k = 0; k < 3; ++k) agree = agree && r.edge_sign[k] == b.bary_sign[k] * r.facing;
-      }
-      if (oracle::is_hit(r.category))
-        agree = agree && std::bit_cast<std::uint32_t>(r.t) ==
-                             std::bit_cast<std::uint32_t>(crosscheck::to_float_nearest(b.t));
+      bool agree = agrees(r, b);
       if (i % 16 == 0 && b.has_t) {
         ++exact_t_compared;
         const auto t = oracle::exact_plane_t(c.ray, tri);
@@ -101,6 +109,34 @@ TEST(CrossCheck, DoubleEnclosureOfTHoldsTheExactT) {
   EXPECT_GT(sixteenth_missed, 0u);
   std::printf("t enclosures %llu, a sixteenth of them missed %llu\n", (unsigned long long)bounded,
               (unsigned long long)sixteenth_missed);
+}
+
+// The judge's path (CaseFacts: vertex frames shared through the patch topology, and the
+// screen over larger patches) against the Boost classifier on every generator's cases,
+// closed meshes and fans included: they must agree on every pair, and the screen must
+// have decided some of them.
+TEST(CrossCheck, JudgePathAgreesWithBoostRationalsOnEveryGenerator) {
+  std::uint64_t pairs = 0, disagreements = 0, screened_shape = 0;
+  for (const GeneratorInfo& g : all_generators()) {
+    const std::uint64_t cases = g.name == "closed_small" ? 400 : 4000;
+    for (std::uint64_t i = 0; i < cases; ++i) {
+      const Case c = g.make(17, i);
+      CaseFacts facts;
+      oracle::Stats stats;
+      facts.establish(c, stats);
+      for (std::size_t t = 0; t < c.triangles.size(); ++t) {
+        ++pairs;
+        const oracle::PairResult& r = facts.oracle()[t];
+        screened_shape += c.triangles.size() >= 8 && r.category == oracle::Category::outside && r.facing_robust;
+        if (agrees(r, crosscheck::classify(c.ray, c.triangles[t]))) continue;
+        if (++disagreements <= 5)
+          ADD_FAILURE() << g.name << " case " << i << " triangle " << t << ": CGAL says "
+                        << oracle::to_string(r.category) << "\n" << case_to_json(c).dump();
+      }
+    }
+  }
+  EXPECT_EQ(disagreements, 0u) << "of " << pairs << " pairs";
+  EXPECT_GT(screened_shape, pairs / 4);
 }
 
 }  // namespace
