@@ -50,36 +50,21 @@ void check_edge_signs(const EdgeSample& s, const ExactEdgeSigns& exact_signs, Si
 
 void check_edge_signs(const EdgeSample& s, SignViolations& out) { check_edge_signs(s, exact_edge_signs(s), out); }
 
-namespace {
-
-// The value edge k's test uses (as single_edge_value, sign_checks.h).
-[[gnu::always_inline]] inline float used_value(const EdgeSample& s, int k) {
-  const float v[3] = {s.U, s.V, s.W};
-  return v[k];
-}
-
-[[gnu::always_inline]] inline void check_one_shared_edge(const EdgeSample& a, int ka, const EdgeSample& b, int kb,
-                                                         bool opposite, SignViolations& out) {
+void check_shared_edge(const EdgeSample& a, int ka, const EdgeSample& b, int kb, bool opposite, SignViolations& out) {
+  auto used = [](const EdgeSample& s, int k) { return k == 0 ? s.U : k == 1 ? s.V : s.W; };
   // The single-precision values, compared as numbers: x - x rounds to +0 in both
   // triangles, so a zero edge is +0 on both sides, equal but not bitwise negated.
   const float x = single_edge_value(a, ka), y = single_edge_value(b, kb);
-  out.anticommutative += opposite ? x != -y : x != y;
+  if (opposite ? x != -y : x != y) ++out.anticommutative;
   // The values the tests use: one triangle may have fallen back (for another edge) and
   // the other not, so only their signs must agree.
-  const int sx = sign_of(used_value(a, ka)), sy = sign_of(used_value(b, kb));
-  out.shared_sign_mismatch += opposite ? sx != -sy : sx != sy;
-}
-
-}  // namespace
-
-void check_shared_edge(const EdgeSample& a, int ka, const EdgeSample& b, int kb, bool opposite, SignViolations& out) {
-  check_one_shared_edge(a, ka, b, kb, opposite, out);
+  const int sx = sign_of(used(a, ka)), sy = sign_of(used(b, kb));
+  if (opposite ? sx != -sy : sx != sy) ++out.shared_sign_mismatch;
 }
 
 void check_shared_edges(const PatchTopology& topo, std::span<const EdgeSample> samples, SignViolations& out) {
   for (const auto& [a, b] : topo.shared_pairs)
-    check_one_shared_edge(samples[std::size_t(a / 3)], a % 3, samples[std::size_t(b / 3)], b % 3, topo.opposite(a, b),
-                          out);
+    check_shared_edge(samples[std::size_t(a / 3)], a % 3, samples[std::size_t(b / 3)], b % 3, topo.opposite(a, b), out);
 }
 
 void check_anticommutativity(std::span<const Triangle> tris, std::span<const EdgeSample> samples,

@@ -43,11 +43,7 @@ struct SignViolations {
 };
 
 // The single-precision value of edge k (0, 1, 2: U, V, W) before any fallback.
-// (Picked without a branch: along a mesh's shared edges k looks random.)
-inline float single_edge_value(const EdgeSample& s, int k) {
-  const float v[3] = {s.U0, s.V0, s.W0};
-  return v[k];
-}
+inline float single_edge_value(const EdgeSample& s, int k) { return k == 0 ? s.U0 : k == 1 ? s.V0 : s.W0; }
 
 // The exact signs (-1, 0, +1) of a pair's three edge functions on its float sheared
 // vertices; none where a vertex is infinite or NaN (the paper assumes none).
