@@ -39,6 +39,13 @@ constexpr std::size_t kScreenedPatch = 8;
 
 }  // namespace
 
+PairResult classify_unscreened(const Ray& ray, const Triangle& tri, const RayFrame& frame,
+                               const VertexFrame* const v[3], bool edges_exact, Stats& stats) {
+  const Enc e[3] = {band_edge(v[2]->band, v[1]->band), band_edge(v[0]->band, v[2]->band),
+                    band_edge(v[1]->band, v[0]->band)};
+  return classify(ray, tri, frame, v, e, edges_exact, stats);
+}
+
 void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<PairResult> out, Stats& stats) {
   const RayFrame frame = make_ray_frame(ray);
   if (tris.size() == 1) {
@@ -88,46 +95,56 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchId
     return;
   }
   const RayFrame frame = make_ray_frame(ray);
-  // One frame per vertex id, made from any of its uses (equal bits share an id) in one
-  // straight pass over the ids: making each at its first use branched on a flag that a
-  // mesh's vertex order makes unpredictable. The storage is the thread's, kept from case
-  // to case (frames are trivially destructible and are constructed over the previous
-  // case's). Edge enclosures are made per triangle: sharing them between the two
-  // triangles of an edge was measured slower than computing them again.
+  // One frame per vertex id. The storage is the thread's, kept from case to case (frames
+  // are trivially destructible and are constructed over the previous case's); the loops
+  // reach it through plain pointers, not the thread's address of the vectors. Edge
+  // enclosures are made per triangle: sharing them between the two triangles of an edge
+  // was measured slower than computing them again.
   thread_local std::vector<VertexFrame> vertices;
-  thread_local std::vector<const Vec3f*> position;
   const std::size_t nv = std::size_t(ids.vertices);
   if (vertices.size() < nv) vertices.resize(nv);
-  if (position.size() < nv) position.resize(nv);
-  // The storage through plain pointers: the loops then do not compute the thread's
-  // address of the vectors again around each call.
   VertexFrame* const frames = vertices.data();
-  const Vec3f** const where = position.data();
-  for (std::size_t t = 0; t < tris.size(); ++t)
-    for (int i = 0; i < 3; ++i) where[ids.vertex[t][std::size_t(i)]] = &tris[t][i];
-  for (std::size_t id = 0; id < nv; ++id)
-    ::new (static_cast<void*>(&frames[id])) VertexFrame(make_vertex_frame(ray, frame, *where[id]));
-  // A small patch goes pair by pair: its pairs are mostly near the ray, where the screen
-  // would seldom decide.
   if (tris.size() < kScreenedPatch) {
+    // A small patch, pair by pair, each frame made at its first use: its pairs are mostly
+    // near the ray, where the screen would seldom decide.
+    thread_local std::vector<char> made_vertex;
+    made_vertex.assign(nv, 0);
+    char* const made = made_vertex.data();
     for (std::size_t t = 0; t < tris.size(); ++t) {
       const std::array<int, 3>& vid = ids.vertex[t];
-      const VertexFrame* const pv[3] = {&frames[std::size_t(vid[0])], &frames[std::size_t(vid[1])],
-                                        &frames[std::size_t(vid[2])]};
+      const VertexFrame* pv[3];
+      for (int i = 0; i < 3; ++i) {
+        const std::size_t id = std::size_t(vid[std::size_t(i)]);
+        if (!made[id]) {
+          ::new (static_cast<void*>(&frames[id])) VertexFrame(make_vertex_frame(ray, frame, tris[t][i]));
+          made[id] = 1;
+        }
+        pv[i] = &frames[id];
+      }
       ::new (static_cast<void*>(&out[t])) PairResult(classify(ray, tris[t], frame, pv, stats));
     }
     return;
   }
-  // A larger one through the screen over every triangle first, a loop without a branch
-  // that lets the pairs' long chains of products overlap; then each result, the screen's
-  // or the band's.
-  thread_local std::vector<BandSummary> summaries;
+  // A larger one: the frames in one straight pass over the ids, each from any of its uses
+  // (equal bits share an id; made at first use, a mesh's vertex order makes the flag
+  // unpredictable), with what the screen reads of each. Then the screen over every
+  // triangle, a loop without a branch that lets the pairs' long chains of products
+  // overlap; then each result, the screen's or the band's.
+  thread_local std::vector<const Vec3f*> position;
+  thread_local std::vector<ScreenVertex> screen_vertices;
   thread_local std::vector<ScreenedMiss> screened;
-  if (summaries.size() < nv) summaries.resize(nv);
+  if (position.size() < nv) position.resize(nv);
+  if (screen_vertices.size() < nv) screen_vertices.resize(nv);
   if (screened.size() < tris.size()) screened.resize(tris.size());
-  BandSummary* const summary = summaries.data();
+  const Vec3f** const where = position.data();
+  ScreenVertex* const sv = screen_vertices.data();
   ScreenedMiss* const screen = screened.data();
-  for (std::size_t id = 0; id < nv; ++id) summary[id] = band_summary(frames[id].band);
+  for (std::size_t t = 0; t < tris.size(); ++t)
+    for (int i = 0; i < 3; ++i) where[ids.vertex[t][std::size_t(i)]] = &tris[t][i];
+  for (std::size_t id = 0; id < nv; ++id) {
+    ::new (static_cast<void*>(&frames[id])) VertexFrame(make_vertex_frame(ray, frame, *where[id]));
+    sv[id] = screen_vertex(frames[id]);
+  }
   const auto vertices_of = [&](std::size_t t, const VertexFrame* pv[3]) {
     const std::array<int, 3>& vid = ids.vertex[t];
     for (int i = 0; i < 3; ++i) pv[i] = &frames[std::size_t(vid[std::size_t(i)])];
@@ -136,13 +153,13 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchId
     const VertexFrame* pv[3];
     vertices_of(t, pv);
     const std::array<int, 3>& vid = ids.vertex[t];
-    const BandSummary* const sm[3] = {&summary[vid[0]], &summary[vid[1]], &summary[vid[2]]};
-    screen[t] = screen_opposite_miss(frame, pv, sm, edges_exact(tris[t], pv));
+    const ScreenVertex* const psv[3] = {&sv[vid[0]], &sv[vid[1]], &sv[vid[2]]};
+    screen[t] = screen_opposite_miss(frame, pv, psv, edges_exact(tris[t], pv));
   }
   for (std::size_t t = 0; t < tris.size(); ++t) {
     if (screen[t].applies) {
       ++stats.pairs;
-      ::new (static_cast<void*>(&out[t])) PairResult(opposite_miss_result(screen[t]));
+      ::new (static_cast<void*>(&out[t])) PairResult(opposite_miss_result(screen[t].s, screen[t].det));
       continue;
     }
     const VertexFrame* pv[3];

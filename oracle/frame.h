@@ -32,9 +32,6 @@ struct VertexFrame {
   BandVertex band;
   PremiseVertex premise;
   bool offset_exact = false;  // the vertex minus the origin is exact in double, on each axis
-  // offset_exact, and the vertex stage of the paper's float computation stays normal and of
-  // moderate magnitude (premise.moderate and not premise.tiny)
-  bool plain = false;
   std::uint8_t scale[3] = {};  // float_scale of each coordinate
 };
 
@@ -82,16 +79,15 @@ inline RayFrame make_ray_frame(const Ray& ray) {
   return f;
 }
 
-// Built in place, its parts initialised there (the returned object is the caller's): no
-// copy of a just-written frame, whose narrow stores a wide reload would stall on.
+// Built as one prvalue, its parts initialised in place: the callers construct it where
+// it is kept (no copy of a just-written frame, whose narrow stores a wide reload would
+// stall on).
 inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Vec3f& p) {
   double offset;
   bool exact = true;
   for (int k = 0; k < 3; ++k) exact &= exact_difference(p[k], ray.org[k], offset);
-  VertexFrame v{band_vertex(ray, f.ax, f.band, p), premise_vertex(ray, f.ax, f.premise, p), exact, false,
-                {float_scale(p[0]), float_scale(p[1]), float_scale(p[2])}};
-  v.plain = exact && v.premise.moderate && !v.premise.tiny;
-  return v;
+  return VertexFrame{band_vertex(ray, f.ax, f.band, p), premise_vertex(ray, f.ax, f.premise, p), exact,
+                     {float_scale(p[0]), float_scale(p[1]), float_scale(p[2])}};
 }
 
 // Most pairs of a campaign are robust misses by two opposite edge signs, with all three
@@ -110,12 +106,22 @@ struct ScreenedMiss {
   std::int8_t s[3] = {0, 0, 0};  // the edge signs, when it applies
   std::int8_t det = 0;           // the determinant's sign, when it applies
 };
-// `sm[i]` is band_summary(v[i]->band).
+// What the screen reads of a vertex besides its box: the box's summary (band.h), and
+// whether the vertex is plain: its offset from the origin is exact, and the vertex stage
+// of the paper's float computation stays normal and of moderate magnitude.
+struct ScreenVertex {
+  BandSummary summary;
+  bool plain = false;
+};
+inline ScreenVertex screen_vertex(const VertexFrame& v) {
+  return {band_summary(v.band), v.offset_exact && v.premise.moderate && !v.premise.tiny};
+}
+// `sv[i]` is screen_vertex(*v[i]).
 [[gnu::always_inline]] inline ScreenedMiss screen_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3],
-                                                                const BandSummary* const sm[3], bool edges_exact) {
-  const Enc e[3] = {screen_edge(v[2]->band, *sm[2], v[1]->band, *sm[1]),
-                    screen_edge(v[0]->band, *sm[0], v[2]->band, *sm[2]),
-                    screen_edge(v[1]->band, *sm[1], v[0]->band, *sm[0])};
+                                                                const ScreenVertex* const sv[3], bool edges_exact) {
+  const Enc e[3] = {screen_edge(v[2]->band, sv[2]->summary, v[1]->band, sv[1]->summary),
+                    screen_edge(v[0]->band, sv[0]->summary, v[2]->band, sv[2]->summary),
+                    screen_edge(v[1]->band, sv[1]->summary, v[0]->band, sv[0]->summary)};
   ScreenedMiss m;
   m.edges_exact = edges_exact;
   bool p[3], n[3];
@@ -129,24 +135,14 @@ struct ScreenedMiss {
   m.det = std::int8_t(int(dp) - int(dn));
   // Computed whole, without a branch per term: the signs look random from triangle to
   // triangle of a mesh (geometry/one_branch.h).
-  m.applies = one_branch(edges_exact & frame.premise.moderate_range & !frame.premise.tiny & v[0]->plain &
-                         v[1]->plain & v[2]->plain & (p[0] | p[1] | p[2]) & (n[0] | n[1] | n[2]) &
-                         (p[0] | n[0]) & (p[1] | n[1]) & (p[2] | n[2]) & (dp | dn));
+  const bool plain = edges_exact & frame.premise.moderate_range & !frame.premise.tiny & sv[0]->plain & sv[1]->plain &
+                     sv[2]->plain;
+  m.applies = one_branch(plain & (p[0] | p[1] | p[2]) & (n[0] | n[1] | n[2]) & (p[0] | n[0]) & (p[1] | n[1]) &
+                         (p[2] | n[2]) & (dp | dn));
   return m;
 }
-// Its result: the signs are exact (the band's enclosures contain the exact values), and a
-// fixed opposite pair puts the line outside. Built as one prvalue, where the caller keeps it.
-inline PairResult opposite_miss_result(const ScreenedMiss& m) {
-  PairResult r;
-  r.category = Category::outside;
-  for (int k = 0; k < 3; ++k) {
-    r.edge_sign[k] = m.s[k];
-    r.edge_robust[k] = robust_sign_of(m.s[k]);
-  }
-  r.facing = m.det;
-  r.facing_robust = true;
-  return r;
-}
+// Its result (the shortcut's, oracle.cpp), returned through the caller's storage.
+PairResult opposite_miss_result(const std::int8_t s[3], std::int8_t det);
 // The decision for a pair the screen leaves: the shortcut on the band's own enclosures,
 // else the general decision.
 PairResult classify_unscreened(const Ray& ray, const Triangle& tri, const RayFrame& frame,

@@ -272,18 +272,40 @@ PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
 
 namespace {
 
-// The shortcut for robust misses by opposite signs (oracle/frame.h) on the band's own
-// enclosures. On success `s` holds the three edge signs and `det` the determinant's.
+// Most pairs of a campaign are robust misses by two opposite edge signs, with all three
+// edge signs and the determinant's fixed by the band, inside the paper's premise by its
+// moderate-range shortcut and with every difference exact. Their result follows from the
+// band's signs alone: this is the general decision below (`classify_general`) followed
+// through for them, which tests/test_oracle_frames.cpp checks pair by pair.
+//
+// The shortcut's test: on success `s` holds the three edge signs and `det` the
+// determinant's.
 bool robust_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3], const Enc e[3], bool edges_exact,
                           int s[3], int& det) {
   for (int k = 0; k < 3; ++k) s[k] = sign(e[k]);
   const bool pos = s[0] > 0 || s[1] > 0 || s[2] > 0, neg = s[0] < 0 || s[1] < 0 || s[2] < 0;
   if (!(pos && neg) || s[0] == 0 || s[1] == 0 || s[2] == 0) return false;
-  if (!(edges_exact && frame.premise.moderate_range && !frame.premise.tiny && v[0]->plain && v[1]->plain &&
-        v[2]->plain))
-    return false;
+  bool plain = edges_exact && frame.premise.moderate_range && !frame.premise.tiny;
+  for (int i = 0; i < 3; ++i)
+    plain = plain && v[i]->offset_exact && v[i]->premise.moderate && !v[i]->premise.tiny;
+  if (!plain) return false;
   det = sign(band_det(e));
   return det != 0;
+}
+
+// Its result, built where the caller keeps it (a copy of a just-written result would
+// stall on store forwarding). The signs are exact (signs_filtered); a fixed opposite
+// pair puts the line outside.
+PairResult opposite_miss_result(const int s[3], int det) {
+  PairResult r;
+  r.category = Category::outside;
+  for (int k = 0; k < 3; ++k) {
+    r.edge_sign[k] = std::int8_t(s[k]);
+    r.edge_robust[k] = robust_sign_of(s[k]);
+  }
+  r.facing = std::int8_t(det);
+  r.facing_robust = true;
+  return r;
 }
 
 // The shortcut, else the general decision (inlined into both entry points below).
@@ -293,15 +315,7 @@ bool robust_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3], 
   int s[3], det;
   if (robust_opposite_miss(frame, v, e, edges_exact, s, det)) {
     ++stats.pairs;
-    PairResult r;
-    r.category = Category::outside;
-    for (int k = 0; k < 3; ++k) {
-      r.edge_sign[k] = std::int8_t(s[k]);
-      r.edge_robust[k] = robust_sign_of(s[k]);
-    }
-    r.facing = std::int8_t(det);
-    r.facing_robust = true;
-    return r;
+    return opposite_miss_result(s, det);
   }
   return classify_general(ray, tri, frame, v, e, edges_exact, stats);
 }
@@ -318,13 +332,6 @@ PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, 
   const Enc e[3] = {band_edge(v[2]->band, v[1]->band), band_edge(v[0]->band, v[2]->band),
                     band_edge(v[1]->band, v[0]->band)};
   return decide(ray, tri, frame, v, e, edges_exact(tri, v), stats);
-}
-
-PairResult classify_unscreened(const Ray& ray, const Triangle& tri, const RayFrame& frame,
-                               const VertexFrame* const v[3], bool edges_exact, Stats& stats) {
-  const Enc e[3] = {band_edge(v[2]->band, v[1]->band), band_edge(v[0]->band, v[2]->band),
-                    band_edge(v[1]->band, v[0]->band)};
-  return decide(ray, tri, frame, v, e, edges_exact, stats);
 }
 
 PairResult classify_general(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
@@ -457,6 +464,11 @@ IntervalSelfCheck interval_self_check() {
     if (!in && r.detail.empty()) r.detail = std::string(p.what) + " is not inside its enclosure";
   }
   return r;
+}
+
+PairResult opposite_miss_result(const std::int8_t s[3], std::int8_t det) {
+  const int signs[3] = {s[0], s[1], s[2]};
+  return opposite_miss_result(signs, det);
 }
 
 }  // namespace wtcheck::oracle

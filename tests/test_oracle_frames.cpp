@@ -255,17 +255,17 @@ TEST(OracleFrames, TheScreenDecidesMostPairsOfAMeshAsTheGeneralPath) {
                                         oracle::make_vertex_frame(c.ray, f, tri[1]),
                                         oracle::make_vertex_frame(c.ray, f, tri[2])};
       const oracle::VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
-      const oracle::BandSummary sm[3] = {oracle::band_summary(v[0].band), oracle::band_summary(v[1].band),
-                                         oracle::band_summary(v[2].band)};
-      const oracle::BandSummary* const psm[3] = {&sm[0], &sm[1], &sm[2]};
-      const oracle::ScreenedMiss m = oracle::screen_opposite_miss(f, pv, psm, oracle::edges_exact(tri, pv));
+      const oracle::ScreenVertex sv[3] = {oracle::screen_vertex(v[0]), oracle::screen_vertex(v[1]),
+                                          oracle::screen_vertex(v[2])};
+      const oracle::ScreenVertex* const psv[3] = {&sv[0], &sv[1], &sv[2]};
+      const oracle::ScreenedMiss m = oracle::screen_opposite_miss(f, pv, psv, oracle::edges_exact(tri, pv));
       ++pairs;
       if (!m.applies) continue;
       ++screened;
       const oracle::Enc e[3] = {oracle::band_edge(v[2].band, v[1].band), oracle::band_edge(v[0].band, v[2].band),
                                 oracle::band_edge(v[1].band, v[0].band)};
       oracle::Stats stats;
-      expect_same(oracle::opposite_miss_result(m), oracle::classify_general(c.ray, tri, f, pv, e, m.edges_exact, stats),
+      expect_same(oracle::opposite_miss_result(m.s, m.det), oracle::classify_general(c.ray, tri, f, pv, e, m.edges_exact, stats),
                   "closed_small case " + std::to_string(i) + " triangle " + std::to_string(t));
       EXPECT_EQ(stats.exact_path + stats.exact_t, 0u);
     }
