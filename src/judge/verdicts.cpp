@@ -23,9 +23,10 @@ namespace {
 // winding p -> q -> r this is sign(d . n) = -facing, negated when q < p.
 int projected_side(const PatchTopology& topo, std::span<const oracle::PairResult> oracle,
                    std::size_t i, int k) {
-  const int p = topo.vertex_id[i][(k + 1) % 3], q = topo.vertex_id[i][(k + 2) % 3];
+  constexpr int kNext[3] = {1, 2, 0}, kAfterNext[3] = {2, 0, 1};
+  const int p = topo.vertex_id[i][kNext[k]], q = topo.vertex_id[i][kAfterNext[k]];
   const int s = -oracle[i].facing;
-  return p < q ? s : -s;
+  return s * (2 * int(p < q) - 1);  // without a branch: along a mesh's edges p < q looks random
 }
 
 // An edge is open (bounds the patch as the ray sees it) unless exactly two triangles
@@ -40,9 +41,10 @@ void open_edges(const PatchTopology& topo, std::span<const oracle::PairResult> o
     if (topo.edge_use[e] != 2) continue;
     const auto [s0, s1] = topo.edge_slots[e];
     const std::size_t i = std::size_t(s0 / 3), j = std::size_t(s1 / 3);
+    const int ki = s0 - 3 * int(i), kj = s1 - 3 * int(j);
     if (!oracle[i].facing_robust || !oracle[j].facing_robust) continue;
-    const bool inner = projected_side(topo, oracle, i, s0 % 3) * projected_side(topo, oracle, j, s1 % 3) < 0;
-    open[i][std::size_t(s0 % 3)] = open[j][std::size_t(s1 % 3)] = !inner;
+    const bool inner = projected_side(topo, oracle, i, ki) * projected_side(topo, oracle, j, kj) < 0;
+    open[i][std::size_t(ki)] = open[j][std::size_t(kj)] = !inner;
   }
 }
 
