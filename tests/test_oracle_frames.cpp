@@ -35,6 +35,21 @@ void expect_same(const oracle::PairResult& a, const oracle::PairResult& b, const
   EXPECT_EQ(std::bit_cast<std::uint64_t>(a.t_hi), std::bit_cast<std::uint64_t>(b.t_hi)) << where;
 }
 
+// A pair's three vertex frames, each made alone, and the band's edge enclosures on them
+// (e[k] for the edge opposite vertex k). Not copied: `pv` points into it.
+struct PairFrames {
+  oracle::VertexFrame v[3];
+  const oracle::VertexFrame* pv[3];
+  oracle::Enc e[3];
+  PairFrames(const Ray& ray, const oracle::RayFrame& f, const Triangle& tri)
+      : v{oracle::make_vertex_frame(ray, f, tri[0]), oracle::make_vertex_frame(ray, f, tri[1]),
+          oracle::make_vertex_frame(ray, f, tri[2])},
+        pv{&v[0], &v[1], &v[2]},
+        e{oracle::band_edge(v[2].band, v[1].band), oracle::band_edge(v[0].band, v[2].band),
+          oracle::band_edge(v[1].band, v[0].band)} {}
+  PairFrames(const PairFrames&) = delete;
+};
+
 // Premise by the staged replay with its shortcut, as `classify` computes it.
 oracle::Premise staged_premise(const Ray& ray, const Triangle& tri) {
   const oracle::RayFrame f = oracle::make_ray_frame(ray);
@@ -81,12 +96,9 @@ TEST(OracleFrames, PatchIdsAndTheOppositeMissShortcutDecideAsTheGeneralPath) {
       const oracle::RayFrame f = oracle::make_ray_frame(c.ray);
       for (std::size_t t = 0; t < c.triangles.size(); ++t) {
         const Triangle& tri = c.triangles[t];
-        const oracle::VertexFrame v[3] = {oracle::make_vertex_frame(c.ray, f, tri[0]),
-                                          oracle::make_vertex_frame(c.ray, f, tri[1]),
-                                          oracle::make_vertex_frame(c.ray, f, tri[2])};
-        const oracle::VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
-        const oracle::Enc e[3] = {oracle::band_edge(v[2].band, v[1].band), oracle::band_edge(v[0].band, v[2].band),
-                                  oracle::band_edge(v[1].band, v[0].band)};
+        const PairFrames pf(c.ray, f, tri);
+        const auto& pv = pf.pv;
+        const auto& e = pf.e;
         bool exact = true;
         for (int k = 0; k < 3; ++k) {
           double d;
@@ -216,9 +228,8 @@ TEST(OracleFrames, TheScreenNeverNarrowsTheBand) {
       const Case c = g.make(9, i);
       const oracle::RayFrame f = oracle::make_ray_frame(c.ray);
       for (const Triangle& t : c.triangles) {
-        const oracle::BandVertex v[3] = {oracle::make_vertex_frame(c.ray, f, t[0]).band,
-                                         oracle::make_vertex_frame(c.ray, f, t[1]).band,
-                                         oracle::make_vertex_frame(c.ray, f, t[2]).band};
+        const PairFrames pf(c.ray, f, t);
+        const oracle::BandVertex v[3] = {pf.v[0].band, pf.v[1].band, pf.v[2].band};
         check(v, std::string(g.name) + " case " + std::to_string(i));
       }
     }
@@ -251,21 +262,17 @@ TEST(OracleFrames, TheScreenDecidesMostPairsOfAMeshAsTheGeneralPath) {
     const oracle::RayFrame f = oracle::make_ray_frame(c.ray);
     for (std::size_t t = 0; t < c.triangles.size(); ++t) {
       const Triangle& tri = c.triangles[t];
-      const oracle::VertexFrame v[3] = {oracle::make_vertex_frame(c.ray, f, tri[0]),
-                                        oracle::make_vertex_frame(c.ray, f, tri[1]),
-                                        oracle::make_vertex_frame(c.ray, f, tri[2])};
-      const oracle::VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
-      const oracle::ScreenVertex sv[3] = {oracle::screen_vertex(v[0]), oracle::screen_vertex(v[1]),
-                                          oracle::screen_vertex(v[2])};
+      const PairFrames pf(c.ray, f, tri);
+      const oracle::ScreenVertex sv[3] = {oracle::screen_vertex(pf.v[0]), oracle::screen_vertex(pf.v[1]),
+                                          oracle::screen_vertex(pf.v[2])};
       const oracle::ScreenVertex* const psv[3] = {&sv[0], &sv[1], &sv[2]};
-      const oracle::ScreenedMiss m = oracle::screen_opposite_miss(f, pv, psv, oracle::edges_exact(tri, pv));
+      const oracle::ScreenedMiss m = oracle::screen_opposite_miss(f, pf.pv, psv, oracle::edges_exact(tri, pf.pv));
       ++pairs;
       if (!m.applies) continue;
       ++screened;
-      const oracle::Enc e[3] = {oracle::band_edge(v[2].band, v[1].band), oracle::band_edge(v[0].band, v[2].band),
-                                oracle::band_edge(v[1].band, v[0].band)};
       oracle::Stats stats;
-      expect_same(oracle::opposite_miss_result(m.s, m.det), oracle::classify_general(c.ray, tri, f, pv, e, m.edges_exact, stats),
+      expect_same(oracle::opposite_miss_result(m.s, m.det),
+                  oracle::classify_general(c.ray, tri, f, pf.pv, pf.e, m.edges_exact, stats),
                   "closed_small case " + std::to_string(i) + " triangle " + std::to_string(t));
       EXPECT_EQ(stats.exact_path + stats.exact_t, 0u);
     }
