@@ -90,16 +90,11 @@ inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Ve
                      {float_scale(p[0]), float_scale(p[1]), float_scale(p[2])}};
 }
 
-// Most pairs of a campaign are robust misses by two opposite edge signs, with all three
-// edge signs and the determinant's fixed by the band, inside the paper's premise by its
-// moderate-range shortcut and with every difference exact. Their result follows from the
-// band's signs alone: it is the general decision (`classify_general`) followed through
-// for them, which tests/test_oracle_frames.cpp checks pair by pair.
-//
-// The screen (band.h) finds most of them without the band's own radii: each edge's
-// midpoint is band_edge's and its radius no smaller, so where the screen fixes every sign
-// and the determinant's, they are the band's, and the result is the same. What it leaves
-// goes to the band itself (`classify_unscreened`).
+// The shortcut for robust misses by opposite signs (oracle.cpp) through the screen
+// (band.h), without the band's own radii: each edge's midpoint is band_edge's and its
+// radius no smaller, so where the screen fixes every sign and the determinant's, they are
+// the band's, and the result is the shortcut's. What it leaves goes to the band itself
+// (`classify_unscreened`).
 struct ScreenedMiss {
   bool applies = false;
   bool edges_exact = false;  // B - A and C - A are exact in double
