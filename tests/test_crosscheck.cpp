@@ -113,8 +113,9 @@ TEST(CrossCheck, DoubleEnclosureOfTHoldsTheExactT) {
 
 // The judge's path (CaseFacts: vertex frames shared through the patch topology, and the
 // screen over larger patches) against the Boost classifier on every generator's cases,
-// closed meshes and fans included: they must agree on every pair, and the screen must
-// have decided some of them.
+// closed meshes and fans included: they must agree on every pair. Pairs of the shape the
+// screen decides (robust misses in patches it runs over) must be a large share of them;
+// that the screen itself decides them is OracleFrames.TheScreenDecidesMostPairsOfAMeshAsTheGeneralPath.
 TEST(CrossCheck, JudgePathAgreesWithBoostRationalsOnEveryGenerator) {
   std::uint64_t pairs = 0, disagreements = 0, screened_shape = 0;
   for (const GeneratorInfo& g : all_generators()) {
