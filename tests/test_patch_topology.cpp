@@ -1,7 +1,8 @@
 // The patch topology against a plain reference (ordered maps over coordinate bits and
 // vertex-id pairs), on random patches with shared, degenerate and non-manifold edges,
 // signed zeros and excluded triangles, small and large, analysed in turn on one thread so
-// that the reused scratch space of one call cannot leak into the next.
+// that the reused scratch space of one call cannot leak into the next; and on patches
+// that repeat the pattern of the one before, nearly or wholly.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -116,6 +117,56 @@ TEST(PatchTopology, AgreesWithTheReferenceOnSmallAndLargePatchesInTurn) {
         expect_same(got, reference(tris, include));
       }
     }
+  }
+}
+
+// A grid of n x n unit squares at height `z`, two triangles each, wound alike.
+std::vector<Triangle> grid(int n, float z) {
+  std::vector<Triangle> tris;
+  const auto at = [z](int i, int j) { return Vec3f{float(i), float(j), z}; };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      tris.push_back({{at(i, j), at(i + 1, j), at(i + 1, j + 1)}});
+      tris.push_back({{at(i, j), at(i + 1, j + 1), at(i, j + 1)}});
+    }
+  return tris;
+}
+
+// Every corner at `from` moved to `to`.
+void move_vertex(std::vector<Triangle>& tris, const Vec3f& from, const Vec3f& to) {
+  for (Triangle& t : tris)
+    for (int c = 0; c < 3; ++c)
+      if (bits_of(t[c]) == bits_of(from)) t[c] = to;
+}
+
+// Patches of one size in turn, each like the one before in its corners' pattern or nearly:
+// the analysis of each is its own, whatever the one before was.
+TEST(PatchTopology, APatchLikeTheOneBeforeIsAnalysedAsItself) {
+  std::vector<std::vector<Triangle>> patches;
+  patches.push_back(grid(6, 0.0f));
+  // The same mesh placed anew.
+  patches.push_back(grid(6, 2.5f));
+  // Two vertices made one (every use of the first moved onto the second).
+  patches.push_back(grid(6, 2.5f));
+  move_vertex(patches.back(), {1, 1, 2.5f}, {4, 4, 2.5f});
+  // One use of a shared vertex moved apart.
+  patches.push_back(grid(6, 2.5f));
+  patches.back()[14][0][1] += 0.25f;
+  // One use of a vertex at 0 with -0 instead: a different vertex.
+  patches.push_back(grid(6, 0.0f));
+  patches.back()[20][1][2] = -0.0f;
+  // The triangles in the opposite order.
+  patches.push_back(grid(6, 0.0f));
+  std::reverse(patches.back().begin(), patches.back().end());
+  // Each corner's vertices rotated.
+  patches.push_back(grid(6, 0.0f));
+  for (Triangle& t : patches.back()) t = Triangle{{t[1], t[2], t[0]}};
+  patches.push_back(grid(6, 1.0f));
+  PatchTopology got;
+  for (std::size_t i = 0; i < patches.size(); ++i) {
+    SCOPED_TRACE(testing::Message() << "patch " << i);
+    analyze_patch(patches[i], {}, got);
+    expect_same(got, reference(patches[i], {}));
   }
 }
 

@@ -1,6 +1,7 @@
 #include "judge/patch_topology.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 
 namespace wtcheck {
@@ -74,13 +75,61 @@ struct HashEdge {
   std::size_t operator()(std::uint64_t e) const { return std::size_t(mix(e)); }
 };
 
+// The analyses of the last few whole patches on a thread, one per size. A campaign's
+// generators place the same few meshes case after case: a patch whose vertex ids are
+// those of one of them is taken from it instead of analysed again (`has_vertex_ids`).
+constexpr std::size_t kRecent = 4;
+// The smallest patch worth it: below, the linear scan is as cheap as the check.
+constexpr std::size_t kRecentMinTriangles = 16;
+struct Recent {
+  std::array<PatchTopology, kRecent> topo;
+  std::array<bool, kRecent> valid{};
+  std::size_t next = 0;  // the slot the next new size replaces
+};
+
 // Scratch space reused across calls on the same thread.
 struct Scratch {
   IdTable<Key, HashKey> vertices;
   IdTable<std::uint64_t, HashEdge> edges;
   std::vector<int> uses;  // the slots of one edge used three or more times
+  std::vector<Key> first;  // each vertex id's key, at its first use
+  Recent recent;
 };
 thread_local Scratch scratch;
+
+// Whether the whole-patch analysis of `tris` gives `p`'s vertex ids, which a whole
+// patch's analysis `p` holds: corners of one id have equal bits, ids come in order of
+// first use, and different ids have different bits. Then the rest of the analysis
+// (edges, uses, the matching) follows from the ids alone and is `p`'s too.
+bool has_vertex_ids(std::span<const Triangle> tris, const PatchTopology& p) {
+  const std::size_t n = tris.size(), vertices = p.vertex_use.size();
+  if (p.vertex_id.size() != n) return false;
+  std::vector<Key>& first = scratch.first;
+  first.resize(vertices);
+  // One pass without a branch on the data: a mesh's first uses come in no order a
+  // predictor learns.
+  std::size_t seen = 0;
+  bool same = true;
+  for (std::size_t t = 0; t < n; ++t)
+    for (int c = 0; c < 3; ++c) {
+      const std::size_t id = std::size_t(p.vertex_id[t][std::size_t(c)]);
+      if (id >= vertices || id > seen) return false;
+      const Key k = key_of(tris[t][c]);
+      const bool is_first = id == seen;
+      const Key before = first[id];
+      same &= is_first | (before == k);
+      first[id] = is_first ? k : before;
+      seen += is_first;
+    }
+  if (!same || seen != vertices) return false;
+  scratch.vertices.reset(vertices);
+  for (const Key& k : first) {
+    bool added = false;
+    scratch.vertices.find_or_add(k, added);
+    if (!added) return false;
+  }
+  return true;
+}
 
 // The shared-edge matching: every pair of uses of a proper edge by two triangles. A
 // manifold edge's two uses are its edge_slots; the rare edge used three or more times
@@ -106,9 +155,8 @@ void match_shared_edges(PatchTopology& p) {
   }
 }
 
-}  // namespace
-
-void analyze_patch(std::span<const Triangle> tris, std::span<const char> include, PatchTopology& p) {
+// The analysis itself.
+void analyze(std::span<const Triangle> tris, std::span<const char> include, PatchTopology& p) {
   const std::size_t n = tris.size();
   auto included = [&](std::size_t t) { return include.empty() || include[t]; };
   p.vertex_id.assign(n, {-1, -1, -1});
@@ -150,6 +198,27 @@ void analyze_patch(std::span<const Triangle> tris, std::span<const char> include
     }
   }
   match_shared_edges(p);
+}
+
+}  // namespace
+
+void analyze_patch(std::span<const Triangle> tris, std::span<const char> include, PatchTopology& p) {
+  if (!include.empty() || tris.size() < kRecentMinTriangles) {
+    analyze(tris, include, p);
+    return;
+  }
+  Recent& recent = scratch.recent;
+  std::size_t slot = recent.next;
+  for (std::size_t i = 0; i < kRecent; ++i)
+    if (recent.valid[i] && recent.topo[i].vertex_id.size() == tris.size()) slot = i;
+  if (recent.valid[slot] && has_vertex_ids(tris, recent.topo[slot])) {
+    p = recent.topo[slot];
+    return;
+  }
+  analyze(tris, include, p);
+  if (slot == recent.next) recent.next = (recent.next + 1) % kRecent;
+  recent.topo[slot] = p;
+  recent.valid[slot] = true;
 }
 
 void restrict_patch(const PatchTopology& all, std::span<const char> include, PatchTopology& p) {
