@@ -28,8 +28,8 @@ Real plucker_side(const PluckerRay<Real>& r, const Vec3<Real>& p, const Vec3<Rea
   return dot(r.dir, cross(p, q)) + dot(q - p, r.moment);
 }
 
-// The tests are combined and decided by one branch; the plane's normal, made for every
-// pair, changes no value.
+// The edge tests are combined and decided by one branch; the plane's normal is made only
+// for the pairs they let through.
 template <class Real>
 [[gnu::always_inline]] inline std::optional<KernelHit> plucker_intersect(const PluckerRay<Real>& r,
                                                                         const Triangle& tri, KernelStats&) {
@@ -41,10 +41,11 @@ template <class Real>
   const bool any_neg = (sab < Real(0)) | (sbc < Real(0)) | (sca < Real(0));
   const bool any_pos = (sab > Real(0)) | (sbc > Real(0)) | (sca > Real(0));
   const Real sum = sab + sbc + sca;
+  if (one_branch((any_neg & any_pos) | (sum == Real(0)))) return std::nullopt;
   // Distance from the plane equation.
   const Vec3<Real> n = cross(b - a, c - a);
   const Real nd = dot(n, r.dir);
-  if (one_branch((any_neg & any_pos) | (sum == Real(0)) | (nd == Real(0)))) return std::nullopt;
+  if (nd == Real(0)) return std::nullopt;
   const Real t = dot(n, a - r.org) / nd;
   if (!(t > r.tnear && t < r.tfar)) return std::nullopt;
   // The weight of b is the side against the opposite edge c -> a, likewise for c and a.
