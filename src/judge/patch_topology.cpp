@@ -75,12 +75,13 @@ struct HashEdge {
   std::size_t operator()(std::uint64_t e) const { return std::size_t(mix(e)); }
 };
 
-// The analyses of the last few whole patches on a thread, one per size. A campaign's
-// generators place the same few meshes case after case: a patch whose vertex ids are
-// those of one of them is taken from it instead of analysed again (`has_vertex_ids`).
-constexpr std::size_t kRecent = 4;
-// The smallest patch worth it: below, the linear scan is as cheap as the check.
-constexpr std::size_t kRecentMinTriangles = 16;
+// The analyses of the last whole patches on a thread, the last one of each size, for up
+// to 64 sizes. A campaign's generators place the same few meshes and fans case after
+// case: a patch whose vertex ids are those of one of them is taken from it instead of
+// analysed again (`has_vertex_ids`).
+constexpr std::size_t kRecent = 64;
+// The smallest patch worth it (measured): below, the linear scan costs no more than the check.
+constexpr std::size_t kRecentMinTriangles = 8;
 struct Recent {
   std::array<PatchTopology, kRecent> topo;
   std::array<bool, kRecent> valid{};

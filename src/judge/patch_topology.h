@@ -38,9 +38,9 @@ struct PatchTopology {
 
 // Analyses the triangles whose `include` flag is set (all when empty) into `out`,
 // reusing its storage; the others get id -1 and count for nothing. Ids are given in
-// order of first use. A whole patch whose vertex ids are those of one of the last few
-// whole patches analysed on the thread (the same mesh placed anew) is checked against
-// that analysis and given it, instead of being analysed again.
+// order of first use. A whole patch whose vertex ids are those of the last whole patch
+// of its size analysed on the thread (the same mesh placed anew) is checked against that
+// analysis and given it, instead of being analysed again.
 void analyze_patch(std::span<const Triangle> tris, std::span<const char> include, PatchTopology& out);
 
 // The topology of the triangles of `all`'s patch whose `include` flag is set, from `all`

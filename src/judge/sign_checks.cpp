@@ -50,21 +50,11 @@ void check_edge_signs(const EdgeSample& s, const ExactEdgeSigns& exact_signs, Si
 
 void check_edge_signs(const EdgeSample& s, SignViolations& out) { check_edge_signs(s, exact_edge_signs(s), out); }
 
-void check_shared_edge(const EdgeSample& a, int ka, const EdgeSample& b, int kb, bool opposite, SignViolations& out) {
-  auto used = [](const EdgeSample& s, int k) { return k == 0 ? s.U : k == 1 ? s.V : s.W; };
-  // The single-precision values, compared as numbers: x - x rounds to +0 in both
-  // triangles, so a zero edge is +0 on both sides, equal but not bitwise negated.
-  const float x = single_edge_value(a, ka), y = single_edge_value(b, kb);
-  if (opposite ? x != -y : x != y) ++out.anticommutative;
-  // The values the tests use: one triangle may have fallen back (for another edge) and
-  // the other not, so only their signs must agree.
-  const int sx = sign_of(used(a, ka)), sy = sign_of(used(b, kb));
-  if (opposite ? sx != -sy : sx != sy) ++out.shared_sign_mismatch;
-}
-
 void check_shared_edges(const PatchTopology& topo, std::span<const EdgeSample> samples, SignViolations& out) {
+  SignViolations sv;  // kept in registers over the loop
   for (const auto& [a, b] : topo.shared_pairs)
-    check_shared_edge(samples[std::size_t(a / 3)], a % 3, samples[std::size_t(b / 3)], b % 3, topo.opposite(a, b), out);
+    check_shared_edge(samples[std::size_t(a / 3)], a % 3, samples[std::size_t(b / 3)], b % 3, topo.opposite(a, b), sv);
+  out += sv;
 }
 
 void check_anticommutativity(std::span<const Triangle> tris, std::span<const EdgeSample> samples,

@@ -42,8 +42,17 @@ struct SignViolations {
   bool operator==(const SignViolations&) const = default;
 };
 
-// The single-precision value of edge k (0, 1, 2: U, V, W) before any fallback.
-inline float single_edge_value(const EdgeSample& s, int k) { return k == 0 ? s.U0 : k == 1 ? s.V0 : s.W0; }
+// The single-precision value of edge k (0, 1, 2: U, V, W) before any fallback, and the
+// value the edge tests use. Read from an array, not picked by a branch on k: a mesh's
+// shared edges come in no order a predictor learns.
+inline float single_edge_value(const EdgeSample& s, int k) {
+  const float v[3] = {s.U0, s.V0, s.W0};
+  return v[k];
+}
+inline float used_edge_value(const EdgeSample& s, int k) {
+  const float v[3] = {s.U, s.V, s.W};
+  return v[k];
+}
 
 // The exact signs (-1, 0, +1) of a pair's three edge functions on its float sheared
 // vertices; none where a vertex is infinite or NaN (the paper assumes none).
@@ -61,7 +70,18 @@ void check_edge_signs(const EdgeSample& s, SignViolations& out);
 // Claim 2 on one shared edge: edge `ka` of the triangle sampled in `a` and edge `kb` of
 // the one in `b` (edge k joins vertices k+1 and k+2), traversed in opposite directions
 // or not.
-void check_shared_edge(const EdgeSample& a, int ka, const EdgeSample& b, int kb, bool opposite, SignViolations& out);
+inline void check_shared_edge(const EdgeSample& a, int ka, const EdgeSample& b, int kb, bool opposite,
+                              SignViolations& out) {
+  // The single-precision values, compared as numbers: x - x rounds to +0 in both
+  // triangles, so a zero edge is +0 on both sides, equal but not bitwise negated.
+  const float x = single_edge_value(a, ka), y = single_edge_value(b, kb);
+  out.anticommutative += opposite ? x != -y : x != y;
+  // The values the tests use: one triangle may have fallen back (for another edge) and
+  // the other not, so only their signs must agree.
+  const auto sign_of = [](float f) { return int(f > 0.0f) - int(f < 0.0f); };
+  const int sx = sign_of(used_edge_value(a, ka)), sy = sign_of(used_edge_value(b, kb));
+  out.shared_sign_mismatch += opposite ? sx != -sy : sx != sy;
+}
 
 // Claim 2 on every pair of uses of a shared edge of `topo` (its shared_pairs),
 // `samples` indexed by triangle.
