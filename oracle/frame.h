@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <cstdlib>
 #include <utility>
 
 #include "geometry/one_branch.h"
@@ -26,6 +27,7 @@ struct RayFrame {
   ShearAxes ax;
   BandRay band;
   PremiseRay premise;
+  std::uint8_t org_scale[3] = {};  // float_scale of each coordinate of the origin
 };
 
 struct VertexFrame {
@@ -73,7 +75,7 @@ inline bool edges_exact(const Triangle& tri, const VertexFrame* const v[3]) {
 // The axes are made in place and read from there, not copied (a copy would reload their
 // narrow stores wider, which stalls store forwarding).
 inline RayFrame make_ray_frame(const Ray& ray) {
-  RayFrame f{shear_axes(ray.dir), {}, {}};
+  RayFrame f{shear_axes(ray.dir), {}, {}, {float_scale(ray.org[0]), float_scale(ray.org[1]), float_scale(ray.org[2])}};
   f.band = band_ray(ray, f.ax);
   f.premise = premise_ray(ray, f.ax);
   return f;
@@ -82,12 +84,19 @@ inline RayFrame make_ray_frame(const Ray& ray) {
 // Built as one prvalue, its parts initialised in place: the callers construct it where
 // it is kept (no copy of a just-written frame, whose narrow stores a wide reload would
 // stall on).
+// The offset from the origin is exact by the scales where they are close enough (nearly
+// always), by TwoSum otherwise.
 inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Vec3f& p) {
-  double offset;
+  const std::uint8_t scale[3] = {float_scale(p[0]), float_scale(p[1]), float_scale(p[2])};
+  bool close = true;
+  for (int k = 0; k < 3; ++k) close &= std::abs(int(scale[k]) - int(f.org_scale[k])) <= kExactScaleGap;
   bool exact = true;
-  for (int k = 0; k < 3; ++k) exact &= exact_difference(p[k], ray.org[k], offset);
+  if (!one_branch(close)) {
+    double offset;
+    for (int k = 0; k < 3; ++k) exact &= exact_difference(p[k], ray.org[k], offset);
+  }
   return VertexFrame{band_vertex(ray, f.ax, f.band, p), premise_vertex(ray, f.ax, f.premise, p), exact,
-                     {float_scale(p[0]), float_scale(p[1]), float_scale(p[2])}};
+                     {scale[0], scale[1], scale[2]}};
 }
 
 // The shortcut for robust misses by opposite signs (oracle.cpp) through the screen

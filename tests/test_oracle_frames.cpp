@@ -156,6 +156,42 @@ TEST(OracleFrames, CloseFloatScalesMeanAnExactDifference) {
   EXPECT_FALSE(oracle::exact_difference(a, c, d));
 }
 
+// A vertex frame's exact offset, taken from the scales where they are close and from
+// TwoSum otherwise, is TwoSum's on every axis, with scale gaps on both sides of the rule's.
+TEST(OracleFrames, AVertexOffsetIsExactExactlyWhereTwoSumSaysSo) {
+  std::mt19937_64 rng(31);
+  const auto near_scale = [&rng](std::uint32_t e) {
+    const std::uint32_t drop = std::uint32_t(rng() % 48);
+    const std::uint32_t ec = e > drop ? e - drop : 0;
+    return std::bit_cast<float>((std::uint32_t(rng()) & 0x807fffffu) | (ec << 23));
+  };
+  int inexact = 0, beyond_rule = 0;
+  for (int n = 0; n < 300000; ++n) {
+    Ray ray;
+    ray.dir = {0.25f, -0.5f, 1.0f};
+    Vec3f p;
+    for (int k = 0; k < 3; ++k) {
+      // Both 0..47 below one scale: gaps from 0 to 47.
+      const std::uint32_t e = 60 + std::uint32_t(rng() % 140);
+      ray.org[k] = near_scale(e);
+      p[k] = near_scale(e);
+    }
+    bool want = true;
+    for (int k = 0; k < 3; ++k) {
+      double d;
+      want &= oracle::exact_difference(p[k], ray.org[k], d);
+      beyond_rule += std::abs(int(oracle::float_scale(p[k])) - int(oracle::float_scale(ray.org[k]))) >
+                     oracle::kExactScaleGap;
+    }
+    const oracle::RayFrame f = oracle::make_ray_frame(ray);
+    ASSERT_EQ(oracle::make_vertex_frame(ray, f, p).offset_exact, want) << n;
+    inexact += !want;
+  }
+  // Both answers occur, and many pairs are past the scale rule.
+  EXPECT_GT(inexact, 10000);
+  EXPECT_GT(beyond_rule, 100000);
+}
+
 TEST(OracleFrames, StagedPremiseEqualsTheFullReplayOnEveryGenerator) {
   std::uint64_t outside = 0;
   for (const GeneratorInfo& g : all_generators())
