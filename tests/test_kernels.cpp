@@ -24,7 +24,7 @@ std::optional<KernelHit> run(const KernelInfo& k, const Ray& r, const Triangle& 
 
 Ray ray(Vec3f o, Vec3f d, float tnear = 0.0f, float tfar = INFINITY) { return Ray{o, d, tnear, tfar}; }
 
-TEST(Kernels, RegistryHasTheIssueKernels) {
+TEST(Kernels, RegistryHasTheBuiltInKernels) {
   for (const char* n : {"watertight", "watertight_cull", "watertight_nofallback", "moller_trumbore",
                         "moller_trumbore_double", "plucker"}) {
     const KernelInfo* k = find_kernel(n);
