@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
-#include <cstdlib>
 #include <utility>
 
 #include "geometry/one_branch.h"
@@ -27,7 +26,9 @@ struct RayFrame {
   ShearAxes ax;
   BandRay band;
   PremiseRay premise;
-  std::uint8_t org_scale[3] = {};  // float_scale of each coordinate of the origin
+  // The float scale of each coordinate of the origin (float_scale), with an infinity's or a
+  // NaN's put out of reach of every vertex's (see close_to_origin).
+  int org_scale[3] = {};
 };
 
 struct VertexFrame {
@@ -59,7 +60,8 @@ inline std::uint8_t float_scale(float f) {
 constexpr int kExactScaleGap = 28;
 
 // Whether B - A and C - A are exact in double on every axis: by the scales where they are
-// close enough, by TwoSum otherwise.
+// close enough, by TwoSum otherwise. Meaningful beside exact offsets from the origin only
+// (which no infinity or NaN has): every use of it also requires those.
 inline bool edges_exact(const Triangle& tri, const VertexFrame* const v[3]) {
   bool exact = true;
   for (int k = 0; k < 3; ++k) {
@@ -75,10 +77,21 @@ inline bool edges_exact(const Triangle& tri, const VertexFrame* const v[3]) {
 // The axes are made in place and read from there, not copied (a copy would reload their
 // narrow stores wider, which stalls store forwarding).
 inline RayFrame make_ray_frame(const Ray& ray) {
-  RayFrame f{shear_axes(ray.dir), {}, {}, {float_scale(ray.org[0]), float_scale(ray.org[1]), float_scale(ray.org[2])}};
+  RayFrame f{shear_axes(ray.dir), {}, {}, {}};
   f.band = band_ray(ray, f.ax);
   f.premise = premise_ray(ray, f.ax);
+  for (int k = 0; k < 3; ++k) {
+    const int o = float_scale(ray.org[k]);
+    f.org_scale[k] = o == 255 ? -1000 : o;
+  }
   return f;
+}
+
+// Whether a vertex coordinate of scale `s` differs from the origin's exactly in double by
+// the scale rule: the scales within kExactScaleGap, neither an infinity's nor a NaN's (255;
+// their difference is no finite double).
+inline bool close_to_origin(int s, int org_scale) {
+  return (unsigned(s - org_scale + kExactScaleGap) <= unsigned(2 * kExactScaleGap)) & (s != 255);
 }
 
 // Built as one prvalue, its parts initialised in place: the callers construct it where
@@ -89,7 +102,7 @@ inline RayFrame make_ray_frame(const Ray& ray) {
 inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Vec3f& p) {
   const std::uint8_t scale[3] = {float_scale(p[0]), float_scale(p[1]), float_scale(p[2])};
   bool close = true;
-  for (int k = 0; k < 3; ++k) close &= std::abs(int(scale[k]) - int(f.org_scale[k])) <= kExactScaleGap;
+  for (int k = 0; k < 3; ++k) close &= close_to_origin(scale[k], f.org_scale[k]);
   bool exact = true;
   if (!one_branch(close)) {
     double offset;

@@ -157,10 +157,14 @@ TEST(OracleFrames, CloseFloatScalesMeanAnExactDifference) {
 }
 
 // A vertex frame's exact offset, taken from the scales where they are close and from
-// TwoSum otherwise, is TwoSum's on every axis, with scale gaps on both sides of the rule's.
+// TwoSum otherwise, is TwoSum's on every axis: scale gaps on both sides of the rule's,
+// zeros, subnormals, the largest floats, infinities and NaNs.
 TEST(OracleFrames, AVertexOffsetIsExactExactlyWhereTwoSumSaysSo) {
   std::mt19937_64 rng(31);
-  const auto near_scale = [&rng](std::uint32_t e) {
+  const float special[] = {0.0f, -0.0f, 0x1p-149f, -0x1.8p-140f, 0x1.fffffep127f, -0x1p127f, INFINITY, -INFINITY, NAN};
+  // Mostly 0..47 below the scale e (0 is the subnormals and zero); now and then a special value.
+  const auto draw = [&](std::uint32_t e) {
+    if (rng() % 16 == 0) return special[rng() % std::size(special)];
     const std::uint32_t drop = std::uint32_t(rng() % 48);
     const std::uint32_t ec = e > drop ? e - drop : 0;
     return std::bit_cast<float>((std::uint32_t(rng()) & 0x807fffffu) | (ec << 23));
@@ -171,10 +175,10 @@ TEST(OracleFrames, AVertexOffsetIsExactExactlyWhereTwoSumSaysSo) {
     ray.dir = {0.25f, -0.5f, 1.0f};
     Vec3f p;
     for (int k = 0; k < 3; ++k) {
-      // Both 0..47 below one scale: gaps from 0 to 47.
-      const std::uint32_t e = 60 + std::uint32_t(rng() % 140);
-      ray.org[k] = near_scale(e);
-      p[k] = near_scale(e);
+      // Both drawn below one scale, from the subnormals' to the largest floats'.
+      const std::uint32_t e = 1 + std::uint32_t(rng() % 254);
+      ray.org[k] = draw(e);
+      p[k] = draw(e);
     }
     bool want = true;
     for (int k = 0; k < 3; ++k) {

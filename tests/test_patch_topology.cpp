@@ -140,33 +140,39 @@ void move_vertex(std::vector<Triangle>& tris, const Vec3f& from, const Vec3f& to
 }
 
 // Patches of one size in turn, each like the one before in its corners' pattern or nearly:
-// the analysis of each is its own, whatever the one before was.
+// the analysis of each is its own, whatever the one before was. Each near miss follows a
+// clean grid, so it is checked against the grid's analysis; the grid moved, which has the
+// same ids, takes it.
 TEST(PatchTopology, APatchLikeTheOneBeforeIsAnalysedAsItself) {
-  std::vector<std::vector<Triangle>> patches;
-  patches.push_back(grid(6, 0.0f));
-  // The same mesh placed anew.
-  patches.push_back(grid(6, 2.5f));
+  std::vector<std::vector<Triangle>> near_misses;
   // Two vertices made one (every use of the first moved onto the second).
-  patches.push_back(grid(6, 2.5f));
-  move_vertex(patches.back(), {1, 1, 2.5f}, {4, 4, 2.5f});
+  near_misses.push_back(grid(6, 2.5f));
+  move_vertex(near_misses.back(), {1, 1, 2.5f}, {4, 4, 2.5f});
   // One use of a shared vertex moved apart.
-  patches.push_back(grid(6, 2.5f));
-  patches.back()[14][0][1] += 0.25f;
+  near_misses.push_back(grid(6, 2.5f));
+  near_misses.back()[14][0][1] += 0.25f;
   // One use of a vertex at 0 with -0 instead: a different vertex.
-  patches.push_back(grid(6, 0.0f));
-  patches.back()[20][1][2] = -0.0f;
+  near_misses.push_back(grid(6, 0.0f));
+  near_misses.back()[20][1][2] = -0.0f;
   // The triangles in the opposite order.
-  patches.push_back(grid(6, 0.0f));
-  std::reverse(patches.back().begin(), patches.back().end());
-  // Each corner's vertices rotated.
-  patches.push_back(grid(6, 0.0f));
-  for (Triangle& t : patches.back()) t = Triangle{{t[1], t[2], t[0]}};
-  patches.push_back(grid(6, 1.0f));
+  near_misses.push_back(grid(6, 0.0f));
+  std::reverse(near_misses.back().begin(), near_misses.back().end());
+  // Each triangle's corners rotated.
+  near_misses.push_back(grid(6, 0.0f));
+  for (Triangle& t : near_misses.back()) t = Triangle{{t[1], t[2], t[0]}};
   PatchTopology got;
-  for (std::size_t i = 0; i < patches.size(); ++i) {
-    SCOPED_TRACE(testing::Message() << "patch " << i);
-    analyze_patch(patches[i], {}, got);
-    expect_same(got, reference(patches[i], {}));
+  const auto analyse = [&got](const std::vector<Triangle>& tris) {
+    const std::uint64_t before = patch_analyses_reused();
+    analyze_patch(tris, {}, got);
+    expect_same(got, reference(tris, {}));
+    return patch_analyses_reused() - before;
+  };
+  for (std::size_t i = 0; i < near_misses.size(); ++i) {
+    SCOPED_TRACE(testing::Message() << "near miss " << i);
+    analyse(grid(6, 0.0f));
+    // The same mesh placed anew takes the grid's analysis.
+    EXPECT_EQ(analyse(grid(6, 2.5f)), 1u);
+    EXPECT_EQ(analyse(near_misses[i]), 0u);
   }
 }
 

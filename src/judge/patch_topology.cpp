@@ -84,8 +84,9 @@ constexpr std::size_t kRecent = 64;
 constexpr std::size_t kRecentMinTriangles = 8;
 struct Recent {
   std::array<PatchTopology, kRecent> topo;
-  std::array<bool, kRecent> valid{};
+  std::array<std::size_t, kRecent> triangles{};  // each slot's patch size; 0: empty
   std::size_t next = 0;  // the slot the next new size replaces
+  std::uint64_t reused = 0;
 };
 
 // Scratch space reused across calls on the same thread.
@@ -209,18 +210,27 @@ void analyze_patch(std::span<const Triangle> tris, std::span<const char> include
     return;
   }
   Recent& recent = scratch.recent;
-  std::size_t slot = recent.next;
+  const std::size_t n = tris.size();
+  std::size_t slot = kRecent;
   for (std::size_t i = 0; i < kRecent; ++i)
-    if (recent.valid[i] && recent.topo[i].vertex_id.size() == tris.size()) slot = i;
-  if (recent.valid[slot] && has_vertex_ids(tris, recent.topo[slot])) {
+    if (recent.triangles[i] == n) slot = i;
+  if (slot < kRecent && has_vertex_ids(tris, recent.topo[slot])) {
     p = recent.topo[slot];
+    ++recent.reused;
     return;
   }
   analyze(tris, include, p);
-  if (slot == recent.next) recent.next = (recent.next + 1) % kRecent;
+  if (slot == kRecent) {
+    slot = recent.next;
+    recent.next = (recent.next + 1) % kRecent;
+  }
+  // Marked empty while it is written: a copy that throws leaves no half-made entry.
+  recent.triangles[slot] = 0;
   recent.topo[slot] = p;
-  recent.valid[slot] = true;
+  recent.triangles[slot] = n;
 }
+
+std::uint64_t patch_analyses_reused() { return scratch.recent.reused; }
 
 void restrict_patch(const PatchTopology& all, std::span<const char> include, PatchTopology& p) {
   const std::size_t n = all.vertex_id.size();

@@ -42,6 +42,8 @@ struct PatchTopology {
 // of its size analysed on the thread (the same mesh placed anew) is checked against that
 // analysis and given it, instead of being analysed again.
 void analyze_patch(std::span<const Triangle> tris, std::span<const char> include, PatchTopology& out);
+// How many whole-patch analyses this thread has taken from a previous patch so far.
+std::uint64_t patch_analyses_reused();
 
 // The topology of the triangles of `all`'s patch whose `include` flag is set, from `all`
 // (no vertex is compared again): the same ids, uses counted over the included triangles
