@@ -96,9 +96,8 @@ inline bool close_to_origin(int s, int org_scale) {
 
 // Built as one prvalue, its parts initialised in place: the callers construct it where
 // it is kept (no copy of a just-written frame, whose narrow stores a wide reload would
-// stall on).
-// The offset from the origin is exact by the scales where they are close enough (nearly
-// always), by TwoSum otherwise.
+// stall on). The offset from the origin is exact by the scales where they are close
+// enough (nearly always), by TwoSum otherwise.
 inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Vec3f& p) {
   const std::uint8_t scale[3] = {float_scale(p[0]), float_scale(p[1]), float_scale(p[2])};
   bool close = true;

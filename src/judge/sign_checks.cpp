@@ -5,11 +5,6 @@
 #include "judge/exact_sign.h"
 
 namespace wtcheck {
-namespace {
-
-int sign_of(double x) { return x > 0 ? 1 : x < 0 ? -1 : 0; }
-
-}  // namespace
 
 // Edge k of a triangle (U, V, W: opposite vertex 0, 1, 2) is the directed edge from
 // vertex k+1 to vertex k+2, with value f(P, Q) = Qx Py - Qy Px on the sheared vertices.
@@ -40,10 +35,10 @@ void check_edge_signs(const EdgeSample& s, const ExactEdgeSigns& exact_signs, Si
     if (!exact) continue;  // an infinite transformed vertex: the paper assumes none
     if (*exact == 0) ++out.exact_zero_edges;
     // Claim 1: zero is allowed (a tie the products could not break), a sign is not.
-    if (single[k] != 0.0f && sign_of(single[k]) != *exact) ++out.conservative;
+    if (single[k] != 0.0f && sign_of_value(single[k]) != *exact) ++out.conservative;
     if (s.fell_back) {
-      if (sign_of(wide[k]) != *exact) ++out.fallback_wide;
-      if (sign_of(used[k]) != *exact) ++out.fallback_cast;
+      if (sign_of_value(wide[k]) != *exact) ++out.fallback_wide;
+      if (sign_of_value(used[k]) != *exact) ++out.fallback_cast;
     }
   }
 }

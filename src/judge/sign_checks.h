@@ -42,6 +42,9 @@ struct SignViolations {
   bool operator==(const SignViolations&) const = default;
 };
 
+// -1, 0 or +1 for a computed edge value (0 for a zero or a NaN).
+inline int sign_of_value(double x) { return int(x > 0) - int(x < 0); }
+
 // The single-precision value of edge k (0, 1, 2: U, V, W) before any fallback, and the
 // value the edge tests use. Read from an array, not picked by a branch on k: a mesh's
 // shared edges come in no order a predictor learns.
@@ -78,8 +81,7 @@ inline void check_shared_edge(const EdgeSample& a, int ka, const EdgeSample& b, 
   out.anticommutative += opposite ? x != -y : x != y;
   // The values the tests use: one triangle may have fallen back (for another edge) and
   // the other not, so only their signs must agree.
-  const auto sign_of = [](float f) { return int(f > 0.0f) - int(f < 0.0f); };
-  const int sx = sign_of(used_edge_value(a, ka)), sy = sign_of(used_edge_value(b, kb));
+  const int sx = sign_of_value(used_edge_value(a, ka)), sy = sign_of_value(used_edge_value(b, kb));
   out.shared_sign_mismatch += opposite ? sx != -sy : sx != sy;
 }
 
