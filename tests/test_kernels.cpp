@@ -101,7 +101,7 @@ TEST(Kernels, PluckerEdgeTestIsAntiCommutative) {
     const Ray r = ray(pt(), pt());
     const auto pr = Plucker<float>::prepare(r);
     const Vec3f p = pt(), q = pt();
-    const float a = plucker_side(pr, p, q), b = plucker_side(pr, q, p);
+    const float a = plucker_side(pr.dir, pr.moment, p, q), b = plucker_side(pr.dir, pr.moment, q, p);
     ASSERT_EQ(std::bit_cast<std::uint32_t>(a), std::bit_cast<std::uint32_t>(-b));
   }
 }

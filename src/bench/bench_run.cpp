@@ -27,8 +27,9 @@ std::optional<double> campaign_failures(const CampaignResult* c, std::string_vie
   return std::nullopt;
 }
 
-// One kernel over all of a generator's cases per iteration, through the interface the
-// campaign times (per-ray set-up, then every triangle of the case).
+// One kernel over all of a generator's cases per iteration, per-ray set-up then every
+// triangle of the case through the per-triangle test (the published forms; the campaign
+// times the batch path, whose lane screens decide most misses four at a time).
 void kernel_pairs(benchmark::State& state, const KernelInfo& k, const GeneratorCases& g, std::optional<double> failures) {
   std::vector<std::vector<std::optional<KernelHit>>> hits(g.cases.size());
   for (std::size_t i = 0; i < g.cases.size(); ++i) hits[i].resize(g.cases[i].triangles.size());

@@ -135,7 +135,8 @@ void judge_batch(const CampaignConfig& cfg, std::size_t g, std::uint64_t first, 
     KernelStats stats;
     for (std::uint64_t i = b0; i < b1; ++i) hits[i].resize(w.cases[i].triangles.size());
     const auto k0 = Clock::now();
-    for (std::uint64_t i = b0; i < b1; ++i) kern.impl->intersect(w.cases[i].ray, w.cases[i].triangles, hits[i], stats);
+    for (std::uint64_t i = b0; i < b1; ++i)
+      kern.impl->intersect_batch(w.cases[i].ray, {w.cases[i].triangles, &w.facts[i].columns()}, hits[i], stats);
     a.kernel_time[k] += seconds(Clock::now() - k0);
     a.counts[k].fallbacks += stats.fallbacks;
   }

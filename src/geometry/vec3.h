@@ -1,4 +1,5 @@
-// A three-component vector, indexable by axis so that kernels can permute axes.
+// A three-component vector, indexable by axis so that kernels can permute axes. `T` may
+// be a lane type (geometry/lanes.h): the arithmetic below is then done lane by lane.
 #pragma once
 
 #include <cmath>
@@ -7,7 +8,7 @@ namespace wtcheck {
 
 template <class T>
 struct Vec3 {
-  T v[3] = {T(0), T(0), T(0)};
+  T v[3] = {};  // zeros (value-initialised, so that lane types work too)
 
   constexpr Vec3() = default;
   constexpr Vec3(T x, T y, T z) : v{x, y, z} {}

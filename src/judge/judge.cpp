@@ -12,12 +12,15 @@ void CaseFacts::classify(const Case& c, oracle::Stats& stats) {
   oracle::classify_each(c.ray, c.triangles, ids, oracle_, stats);
 }
 
-void CaseFacts::build_context(const Case& c) { finish_case_context(c.triangles, oracle_, context_); }
+void CaseFacts::build_context(const Case& c) {
+  finish_case_context(c.triangles, oracle_, context_);
+  columns_.assign(c.triangles);
+}
 
 void Judge::start(const Case& c, const CaseFacts& facts) {
   case_ = &c;
   facts_ = &facts;
-  metamorphic_.start(c);
+  metamorphic_.start(c, facts.columns());
   signs_.clear();
 }
 
@@ -85,7 +88,7 @@ Judgement Judge::run(const KernelInfo& kernel, const Case& c, const CaseFacts& f
   std::vector<std::optional<KernelHit>>& hits = hits_out ? *hits_out : hits_;
   hits.assign(c.triangles.size(), std::nullopt);
   KernelStats stats;
-  kernel.impl->intersect(c.ray, c.triangles, hits, stats);
+  kernel.impl->intersect_batch(c.ray, {c.triangles, &facts.columns()}, hits, stats);
   Judgement j = judge(kernel, c, facts, hits);
   j.counts.fallbacks += stats.fallbacks;
   return j;

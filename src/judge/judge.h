@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "geometry/case.h"
+#include "geometry/triangle_columns.h"
 #include "judge/counts.h"
 #include "judge/failure_kinds.h"
 #include "judge/metamorphic.h"
@@ -46,10 +47,13 @@ class CaseFacts {
 
   std::span<const oracle::PairResult> oracle() const { return oracle_; }
   const CaseContext& context() const { return context_; }
+  // The case's triangles by columns, for the kernels' lane screens (made with the context).
+  const TriangleColumns& columns() const { return columns_.columns(); }
 
  private:
   std::vector<oracle::PairResult> oracle_;
   CaseContext context_;
+  TriangleColumnStore columns_;
 };
 
 // One kernel on one case.

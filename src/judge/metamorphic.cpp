@@ -35,8 +35,13 @@ std::string_view to_string(Relation r) {
   return names[int(r)];
 }
 
-void MetamorphicChecker::start(const Case& c) {
+void MetamorphicChecker::start(const Case& c, const TriangleColumns& columns) {
   case_ = &c;
+  // The same transformations of the columns: vertex v of the copy is vertex from[v].
+  columns_ = columns;
+  cyclic_columns_ = columns.with_vertices(1, 2, 0);
+  winding_columns_ = columns.with_vertices(0, 2, 1);
+  relabel_columns_ = columns.with_axes(2, 0, 1);
   const std::size_t n = c.triangles.size();
   cyclic_.resize(n);
   winding_.resize(n);
@@ -83,21 +88,23 @@ MetamorphicResult MetamorphicChecker::check_relations(const KernelInfo& kernel,
   };
   out_.resize(n);
   KernelStats stats;
-  auto run = [&](const Ray& ray, const std::vector<Triangle>& tris) { kernel.impl->intersect(ray, tris, out_, stats); };
+  auto run = [&](const Ray& ray, const std::vector<Triangle>& tris, const TriangleColumns& columns) {
+    kernel.impl->intersect_batch(ray, {tris, &columns}, out_, stats);
+  };
 
   // The decisions alone.
   const auto decisions = [&](std::size_t i) { return hits[i].has_value() != out_[i].has_value(); };
-  run(c.ray, cyclic_);
+  run(c.ray, cyclic_, cyclic_columns_);
   record(Relation::cyclic, compare(n, in_band, decisions));
 
   if (!kernel.culls_backfaces) {
-    run(c.ray, winding_);
+    run(c.ray, winding_, winding_columns_);
     record(Relation::winding, compare(n, in_band, decisions));
   }
 
   if (scaled_ray_) {
     const float s = scale_;
-    kernel.impl->intersect(*scaled_ray_, c.triangles, out_, stats);
+    kernel.impl->intersect_batch(*scaled_ray_, {c.triangles, &columns_}, out_, stats);
     record(Relation::scale, compare(n, in_band, [&](std::size_t i) {
              if (decisions(i)) return true;
              if (!hits[i] || !std::isfinite(hits[i]->t) || !std::isfinite(out_[i]->t)) return false;
@@ -105,7 +112,7 @@ MetamorphicResult MetamorphicChecker::check_relations(const KernelInfo& kernel,
            }));
   }
 
-  run(relabel_ray_, relabel_);
+  run(relabel_ray_, relabel_, relabel_columns_);
   record(Relation::relabel, compare(n, in_band, [&](std::size_t i) {
            if (decisions(i)) return true;
            if (!hits[i]) return false;

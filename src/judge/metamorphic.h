@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "geometry/case.h"
+#include "geometry/triangle_columns.h"
 #include "kernels/registry.h"
 
 namespace wtcheck {
@@ -36,8 +37,9 @@ struct MetamorphicResult {
 // judged on it (check_relations).
 class MetamorphicChecker {
  public:
-  // Makes the transformed copies of `c`, which must outlive the calls that follow.
-  void start(const Case& c);
+  // Makes the transformed copies of `c`, which must outlive the calls that follow, as
+  // lists and as views of `columns` (the case's triangles by columns, which must too).
+  void start(const Case& c, const TriangleColumns& columns);
   // `hits`: the kernel's answers on the case; `in_band[i]`: whether triangle i's pair is in
   // band for this kernel.
   MetamorphicResult check_relations(const KernelInfo& kernel, std::span<const std::optional<KernelHit>> hits,
@@ -46,6 +48,7 @@ class MetamorphicChecker {
  private:
   const Case* case_ = nullptr;
   std::vector<Triangle> cyclic_, winding_, relabel_;
+  TriangleColumns columns_, cyclic_columns_, winding_columns_, relabel_columns_;
   Ray relabel_ray_;
   // The direction scaled by a power of two when the scaled ray is exact (the range scaled too).
   std::optional<Ray> scaled_ray_;

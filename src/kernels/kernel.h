@@ -2,6 +2,8 @@
 // kernel: per-ray set-up once, then the per-triangle test for each triangle.
 #pragma once
 
+#include <bit>
+#include <concepts>
 #include <cstdint>
 #include <new>
 #include <optional>
@@ -9,8 +11,10 @@
 #include <type_traits>
 #include <utility>
 
+#include "geometry/lanes.h"
 #include "geometry/ray.h"
 #include "geometry/triangle.h"
+#include "geometry/triangle_columns.h"
 
 namespace wtcheck {
 
@@ -26,6 +30,7 @@ struct KernelHit {
 // Counters a kernel updates while it runs.
 struct KernelStats {
   std::uint64_t fallbacks = 0;  // times the higher-precision edge fallback ran
+  std::uint64_t screened = 0;   // triangles a lane screen rejected (intersect_batch)
 };
 
 // Type-erased storage for a kernel's per-ray set-up, so that a traversal can prepare
@@ -40,6 +45,13 @@ class Kernel {
   // Tests `ray` against every triangle of `tris`, writing one result per triangle.
   virtual void intersect(const Ray& ray, std::span<const Triangle> tris,
                          std::span<std::optional<KernelHit>> out, KernelStats& stats) const = 0;
+  // The same on a batch: the answers are intersect()'s on `batch.triangles`, bit for bit
+  // (a NaN's payload aside, which the compiler need not keep); a kernel may use
+  // `batch.columns` (when given) to screen several triangles at once.
+  virtual void intersect_batch(const Ray& ray, const TriangleBatch& batch, std::span<std::optional<KernelHit>> out,
+                               KernelStats& stats) const {
+    intersect(ray, batch.triangles, out, stats);
+  }
   // Per-ray set-up into `p`; then per-triangle tests; `set_tfar` narrows the range
   // (a traversal looking for the closest hit).
   virtual void prepare(const Ray& ray, PreparedRay& p) const = 0;
@@ -47,8 +59,18 @@ class Kernel {
   virtual void set_tfar(PreparedRay& p, float tfar) const = 0;
 };
 
+// An algorithm's lane screen: `Algo::rejected_lanes(prepared, columns, i)` has bit l set
+// when `Algo::intersect` surely returns no hit for triangle i + l (l below lanes::kLanes),
+// decided from the values the per-triangle test computes, computed lane by lane.
+template <class Algo, class Pre>
+concept HasLaneScreen = requires(const Pre& p, const TriangleColumns& c, std::size_t i) {
+  { Algo::rejected_lanes(p, c, i) } -> std::same_as<unsigned>;
+};
+
 // Adapts an algorithm `Algo` with `Algo::prepare(ray)` (per-ray set-up) and
-// `Algo::intersect(prepared, tri, stats)` (per-triangle test) to `Kernel`.
+// `Algo::intersect(prepared, tri, stats)` (per-triangle test) to `Kernel`; with a lane
+// screen, a batch's triangles go to the per-triangle test only where the screen does not
+// reject them.
 template <class Algo>
 class KernelAdapter final : public Kernel {
   using Pre = decltype(Algo::prepare(std::declval<const Ray&>()));
@@ -60,6 +82,26 @@ class KernelAdapter final : public Kernel {
                  std::span<std::optional<KernelHit>> out, KernelStats& stats) const override {
     const auto prepared = Algo::prepare(ray);
     for (std::size_t i = 0; i < tris.size(); ++i) out[i] = Algo::intersect(prepared, tris[i], stats);
+  }
+  void intersect_batch(const Ray& ray, const TriangleBatch& batch, std::span<std::optional<KernelHit>> out,
+                       KernelStats& stats) const override {
+    if constexpr (HasLaneScreen<Algo, Pre>) {
+      if (batch.columns) {
+        const auto prepared = Algo::prepare(ray);
+        const std::span<const Triangle> tris = batch.triangles;
+        constexpr std::size_t L = lanes::kLanes;
+        std::size_t i = 0;
+        for (; i + L <= tris.size(); i += L) {
+          const unsigned rejected = Algo::rejected_lanes(prepared, *batch.columns, i);
+          stats.screened += unsigned(std::popcount(rejected));
+          for (std::size_t l = 0; l < L; ++l)
+            out[i + l] = (rejected >> l) & 1u ? std::nullopt : Algo::intersect(prepared, tris[i + l], stats);
+        }
+        for (; i < tris.size(); ++i) out[i] = Algo::intersect(prepared, tris[i], stats);
+        return;
+      }
+    }
+    intersect(ray, batch.triangles, out, stats);
   }
   void prepare(const Ray& ray, PreparedRay& p) const override { new (p.bytes) Pre(Algo::prepare(ray)); }
   std::optional<KernelHit> test(const PreparedRay& p, const Triangle& tri, KernelStats& stats) const override {

@@ -5,11 +5,15 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <optional>
+#include <type_traits>
 
+#include "geometry/lanes.h"
 #include "geometry/ray.h"
 #include "geometry/shear_axes.h"
 #include "geometry/triangle.h"
+#include "geometry/triangle_columns.h"
 #include "kernels/kernel.h"
 #include "geometry/one_branch.h"
 
@@ -72,6 +76,35 @@ struct WatertightEdges {
   Real U, V, W;                  // what the edge tests use
 };
 
+// The steps of the 2D stage, for one value or for lanes of them (geometry/lanes.h).
+// A coordinate of a vertex relative to the origin, sheared: x - S z.
+template <class T, class S>
+[[gnu::always_inline]] inline T sheared(T x, T z, S s) {
+  return x - s * z;
+}
+// The edge function of the directed edge p -> q at the origin: p.x q.y - p.y q.x
+// (U: C -> B, V: A -> C, W: B -> A).
+template <class T>
+[[gnu::always_inline]] inline T edge_value(T px, T py, T qx, T qy) {
+  return px * qy - py * qx;
+}
+// Whether an edge value is exactly zero (the fallback's condition).
+template <class T>
+[[gnu::always_inline]] inline auto any_zero(T U, T V, T W) {
+  return (U == 0) | (V == 0) | (W == 0);
+}
+// The edge tests' rejection: a zero edge value counts as inside, on both sides of the
+// triangle; front faces only (`Cull`) reject any negative value.
+template <bool Cull, class T>
+[[gnu::always_inline]] inline auto edge_test_rejects(T U, T V, T W) {
+  const auto any_negative = (U < 0) | (V < 0) | (W < 0);
+  if constexpr (Cull) {
+    return any_negative;
+  } else {
+    return any_negative & ((U > 0) | (V > 0) | (W > 0));
+  }
+}
+
 template <class Real, bool Fallback>
 [[gnu::always_inline]] inline WatertightEdges<Real> watertight_edges(const WatertightRay<Real>& r, const Triangle& tri, KernelStats& stats) {
   using Wide = typename WiderThan<Real>::type;
@@ -84,19 +117,19 @@ template <class Real, bool Fallback>
   e.Bk = relative(tri[1]);
   e.Ck = relative(tri[2]);
   // Shear and scale of the vertices.
-  e.Ax = e.Ak[0] - r.Sx * e.Ak[2];
-  e.Ay = e.Ak[1] - r.Sy * e.Ak[2];
-  e.Bx = e.Bk[0] - r.Sx * e.Bk[2];
-  e.By = e.Bk[1] - r.Sy * e.Bk[2];
-  e.Cx = e.Ck[0] - r.Sx * e.Ck[2];
-  e.Cy = e.Ck[1] - r.Sy * e.Ck[2];
+  e.Ax = sheared(e.Ak[0], e.Ak[2], r.Sx);
+  e.Ay = sheared(e.Ak[1], e.Ak[2], r.Sy);
+  e.Bx = sheared(e.Bk[0], e.Bk[2], r.Sx);
+  e.By = sheared(e.Bk[1], e.Bk[2], r.Sy);
+  e.Cx = sheared(e.Ck[0], e.Ck[2], r.Sx);
+  e.Cy = sheared(e.Ck[1], e.Ck[2], r.Sy);
   // Scaled barycentric coordinates (2D edge functions).
-  e.U = e.U0 = e.Cx * e.By - e.Cy * e.Bx;
-  e.V = e.V0 = e.Ax * e.Cy - e.Ay * e.Cx;
-  e.W = e.W0 = e.Bx * e.Ay - e.By * e.Ax;
+  e.U = e.U0 = edge_value(e.Cx, e.Cy, e.Bx, e.By);
+  e.V = e.V0 = edge_value(e.Ax, e.Ay, e.Cx, e.Cy);
+  e.W = e.W0 = edge_value(e.Bx, e.By, e.Ax, e.Ay);
   // Fall back to the wider type, where each product is exact, when an edge is exactly 0.
   if constexpr (Fallback) {
-    if (one_branch((e.U0 == Real(0)) | (e.V0 == Real(0)) | (e.W0 == Real(0)))) {
+    if (one_branch(any_zero(e.U0, e.V0, e.W0))) {
       ++stats.fallbacks;
       e.fell_back = true;
       e.Uw = Wide(e.Cx) * Wide(e.By) - Wide(e.Cy) * Wide(e.Bx);
@@ -133,15 +166,8 @@ template <class S, class Real>
 // The decision after the 2D stage: the edge tests, then `watertight_finish`.
 template <class S, bool Cull, class Real>
 [[gnu::always_inline]] inline std::optional<KernelHit> watertight_decide(S U, S V, S W, Real Az, Real Bz, Real Cz, S Sz, S tnear, S tfar) {
-  // Edge tests: a zero edge value counts as inside, on both sides of the triangle; one
-  // branch decides (most pairs are misses).
-  const bool any_negative = (U < S(0)) | (V < S(0)) | (W < S(0));
-  if constexpr (Cull) {
-    if (one_branch(any_negative)) return std::nullopt;
-  } else {
-    const bool any_positive = (U > S(0)) | (V > S(0)) | (W > S(0));
-    if (one_branch(any_negative & any_positive)) return std::nullopt;
-  }
+  // Edge tests; one branch decides (most pairs are misses).
+  if (one_branch(bool(edge_test_rejects<Cull>(U, V, W)))) return std::nullopt;
   return watertight_finish(U, V, W, Az, Bz, Cz, Sz, tnear, tfar);
 }
 
@@ -169,9 +195,38 @@ template <class Real, bool Cull, FallbackMode Mode>
   return watertight_decide<Real, Cull>(e.U, e.V, e.W, Az, Bz, Cz, r.Sz, r.tnear, r.tfar);
 }
 
+// The 2D stage and the edge tests on four triangles at once: bit l is set when triangle
+// i + l is rejected by edge values that are all nonzero (`Fallback`: a zero one would be
+// computed again in the wider type), or by any values (no fallback). The lanes compute
+// exactly what watertight_edges computes.
+template <bool Cull, bool Fallback>
+[[gnu::always_inline]] inline unsigned watertight_rejected_lanes(const WatertightRay<float>& r, const TriangleColumns& t,
+                                                                std::size_t i) {
+  using lanes::F4;
+  F4 x[3], y[3];
+  for (int v = 0; v < 3; ++v) {
+    // The vertex relative to the ray origin, in the shear's axis order, then sheared.
+    const F4 px = lanes::load<F4>(t.c[v][r.kx] + i) - r.org_k[0];
+    const F4 py = lanes::load<F4>(t.c[v][r.ky] + i) - r.org_k[1];
+    const F4 pz = lanes::load<F4>(t.c[v][r.kz] + i) - r.org_k[2];
+    x[v] = sheared(px, pz, r.Sx);
+    y[v] = sheared(py, pz, r.Sy);
+  }
+  const F4 U = edge_value(x[2], y[2], x[1], y[1]);
+  const F4 V = edge_value(x[0], y[0], x[2], y[2]);
+  const F4 W = edge_value(x[1], y[1], x[0], y[0]);
+  if constexpr (Fallback) return lanes::lane_bits(edge_test_rejects<Cull>(U, V, W) & lanes::negate(any_zero(U, V, W)));
+  return lanes::lane_bits(edge_test_rejects<Cull>(U, V, W));
+}
+
 template <class Real, bool Cull, FallbackMode Mode>
 struct Watertight {
   static WatertightRay<Real> prepare(const Ray& ray) { return watertight_prepare<Real>(ray); }
+  static unsigned rejected_lanes(const WatertightRay<Real>& r, const TriangleColumns& t, std::size_t i)
+    requires std::is_same_v<Real, float>
+  {
+    return watertight_rejected_lanes<Cull, Mode != FallbackMode::none>(r, t, i);
+  }
   static std::optional<KernelHit> intersect(const WatertightRay<Real>& r, const Triangle& tri,
                                             KernelStats& stats) {
     return watertight_intersect<Real, Cull, Mode>(r, tri, stats);

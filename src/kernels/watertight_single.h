@@ -6,6 +6,7 @@
 #pragma once
 
 #include <optional>
+#include <type_traits>
 
 #include "geometry/ray.h"
 #include "geometry/triangle.h"
@@ -67,6 +68,12 @@ template <class Real, bool Cull>
 template <class Real, bool Cull>
 struct WatertightSingle {
   static WatertightRay<Real> prepare(const Ray& ray) { return watertight_prepare<Real>(ray); }
+  // Nonzero edge values decide as the paper's kernel with a fallback does.
+  static unsigned rejected_lanes(const WatertightRay<Real>& r, const TriangleColumns& t, std::size_t i)
+    requires std::is_same_v<Real, float>
+  {
+    return watertight_rejected_lanes<Cull, true>(r, t, i);
+  }
   static std::optional<KernelHit> intersect(const WatertightRay<Real>& r, const Triangle& tri, KernelStats& stats) {
     return watertight_single_intersect<Real, Cull>(r, tri, stats);
   }

@@ -1,0 +1,68 @@
+// Lanes of float or double in the compiler's vector extension (16 bytes, the width every
+// x86-64 has), for the kernels' lane-parallel screens. Each lane's arithmetic is the IEEE operation of the scalar code
+// (no contraction: the pinned build's -ffp-contract=off holds for vector code too), so a
+// value computed in a lane has the bits the scalar code gives it. Comparisons give a mask
+// (all bits set in a lane where true), which `lane_bits` turns into four bits.
+#pragma once
+
+#include <cstddef>
+#include <cstring>
+#include <type_traits>
+
+namespace wtcheck::lanes {
+
+// Triangles a screen decides at once.
+inline constexpr int kLanes = 4;
+
+using F4 = float __attribute__((vector_size(16)));   // four floats
+using D2 = double __attribute__((vector_size(16)));  // two doubles: a screen in double runs twice
+using M4 = decltype(F4{} < F4{});                   // the mask of an F4 comparison
+using M2 = decltype(D2{} < D2{});                   // the mask of a D2 comparison
+
+// Consecutive floats from `p`, no alignment needed: four, or two widened to double.
+template <class L>
+[[gnu::always_inline]] inline L load(const float* p) {
+  if constexpr (std::is_same_v<L, F4>) {
+    F4 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  } else {
+    return D2{double(p[0]), double(p[1])};
+  }
+}
+// Lanes in a value of lane type L.
+template <class L>
+inline constexpr int kWidth = int(sizeof(L) / sizeof(L{}[0]));
+
+// The same value in every lane (no arithmetic: -0 stays -0).
+template <class L, class S>
+[[gnu::always_inline]] inline L splat(S x) {
+  L v;
+  for (int i = 0; i < kWidth<L>; ++i) v[i] = x;
+  return v;
+}
+// Lane i of a mask as bit i.
+[[gnu::always_inline]] inline unsigned lane_bits(M4 m) {
+#if defined(__SSE__)
+  return unsigned(__builtin_ia32_movmskps(F4(m)));
+#else
+  unsigned b = 0;
+  for (int i = 0; i < 4; ++i) b |= unsigned(m[i] != 0) << i;
+  return b;
+#endif
+}
+[[gnu::always_inline]] inline unsigned lane_bits(M2 m) {
+#if defined(__SSE2__)
+  return unsigned(__builtin_ia32_movmskpd(D2(m)));
+#else
+  return unsigned(m[0] != 0) | unsigned(m[1] != 0) << 1;
+#endif
+}
+
+// Logical not of a comparison's result, for a bool (or bool & bool) and for a mask alike.
+[[gnu::always_inline]] inline bool negate(bool b) { return !b; }
+[[gnu::always_inline]] inline bool negate(int b) { return !b; }
+[[gnu::always_inline]] inline M4 negate(M4 m) { return ~m; }
+[[gnu::always_inline]] inline M2 negate(M2 m) { return ~m; }
+
+}  // namespace wtcheck::lanes
