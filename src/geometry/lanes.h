@@ -59,6 +59,14 @@ template <class L, class S>
 #endif
 }
 
+// The bits set among the low four (a table: std::popcount is a library call on the
+// baseline x86-64, which has no popcnt instruction).
+static_assert(kLanes == 4);
+[[gnu::always_inline]] inline unsigned count(unsigned bits) {
+  constexpr unsigned char kCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
+  return kCount[bits & 15u];
+}
+
 // Logical not of a comparison's result, for a bool (or bool & bool) and for a mask alike.
 [[gnu::always_inline]] inline bool negate(bool b) { return !b; }
 [[gnu::always_inline]] inline bool negate(int b) { return !b; }

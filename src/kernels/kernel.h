@@ -2,7 +2,6 @@
 // kernel: per-ray set-up once, then the per-triangle test for each triangle.
 #pragma once
 
-#include <bit>
 #include <concepts>
 #include <cstdint>
 #include <new>
@@ -93,7 +92,7 @@ class KernelAdapter final : public Kernel {
         std::size_t i = 0;
         for (; i + L <= tris.size(); i += L) {
           const unsigned rejected = Algo::rejected_lanes(prepared, *batch.columns, i);
-          stats.screened += unsigned(std::popcount(rejected));
+          stats.screened += lanes::count(rejected);
           for (std::size_t l = 0; l < L; ++l)
             out[i + l] = (rejected >> l) & 1u ? std::nullopt : Algo::intersect(prepared, tris[i + l], stats);
         }
