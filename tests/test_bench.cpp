@@ -120,7 +120,10 @@ TEST_F(Bench, MeasuresEverythingAndPricesEachGuaranteeWithTheCampaignsFailures) 
   std::vector<std::string> expected;
   for (const wtcheck::GeneratorInfo& g : wtcheck::all_generators()) {
     const std::string gn(g.name);
-    for (const wtcheck::KernelInfo& k : wtcheck::all_kernels()) expected.push_back("kernel/" + std::string(k.name) + "/" + gn);
+    for (const wtcheck::KernelInfo& k : wtcheck::all_kernels()) {
+      expected.push_back("kernel/" + std::string(k.name) + "/" + gn);
+      expected.push_back("kernel_batch/" + std::string(k.name) + "/" + gn);
+    }
     expected.push_back("oracle/" + gn);
     expected.push_back("cgal_do_intersect/" + gn);
   }
@@ -141,6 +144,10 @@ TEST_F(Bench, MeasuresEverythingAndPricesEachGuaranteeWithTheCampaignsFailures) 
   for (const json& b : bench.at("benchmarks")) {
     if (b.at("run_name") == "kernel/watertight/tiny_far" || b.at("run_name") == "trace/watertight+conservative/Sphere40k") {
       EXPECT_TRUE(b.contains("fallbacks_per_M_tests")) << b.dump();
+    }
+    // The batch path's screens reject most of closed_small's pairs.
+    if (b.at("run_name") == "kernel_batch/watertight/closed_small" && b.value("aggregate_name", "") == "median") {
+      EXPECT_GT(b.at("screened_per_M_tests").get<double>(), 500000.0) << b.dump();
     }
   }
 
@@ -201,6 +208,9 @@ TEST_F(Bench, MeasuresEverythingAndPricesEachGuaranteeWithTheCampaignsFailures) 
   EXPECT_TRUE(std::regex_search(md, std::regex("`watertight` at most 1\\.05x.*\\*\\*(met|not met)\\*\\*"))) << md;
   EXPECT_TRUE(std::regex_search(md, std::regex("oracle at least 8x faster.*\\*\\*(met|not met)\\*\\*"))) << md;
   EXPECT_TRUE(std::regex_search(md, std::regex("oracle at least 2x faster.*on `random` \\|.*\\*\\*(met|not met)\\*\\*")))
+      << md;
+  // The batch path against the per-triangle test: a row per kernel.
+  EXPECT_EQ(table_after(md, "## The batch path against the per-triangle test").size(), 1 + wtcheck::all_kernels().size())
       << md;
   // The rays/s table has every tracer relative to embree_robust, and the build is recorded.
   const auto rays = table_after(md, "## Rays per second relative to `embree_robust`");

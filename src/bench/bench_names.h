@@ -13,6 +13,13 @@ inline std::string kernel_bench_name(std::string_view kernel, std::string_view g
   s.append(kernel).append("/").append(generator);
   return s;
 }
+// The same through the batch path the campaign times (Kernel::intersect_batch with the
+// cases' columns: the lane screens, then the per-triangle test where they do not reject).
+inline std::string kernel_batch_bench_name(std::string_view kernel, std::string_view generator) {
+  std::string s = "kernel_batch/";
+  s.append(kernel).append("/").append(generator);
+  return s;
+}
 // The exact oracle (oracle::classify) and the CGAL baseline on the same pairs.
 inline std::string oracle_bench_name(std::string_view generator) {
   std::string s = "oracle/";

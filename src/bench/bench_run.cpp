@@ -46,6 +46,22 @@ void kernel_pairs(benchmark::State& state, const KernelInfo& k, const GeneratorC
   if (failures) state.counters["failures_per_M_pairs"] = *failures;
 }
 
+// The same kernel through the batch path the campaign times.
+void kernel_batch_pairs(benchmark::State& state, const KernelInfo& k, const GeneratorCases& g) {
+  std::vector<std::vector<std::optional<KernelHit>>> hits(g.cases.size());
+  for (std::size_t i = 0; i < g.cases.size(); ++i) hits[i].resize(g.cases[i].triangles.size());
+  KernelStats stats;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < g.cases.size(); ++i)
+      k.impl->intersect_batch(g.cases[i].ray, {g.cases[i].triangles, &g.columns[i].columns()}, hits[i], stats);
+    benchmark::ClobberMemory();
+  }
+  const double tests = double(state.iterations()) * double(g.pairs);
+  state.SetItemsProcessed(std::int64_t(tests));
+  state.counters["pairs"] = double(g.pairs);
+  state.counters["screened_per_M_tests"] = per_million(double(stats.screened), tests);
+}
+
 void oracle_pairs(benchmark::State& state, const GeneratorCases& g) {
   oracle::Stats stats;
   for (auto _ : state)
@@ -129,6 +145,8 @@ std::string run_benchmarks(const RunInputs& in, const RunOptions& opt) {
       const auto failures = campaign_failures(in.campaign, k->name, g.generator->name);
       configure(benchmark::RegisterBenchmark(kernel_bench_name(k->name, g.generator->name).c_str(),
                                              [k, &g, failures](benchmark::State& st) { kernel_pairs(st, *k, g, failures); }));
+      configure(benchmark::RegisterBenchmark(kernel_batch_bench_name(k->name, g.generator->name).c_str(),
+                                             [k, &g](benchmark::State& st) { kernel_batch_pairs(st, *k, g); }));
     }
     configure(benchmark::RegisterBenchmark(oracle_bench_name(g.generator->name).c_str(),
                                            [&g](benchmark::State& st) { oracle_pairs(st, g); }));

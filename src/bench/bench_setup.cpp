@@ -21,10 +21,12 @@ GeneratorCases make_cases(const GeneratorInfo& g, std::uint64_t seed, std::uint6
   GeneratorCases out;
   out.generator = &g;
   out.cases.resize(count);
+  out.columns.resize(count);
   oracle::Stats stats;
   for (std::uint64_t i = 0; i < count; ++i) {
     Case& c = out.cases[i];
     g.fill(seed, i, c);
+    out.columns[i].assign(c.triangles);
     out.pairs += c.triangles.size();
     for (const Triangle& t : c.triangles)
       out.cgal_disagreements += oracle::is_hit(oracle::classify(c.ray, t, stats).category) != cgal_do_intersect(c.ray, t);

@@ -13,6 +13,7 @@
 #include "geometry/indexed_mesh.h"
 #include "generators/generator.h"
 #include "geometry/case.h"
+#include "geometry/triangle_columns.h"
 #include "kernels/registry.h"
 #include "scene/tracer.h"
 
@@ -25,6 +26,7 @@ inline constexpr const char* kReferenceTracer = "embree_robust";
 struct GeneratorCases {
   const GeneratorInfo* generator = nullptr;
   std::vector<Case> cases;    // case i is generator->fill(seed, i)
+  std::vector<TriangleColumnStore> columns;  // case i's triangles by columns
   std::uint64_t pairs = 0;    // triangles over all cases
   // Pairs where CGAL::do_intersect and the oracle's hit/miss differ (the baseline ignores
   // the ray's range and rounds org + dir; see oracle/cgal_baseline.h).

@@ -176,8 +176,8 @@ std::string cost_markdown(const CostInputs& in) {
       "Method: one process, single-threaded benchmarks, {} repetitions of at least {} s each, the repetitions of all "
       "benchmarks shuffled together (random interleaving); each figure is the median over repetitions of CPU "
       "time per item. A kernel's time per pair is one pass over all {} cases of a generator (seed {}, the "
-      "campaign's cases) through the kernel interface the campaign times (per-ray set-up, then every triangle of "
-      "the case), divided by the pairs. Speeds are ratios of figures measured side by side in this run; absolute "
+      "campaign's cases) through the per-triangle test (per-ray set-up, then every triangle of the case), divided by "
+      "the pairs; the batch path the campaign times (lane screens first) has its own section. Speeds are ratios of figures measured side by side in this run; absolute "
       "times are listed last and are noise on a shared machine. Failures are false negatives plus cracks from "
       "`run_campaign` on the same cases in the same run.\n",
       in.repetitions, in.min_time, in.cases, in.seed);
@@ -284,6 +284,22 @@ std::string cost_markdown(const CostInputs& in) {
     md += fmt::format("| {} | {} |", k, ratio(gm[k]));
     for (const auto& r : ratios[k]) md += fmt::format(" {} |", ratio(r));
     md += "\n";
+  }
+  md += "\n## The batch path against the per-triangle test\n\n"
+        "The campaign runs each kernel through its batch path: a lane screen decides four triangles at once from "
+        "the cases' triangles by columns, and the per-triangle test runs only where the screen does not reject "
+        "(kernels without a screen run the per-triangle test alone). The answers are the same; the speed-up is the "
+        "per-triangle test's time over the batch path's, on the same cases in this run.\n\n";
+  header_row(md, "kernel", in.generators, true);
+  for (const std::string& k : in.kernels) {
+    std::vector<double> ok;
+    std::string cells;
+    for (const std::string& g : in.generators) {
+      const auto r = L.time_ratio(kernel_bench_name(k, g), kernel_batch_bench_name(k, g));
+      if (r) ok.push_back(*r);
+      cells += fmt::format(" {} |", ratio(r));
+    }
+    md += fmt::format("| {} | {} |{}\n", k, ratio(ok.size() == G ? geomean(ok) : std::nullopt), cells);
   }
   md += "\n## False negatives + cracks per million pairs, per generator\n\n";
   header_row(md, "kernel", in.generators, false);

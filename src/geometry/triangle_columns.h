@@ -37,6 +37,13 @@ struct TriangleColumns {
 // Owns the columns of a list of triangles; reused from case to case.
 class TriangleColumnStore {
  public:
+  TriangleColumnStore() = default;
+  // The view points into the store's own data: a move keeps it valid, a copy would not.
+  TriangleColumnStore(const TriangleColumnStore&) = delete;
+  TriangleColumnStore& operator=(const TriangleColumnStore&) = delete;
+  TriangleColumnStore(TriangleColumnStore&&) = default;
+  TriangleColumnStore& operator=(TriangleColumnStore&&) = default;
+
   void assign(std::span<const Triangle> tris) {
     const std::size_t n = tris.size();
     data_.resize(9 * n);

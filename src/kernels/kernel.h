@@ -85,7 +85,7 @@ class KernelAdapter final : public Kernel {
   void intersect_batch(const Ray& ray, const TriangleBatch& batch, std::span<std::optional<KernelHit>> out,
                        KernelStats& stats) const override {
     if constexpr (HasLaneScreen<Algo, Pre>) {
-      if (batch.columns) {
+      if (batch.columns && batch.triangles.size() >= lanes::kLanes) {
         const auto prepared = Algo::prepare(ray);
         const std::span<const Triangle> tris = batch.triangles;
         constexpr std::size_t L = lanes::kLanes;
