@@ -17,6 +17,7 @@
 #include "generators/generator.h"
 #include "generators/rng.h"
 #include "geometry/triangle_columns.h"
+#include "judge/judge.h"
 #include "kernels/registry.h"
 
 namespace wtcheck {
@@ -24,7 +25,7 @@ namespace {
 
 struct Comparison {
   std::size_t pairs = 0, mismatches = 0;
-  std::uint64_t screened = 0;
+  std::uint64_t screened = 0, fallbacks = 0;
   std::string first;
 };
 
@@ -59,6 +60,7 @@ void compare(const Kernel& k, const Ray& ray, std::span<const Triangle> tris, co
   k.intersect_batch(ray, {tris, &columns}, batch, batch_stats);
   out.pairs += tris.size();
   out.screened += batch_stats.screened;
+  out.fallbacks += list_stats.fallbacks;
   for (std::size_t i = 0; i < tris.size(); ++i) {
     if (same(list[i], batch[i])) continue;
     if (out.mismatches++ == 0) out.first = describe(ray, tris[i], list[i].has_value(), batch[i].has_value());
@@ -129,7 +131,10 @@ std::vector<Case> cases() {
     Case c;
     c.ray.org = Vec3f(special(r), special(r), special(r));
     c.ray.dir = Vec3f(special(r), special(r), special(r));
-    if (i % 3 == 0) c.ray.tnear = 0.5f, c.ray.tfar = 4.0f;
+    // Ranges: the default, a finite one, an empty one, and special values at either end.
+    if (i % 5 == 1) c.ray.tnear = 0.5f, c.ray.tfar = 4.0f;
+    if (i % 5 == 2) c.ray.tnear = 4.0f, c.ray.tfar = 0.5f;
+    if (i % 5 == 3) c.ray.tnear = special(r), c.ray.tfar = special(r);
     const int n = int(r.integer(4, 23));
     for (int t = 0; t < n; ++t) {
       Triangle tri;
@@ -152,6 +157,69 @@ TEST(LaneScreens, BatchAnswersAreTheListAnswers) {
     for (const Case& c : test_cases()) compare_case(*k.impl, c, cmp);
     EXPECT_EQ(cmp.mismatches, 0u) << k.name << ": first at " << cmp.first;
     EXPECT_GT(cmp.pairs, 100000u) << k.name;
+    // The fallback counts compared are not all zero.
+    if (k.name == "watertight") {
+      EXPECT_GT(cmp.fallbacks, 1000u);
+    }
+  }
+}
+
+// A kernel without a batch path of its own: intersect_batch is the per-triangle path.
+class ListOnly final : public Kernel {
+ public:
+  explicit ListOnly(const Kernel& inner) : inner_(inner) {}
+  void intersect(const Ray& ray, std::span<const Triangle> tris, std::span<std::optional<KernelHit>> out,
+                 KernelStats& stats) const override {
+    inner_.intersect(ray, tris, out, stats);
+  }
+  void prepare(const Ray& ray, PreparedRay& p) const override { inner_.prepare(ray, p); }
+  std::optional<KernelHit> test(const PreparedRay& p, const Triangle& tri, KernelStats& stats) const override {
+    return inner_.test(p, tri, stats);
+  }
+  void set_tfar(PreparedRay& p, float tfar) const override { inner_.set_tfar(p, tfar); }
+
+ private:
+  const Kernel& inner_;
+};
+
+// What a case file may hold (and so what the oracle takes): finite points and directions,
+// 0 <= tnear < tfar, tfar possibly infinite.
+bool judgeable(const Case& c) {
+  bool ok = all_finite(c.ray.org) && all_finite(c.ray.dir) && c.ray.tnear >= 0.0f && c.ray.tfar > c.ray.tnear &&
+            std::isfinite(c.ray.tnear);
+  for (const Triangle& t : c.triangles) ok = ok && all_finite(t[0]) && all_finite(t[1]) && all_finite(t[2]);
+  return ok;
+}
+
+TEST(LaneScreens, TheJudgeCountsTheSameThroughEitherPath) {
+  // Through the judge, whose relations run on the column views it makes itself: every
+  // count, failure kind and relation the same as with the per-triangle path alone.
+  std::vector<const Case*> cases;
+  for (const Case& c : test_cases())
+    if (judgeable(c)) cases.push_back(&c);
+  ASSERT_GT(cases.size(), 2000u);
+  for (const KernelInfo& k : all_kernels()) {
+    const ListOnly list_only(*k.impl);
+    KernelInfo plain = k;
+    plain.impl = &list_only;
+    Counts batch_counts, list_counts;
+    std::size_t differing_cases = 0;
+    for (const Case* cp : cases) {
+      const Case& c = *cp;
+      oracle::Stats stats;
+      CaseFacts facts;
+      facts.establish(c, stats);
+      Judge judge;
+      const Judgement a = judge.run(k, c, facts);
+      const Judgement b = judge.run(plain, c, facts);
+      batch_counts += a.counts;
+      list_counts += b.counts;
+      differing_cases += a.failures != b.failures || a.metamorphic.violated != b.metamorphic.violated ||
+                         a.metamorphic.outside_band != b.metamorphic.outside_band;
+    }
+    EXPECT_EQ(differing_cases, 0u) << k.name;
+    EXPECT_TRUE(batch_counts == list_counts) << k.name;
+    EXPECT_GT(batch_counts.metamorphic_violations, 0u) << k.name << ": the relations compared are not all quiet";
   }
 }
 
@@ -176,11 +244,14 @@ TEST(LaneScreens, ColumnViewsAreTheTransformedTriangles) {
   TriangleColumnStore store;
   store.assign(c.triangles);
   const TriangleColumns cyclic = store.columns().with_vertices(1, 2, 0);
+  const TriangleColumns winding = store.columns().with_vertices(0, 2, 1);
   const TriangleColumns relabelled = store.columns().with_axes(2, 0, 1);
+  constexpr int kReversed[3] = {0, 2, 1};
   for (std::size_t i = 0; i < c.triangles.size(); ++i)
     for (int v = 0; v < 3; ++v)
       for (int k = 0; k < 3; ++k) {
         EXPECT_EQ(bits(cyclic.c[v][k][i]), bits(c.triangles[i][(v + 1) % 3][k]));
+        EXPECT_EQ(bits(winding.c[v][k][i]), bits(c.triangles[i][kReversed[v]][k]));
         EXPECT_EQ(bits(relabelled.c[v][k][i]), bits(relabel(c.triangles[i][v])[k]));
       }
 }

@@ -3,6 +3,9 @@
 // (no contraction: the pinned build's -ffp-contract=off holds for vector code too), so a
 // value computed in a lane has the bits the scalar code gives it. Comparisons give a mask
 // (all bits set in a lane where true), which `lane_bits` turns into four bits.
+// A screen computes every lane to the end, also where the per-triangle test would have
+// stopped early (a division by a zero determinant, say), so it may raise floating-point
+// exception flags the per-triangle test would not; nothing in the project reads them.
 #pragma once
 
 #include <cstddef>

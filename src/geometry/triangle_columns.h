@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "geometry/triangle.h"
@@ -38,11 +39,17 @@ struct TriangleColumns {
 class TriangleColumnStore {
  public:
   TriangleColumnStore() = default;
-  // The view points into the store's own data: a move keeps it valid, a copy would not.
+  // The view points into the store's own data: a move hands both over (the source is left
+  // empty), a copy would leave the view pointing into the source.
   TriangleColumnStore(const TriangleColumnStore&) = delete;
   TriangleColumnStore& operator=(const TriangleColumnStore&) = delete;
-  TriangleColumnStore(TriangleColumnStore&&) = default;
-  TriangleColumnStore& operator=(TriangleColumnStore&&) = default;
+  TriangleColumnStore(TriangleColumnStore&& o) noexcept : data_(std::move(o.data_)), view_(o.view_) { o.clear(); }
+  TriangleColumnStore& operator=(TriangleColumnStore&& o) noexcept {
+    data_ = std::move(o.data_);
+    view_ = o.view_;
+    o.clear();
+    return *this;
+  }
 
   void assign(std::span<const Triangle> tris) {
     const std::size_t n = tris.size();
@@ -58,6 +65,11 @@ class TriangleColumnStore {
   const TriangleColumns& columns() const { return view_; }
 
  private:
+  void clear() {
+    data_.clear();
+    view_ = {};
+  }
+
   std::vector<float> data_;
   TriangleColumns view_;
 };

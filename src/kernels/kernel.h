@@ -46,7 +46,8 @@ class Kernel {
                          std::span<std::optional<KernelHit>> out, KernelStats& stats) const = 0;
   // The same on a batch: the answers are intersect()'s on `batch.triangles`, bit for bit
   // (a NaN's payload aside, which the compiler need not keep); a kernel may use
-  // `batch.columns` (when given) to screen several triangles at once.
+  // `batch.columns` (when given: the same triangles by columns) to screen several
+  // triangles at once. Columns of another size are ignored.
   virtual void intersect_batch(const Ray& ray, const TriangleBatch& batch, std::span<std::optional<KernelHit>> out,
                                KernelStats& stats) const {
     intersect(ray, batch.triangles, out, stats);
@@ -85,7 +86,7 @@ class KernelAdapter final : public Kernel {
   void intersect_batch(const Ray& ray, const TriangleBatch& batch, std::span<std::optional<KernelHit>> out,
                        KernelStats& stats) const override {
     if constexpr (HasLaneScreen<Algo, Pre>) {
-      if (batch.columns && batch.triangles.size() >= lanes::kLanes) {
+      if (batch.columns && batch.columns->size == batch.triangles.size() && batch.triangles.size() >= lanes::kLanes) {
         const auto prepared = Algo::prepare(ray);
         const std::span<const Triangle> tris = batch.triangles;
         constexpr std::size_t L = lanes::kLanes;

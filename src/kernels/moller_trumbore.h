@@ -49,8 +49,8 @@ template <class T, class Real>
 }
 
 template <class Real>
-std::optional<KernelHit> moller_trumbore_intersect(const MollerTrumboreRay<Real>& r,
-                                                   const Triangle& tri, KernelStats&) {
+[[gnu::always_inline]] inline std::optional<KernelHit> moller_trumbore_intersect(const MollerTrumboreRay<Real>& r,
+                                                                                const Triangle& tri, KernelStats&) {
   // Two edges sharing vertex 0.
   const Vec3<Real> v0(tri[0]);
   const Vec3<Real> edge1 = Vec3<Real>(tri[1]) - v0;
