@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "adversarial_cases.h"
+#include "forwarding_kernel.h"
 #include "generators/generator.h"
 #include "generators/rng.h"
 #include "geometry/triangle_columns.h"
@@ -165,22 +166,7 @@ TEST(LaneScreens, BatchAnswersAreTheListAnswers) {
 }
 
 // A kernel without a batch path of its own: intersect_batch is the per-triangle path.
-class ListOnly final : public Kernel {
- public:
-  explicit ListOnly(const Kernel& inner) : inner_(inner) {}
-  void intersect(const Ray& ray, std::span<const Triangle> tris, std::span<std::optional<KernelHit>> out,
-                 KernelStats& stats) const override {
-    inner_.intersect(ray, tris, out, stats);
-  }
-  void prepare(const Ray& ray, PreparedRay& p) const override { inner_.prepare(ray, p); }
-  std::optional<KernelHit> test(const PreparedRay& p, const Triangle& tri, KernelStats& stats) const override {
-    return inner_.test(p, tri, stats);
-  }
-  void set_tfar(PreparedRay& p, float tfar) const override { inner_.set_tfar(p, tfar); }
-
- private:
-  const Kernel& inner_;
-};
+using ListOnly = testing::ForwardingKernel;
 
 // What a case file may hold (and so what the oracle takes): finite points and directions,
 // 0 <= tnear < tfar, tfar possibly infinite.
@@ -257,17 +243,13 @@ TEST(LaneScreens, ColumnViewsAreTheTransformedTriangles) {
 }
 
 // A kernel whose batch answers differ from its list answers in one way.
-class WrongBatch final : public Kernel {
+class WrongBatch final : public testing::ForwardingKernel {
  public:
   enum class Fault { drop_a_hit, move_t, count_a_fallback };
-  WrongBatch(const Kernel& inner, Fault fault) : inner_(inner), fault_(fault) {}
-  void intersect(const Ray& ray, std::span<const Triangle> tris, std::span<std::optional<KernelHit>> out,
-                 KernelStats& stats) const override {
-    inner_.intersect(ray, tris, out, stats);
-  }
+  WrongBatch(const Kernel& inner, Fault fault) : ForwardingKernel(inner), fault_(fault) {}
   void intersect_batch(const Ray& ray, const TriangleBatch& b, std::span<std::optional<KernelHit>> out,
                        KernelStats& stats) const override {
-    inner_.intersect_batch(ray, b, out, stats);
+    inner().intersect_batch(ray, b, out, stats);
     for (std::optional<KernelHit>& h : out) {
       if (!h) continue;
       if (fault_ == Fault::drop_a_hit) h.reset();
@@ -276,14 +258,8 @@ class WrongBatch final : public Kernel {
       break;
     }
   }
-  void prepare(const Ray& ray, PreparedRay& p) const override { inner_.prepare(ray, p); }
-  std::optional<KernelHit> test(const PreparedRay& p, const Triangle& tri, KernelStats& stats) const override {
-    return inner_.test(p, tri, stats);
-  }
-  void set_tfar(PreparedRay& p, float tfar) const override { inner_.set_tfar(p, tfar); }
 
  private:
-  const Kernel& inner_;
   Fault fault_;
 };
 

@@ -22,6 +22,7 @@
 #include "kernels/registry.h"
 #include "oracle/oracle.h"
 #include "reports/claims_parse.h"
+#include "forwarding_kernel.h"
 #include "reports/claims_report.h"
 #include "verify/exact_shear.h"
 #include "verify/pair_claims.h"
@@ -34,24 +35,16 @@ using nlohmann::json;
 
 // The watertight kernel, except that it reports a hit at t = 1 on every exactly degenerate
 // triangle (the oracle decides): hits no vertex perturbation in the band explains.
-class DegenerateHitter final : public Kernel {
+class DegenerateHitter final : public testing::ForwardingKernel {
  public:
-  explicit DegenerateHitter(const Kernel& inner) : inner_(inner) {}
+  using ForwardingKernel::ForwardingKernel;
   void intersect(const Ray& ray, std::span<const Triangle> tris, std::span<std::optional<KernelHit>> out,
                  KernelStats& stats) const override {
-    inner_.intersect(ray, tris, out, stats);
+    inner().intersect(ray, tris, out, stats);
     oracle::Stats os;
     for (std::size_t i = 0; i < tris.size(); ++i)
       if (oracle::classify(ray, tris[i], os).category == oracle::Category::degenerate) out[i] = KernelHit{1.0f, 0, 0, 1};
   }
-  void prepare(const Ray& ray, PreparedRay& p) const override { inner_.prepare(ray, p); }
-  std::optional<KernelHit> test(const PreparedRay& p, const Triangle& tri, KernelStats& stats) const override {
-    return inner_.test(p, tri, stats);
-  }
-  void set_tfar(PreparedRay& p, float tfar) const override { inner_.set_tfar(p, tfar); }
-
- private:
-  const Kernel& inner_;
 };
 
 json ledger_of(const std::vector<Claim>& claims) {
