@@ -103,6 +103,20 @@ std::uint64_t campaign_fallbacks(const CampaignResult& c, const std::string& ker
   return n;
 }
 
+// A table row: the label, the geometric mean of the ratios (when every column has one),
+// then each column's ratio, `ratio_of(column)`.
+template <class RatioOf>
+std::string ratio_row(const std::string& label, const std::vector<std::string>& columns, RatioOf ratio_of) {
+  std::vector<double> ok;
+  std::string cells;
+  for (const std::string& c : columns) {
+    const std::optional<double> r = ratio_of(c);
+    if (r) ok.push_back(*r);
+    cells += fmt::format(" {} |", ratio(r));
+  }
+  return fmt::format("| {} | {} |{}\n", label, ratio(ok.size() == columns.size() ? geomean(ok) : std::nullopt), cells);
+}
+
 std::string per_million_text(double v) { return v == 0 ? std::string("0") : fmt::format("{:.1f}", v); }
 
 void header_row(std::string& md, const std::string& first, const std::vector<std::string>& cols, bool summary) {
@@ -291,16 +305,10 @@ std::string cost_markdown(const CostInputs& in) {
         "(kernels without a screen run the per-triangle test alone). The answers are the same; the speed-up is the "
         "per-triangle test's time over the batch path's, on the same cases in this run.\n\n";
   header_row(md, "kernel", in.generators, true);
-  for (const std::string& k : in.kernels) {
-    std::vector<double> ok;
-    std::string cells;
-    for (const std::string& g : in.generators) {
-      const auto r = L.time_ratio(kernel_bench_name(k, g), kernel_batch_bench_name(k, g));
-      if (r) ok.push_back(*r);
-      cells += fmt::format(" {} |", ratio(r));
-    }
-    md += fmt::format("| {} | {} |{}\n", k, ratio(ok.size() == G ? geomean(ok) : std::nullopt), cells);
-  }
+  for (const std::string& k : in.kernels)
+    md += ratio_row(k, in.generators, [&](const std::string& g) {
+      return L.time_ratio(kernel_bench_name(k, g), kernel_batch_bench_name(k, g));
+    });
   md += "\n## False negatives + cracks per million pairs, per generator\n\n";
   header_row(md, "kernel", in.generators, false);
   for (const std::string& k : in.kernels) {
@@ -334,17 +342,11 @@ std::string cost_markdown(const CostInputs& in) {
         kReferenceTracer, in.rays);
     const std::string robust = fmt::format("{}+{}", kReferenceTracer, kReferenceTracer);
     header_row(md, "kernel + traversal", in.spheres, true);
-    for (const std::string& t : in.tracers) {
-      std::vector<double> ok;
-      std::string cells;
-      for (const std::string& s : in.spheres) {
+    for (const std::string& t : in.tracers)
+      md += ratio_row(t, in.spheres, [&](const std::string& s) {
         // Rays per second over the reference's = the reference's time per ray over ours.
-        const auto r = L.time_ratio(trace_bench_name(robust, s), trace_bench_name(t, s));
-        if (r) ok.push_back(*r);
-        cells += fmt::format(" {} |", ratio(r));
-      }
-      md += fmt::format("| {} | {} |{}\n", t, ratio(ok.size() == in.spheres.size() ? geomean(ok) : std::nullopt), cells);
-    }
+        return L.time_ratio(trace_bench_name(robust, s), trace_bench_name(t, s));
+      });
     md += "\nAbsolute (Mrays/s) and fallbacks per million triangle tests (Embree does not count its tests):\n\n";
     std::vector<std::string> cols;
     for (const std::string& s : in.spheres) {

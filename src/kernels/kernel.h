@@ -85,24 +85,25 @@ class KernelAdapter final : public Kernel {
   }
   void intersect_batch(const Ray& ray, const TriangleBatch& batch, std::span<std::optional<KernelHit>> out,
                        KernelStats& stats) const override {
+    const auto prepared = Algo::prepare(ray);
+    const std::span<const Triangle> tris = batch.triangles;
+    std::size_t i = 0;
+    // Whole groups of lanes through the screen; the rest (all of a batch without columns)
+    // through the per-triangle test alone.
     if constexpr (HasLaneScreen<Algo, Pre>) {
-      if (batch.columns && batch.columns->size == batch.triangles.size() && batch.triangles.size() >= lanes::kLanes) {
-        const auto prepared = Algo::prepare(ray);
-        const std::span<const Triangle> tris = batch.triangles;
-        constexpr std::size_t L = lanes::kLanes;
-        std::size_t i = 0;
+      constexpr std::size_t L = lanes::kLanes;
+      if (tris.size() >= L && batch.columns && batch.columns->size == tris.size()) {
         for (; i + L <= tris.size(); i += L) {
           const unsigned rejected = Algo::rejected_lanes(prepared, *batch.columns, i);
           stats.screened += lanes::count(rejected);
           for (std::size_t l = 0; l < L; ++l)
             out[i + l] = (rejected >> l) & 1u ? std::nullopt : Algo::intersect(prepared, tris[i + l], stats);
         }
-        for (; i < tris.size(); ++i) out[i] = Algo::intersect(prepared, tris[i], stats);
-        return;
       }
     }
-    intersect(ray, batch.triangles, out, stats);
+    for (; i < tris.size(); ++i) out[i] = Algo::intersect(prepared, tris[i], stats);
   }
+
   void prepare(const Ray& ray, PreparedRay& p) const override { new (p.bytes) Pre(Algo::prepare(ray)); }
   std::optional<KernelHit> test(const PreparedRay& p, const Triangle& tri, KernelStats& stats) const override {
     return Algo::intersect(*std::launder(reinterpret_cast<const Pre*>(p.bytes)), tri, stats);
