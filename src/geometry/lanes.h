@@ -1,7 +1,8 @@
 // Lanes of float or double in the compiler's vector extension (16 bytes, the width every
-// x86-64 has), for the kernels' lane-parallel screens. Each lane's arithmetic is the IEEE operation of the scalar code
-// (no contraction: the pinned build's -ffp-contract=off holds for vector code too), so a
-// value computed in a lane has the bits the scalar code gives it. Comparisons give a mask
+// x86-64 has), for the kernels' lane-parallel screens. Each lane's arithmetic is the IEEE
+// operation of the scalar code (no contraction: the pinned build's -ffp-contract=off
+// holds for vector code too), so a value computed in a lane has the bits the scalar code
+// gives it. Comparisons give a mask
 // (all bits set in a lane where true), which `lane_bits` turns into four bits.
 // A screen computes every lane to the end, also where the per-triangle test would have
 // stopped early (a division by a zero determinant, say), so it may raise floating-point
@@ -11,6 +12,9 @@
 #include <cstddef>
 #include <cstring>
 #include <type_traits>
+
+#include "geometry/triangle_columns.h"
+#include "geometry/vec3.h"
 
 namespace wtcheck::lanes {
 
@@ -44,6 +48,17 @@ template <class L, class S>
   for (int i = 0; i < kWidth<L>; ++i) v[i] = x;
   return v;
 }
+// A vector with the same value in every lane.
+template <class L, class S>
+[[gnu::always_inline]] inline Vec3<L> splat(const Vec3<S>& p) {
+  return Vec3<L>(splat<L>(p[0]), splat<L>(p[1]), splat<L>(p[2]));
+}
+// Vertex v of the triangles from i on, one per lane.
+template <class L>
+[[gnu::always_inline]] inline Vec3<L> load_vertex(const TriangleColumns& t, int v, std::size_t i) {
+  return Vec3<L>(load<L>(t.c[v][0] + i), load<L>(t.c[v][1] + i), load<L>(t.c[v][2] + i));
+}
+
 // Lane i of a mask as bit i.
 [[gnu::always_inline]] inline unsigned lane_bits(M4 m) {
 #if defined(__SSE__)

@@ -18,19 +18,19 @@ struct TriangleColumns {
   std::size_t size = 0;
 
   // Vertex v of the view is vertex `from[v]` of this one.
-  TriangleColumns with_vertices(int a, int b, int c) const {
+  TriangleColumns with_vertices(int from0, int from1, int from2) const {
     TriangleColumns t = *this;
-    const int from[3] = {a, b, c};
+    const int from[3] = {from0, from1, from2};
     for (int v = 0; v < 3; ++v)
-      for (int k = 0; k < 3; ++k) t.c[v][k] = this->c[from[v]][k];
+      for (int k = 0; k < 3; ++k) t.c[v][k] = c[from[v]][k];
     return t;
   }
   // Axis k of the view is axis `from[k]` of this one.
-  TriangleColumns with_axes(int x, int y, int z) const {
+  TriangleColumns with_axes(int from0, int from1, int from2) const {
     TriangleColumns t = *this;
-    const int from[3] = {x, y, z};
+    const int from[3] = {from0, from1, from2};
     for (int v = 0; v < 3; ++v)
-      for (int k = 0; k < 3; ++k) t.c[v][k] = this->c[v][from[k]];
+      for (int k = 0; k < 3; ++k) t.c[v][k] = c[v][from[k]];
     return t;
   }
 };

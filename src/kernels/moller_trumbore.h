@@ -80,16 +80,10 @@ template <class Real>
 template <class Real, class L>
 [[gnu::always_inline]] inline unsigned moller_trumbore_rejected_lanes(const MollerTrumboreRay<Real>& r,
                                                                      const TriangleColumns& t, std::size_t i) {
-  const auto vertex = [&](int v) {
-    return Vec3<L>(lanes::load<L>(t.c[v][0] + i), lanes::load<L>(t.c[v][1] + i), lanes::load<L>(t.c[v][2] + i));
-  };
-  const auto splat = [](const Vec3<Real>& p) {
-    return Vec3<L>(lanes::splat<L>(p[0]), lanes::splat<L>(p[1]), lanes::splat<L>(p[2]));
-  };
-  const Vec3<L> dir = splat(r.dir), org = splat(r.org);
-  const Vec3<L> v0 = vertex(0);
-  const Vec3<L> edge1 = vertex(1) - v0;
-  const Vec3<L> edge2 = vertex(2) - v0;
+  const Vec3<L> dir = lanes::splat<L>(r.dir), org = lanes::splat<L>(r.org);
+  const Vec3<L> v0 = lanes::load_vertex<L>(t, 0, i);
+  const Vec3<L> edge1 = lanes::load_vertex<L>(t, 1, i) - v0;
+  const Vec3<L> edge2 = lanes::load_vertex<L>(t, 2, i) - v0;
   const Vec3<L> pvec = cross(dir, edge2);
   const L det = dot(edge1, pvec);
   const L inv_det = Real(1) / det;

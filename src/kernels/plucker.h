@@ -70,14 +70,9 @@ template <class Real>
 [[gnu::always_inline]] inline unsigned plucker_rejected_lanes(const PluckerRay<float>& r, const TriangleColumns& t,
                                                              std::size_t i) {
   using lanes::F4;
-  const auto vertex = [&](int v) {
-    return Vec3<F4>(lanes::load<F4>(t.c[v][0] + i), lanes::load<F4>(t.c[v][1] + i), lanes::load<F4>(t.c[v][2] + i));
-  };
-  const auto splat = [](const Vec3<float>& p) {
-    return Vec3<F4>(lanes::splat<F4>(p[0]), lanes::splat<F4>(p[1]), lanes::splat<F4>(p[2]));
-  };
-  const Vec3<F4> dir = splat(r.dir), moment = splat(r.moment);
-  const Vec3<F4> a = vertex(0), b = vertex(1), c = vertex(2);
+  const Vec3<F4> dir = lanes::splat<F4>(r.dir), moment = lanes::splat<F4>(r.moment);
+  const Vec3<F4> a = lanes::load_vertex<F4>(t, 0, i), b = lanes::load_vertex<F4>(t, 1, i),
+                 c = lanes::load_vertex<F4>(t, 2, i);
   const F4 sab = plucker_side(dir, moment, a, b);
   const F4 sbc = plucker_side(dir, moment, b, c);
   const F4 sca = plucker_side(dir, moment, c, a);
