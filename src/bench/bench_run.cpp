@@ -28,38 +28,29 @@ std::optional<double> campaign_failures(const CampaignResult* c, std::string_vie
 }
 
 // One kernel over all of a generator's cases per iteration, per-ray set-up then every
-// triangle of the case through the per-triangle test (the published forms; the campaign
-// times the batch path, whose lane screens decide most misses four at a time).
-void kernel_pairs(benchmark::State& state, const KernelInfo& k, const GeneratorCases& g, std::optional<double> failures) {
+// triangle of the case: through the per-triangle test (the published forms), or through
+// the batch path the campaign times (`batch`: the cases' columns given, so that lane
+// screens decide most misses four at a time).
+void kernel_pairs(benchmark::State& state, const KernelInfo& k, const GeneratorCases& g, bool batch,
+                  std::optional<double> failures) {
   std::vector<std::vector<std::optional<KernelHit>>> hits(g.cases.size());
   for (std::size_t i = 0; i < g.cases.size(); ++i) hits[i].resize(g.cases[i].triangles.size());
   KernelStats stats;
   for (auto _ : state) {
-    for (std::size_t i = 0; i < g.cases.size(); ++i)
-      k.impl->intersect(g.cases[i].ray, g.cases[i].triangles, hits[i], stats);
+    for (std::size_t i = 0; i < g.cases.size(); ++i) {
+      if (batch)
+        k.impl->intersect_batch(g.cases[i].ray, {g.cases[i].triangles, &g.columns[i].columns()}, hits[i], stats);
+      else
+        k.impl->intersect(g.cases[i].ray, g.cases[i].triangles, hits[i], stats);
+    }
     benchmark::ClobberMemory();
   }
   const double tests = double(state.iterations()) * double(g.pairs);
   state.SetItemsProcessed(std::int64_t(tests));
   state.counters["pairs"] = double(g.pairs);
   state.counters["fallbacks_per_M_tests"] = per_million(double(stats.fallbacks), tests);
+  if (batch) state.counters["screened_per_M_tests"] = per_million(double(stats.screened), tests);
   if (failures) state.counters["failures_per_M_pairs"] = *failures;
-}
-
-// The same kernel through the batch path the campaign times.
-void kernel_batch_pairs(benchmark::State& state, const KernelInfo& k, const GeneratorCases& g) {
-  std::vector<std::vector<std::optional<KernelHit>>> hits(g.cases.size());
-  for (std::size_t i = 0; i < g.cases.size(); ++i) hits[i].resize(g.cases[i].triangles.size());
-  KernelStats stats;
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < g.cases.size(); ++i)
-      k.impl->intersect_batch(g.cases[i].ray, {g.cases[i].triangles, &g.columns[i].columns()}, hits[i], stats);
-    benchmark::ClobberMemory();
-  }
-  const double tests = double(state.iterations()) * double(g.pairs);
-  state.SetItemsProcessed(std::int64_t(tests));
-  state.counters["pairs"] = double(g.pairs);
-  state.counters["screened_per_M_tests"] = per_million(double(stats.screened), tests);
 }
 
 void oracle_pairs(benchmark::State& state, const GeneratorCases& g) {
@@ -144,9 +135,9 @@ std::string run_benchmarks(const RunInputs& in, const RunOptions& opt) {
     for (const KernelInfo* k : in.kernels) {
       const auto failures = campaign_failures(in.campaign, k->name, g.generator->name);
       configure(benchmark::RegisterBenchmark(kernel_bench_name(k->name, g.generator->name).c_str(),
-                                             [k, &g, failures](benchmark::State& st) { kernel_pairs(st, *k, g, failures); }));
+                                             [k, &g, failures](benchmark::State& st) { kernel_pairs(st, *k, g, false, failures); }));
       configure(benchmark::RegisterBenchmark(kernel_batch_bench_name(k->name, g.generator->name).c_str(),
-                                             [k, &g](benchmark::State& st) { kernel_batch_pairs(st, *k, g); }));
+                                             [k, &g](benchmark::State& st) { kernel_pairs(st, *k, g, true, std::nullopt); }));
     }
     configure(benchmark::RegisterBenchmark(oracle_bench_name(g.generator->name).c_str(),
                                            [&g](benchmark::State& st) { oracle_pairs(st, g); }));

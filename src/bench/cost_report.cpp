@@ -191,7 +191,8 @@ std::string cost_markdown(const CostInputs& in) {
       "benchmarks shuffled together (random interleaving); each figure is the median over repetitions of CPU "
       "time per item. A kernel's time per pair is one pass over all {} cases of a generator (seed {}, the "
       "campaign's cases) through the per-triangle test (per-ray set-up, then every triangle of the case), divided by "
-      "the pairs; the batch path the campaign times (lane screens first) has its own section. Speeds are ratios of figures measured side by side in this run; absolute "
+      "the pairs; the batch path the campaign times (lane screens first) has its own section. Speeds are ratios of "
+      "figures measured side by side in this run; absolute "
       "times are listed last and are noise on a shared machine. Failures are false negatives plus cracks from "
       "`run_campaign` on the same cases in the same run.\n",
       in.repetitions, in.min_time, in.cases, in.seed);
