@@ -75,11 +75,14 @@ inline bool edges_exact(const Triangle& tri, const VertexFrame* const v[3]) {
 }
 
 // The axes are made in place and read from there, not copied (a copy would reload their
-// narrow stores wider, which stalls store forwarding).
+// narrow stores wider, which stalls store forwarding). `WithPremise = false` leaves the
+// premise replay's stage unmade (a lone pair makes it only where the band's boxes do not
+// decide: `boxes_plain`).
+template <bool WithPremise = true>
 inline RayFrame make_ray_frame(const Ray& ray) {
   RayFrame f{shear_axes(ray.dir), {}, {}, {}};
   f.band = band_ray(ray, f.ax);
-  f.premise = premise_ray(ray, f.ax);
+  if constexpr (WithPremise) f.premise = premise_ray(ray, f.ax);
   for (int k = 0; k < 3; ++k) {
     const int o = float_scale(ray.org[k]);
     f.org_scale[k] = o == 255 ? -1000 : o;
@@ -97,7 +100,8 @@ inline bool close_to_origin(int s, int org_scale) {
 // Built as one prvalue, its parts initialised in place: the callers construct it where
 // it is kept (no copy of a just-written frame, whose narrow stores a wide reload would
 // stall on). The offset from the origin is exact by the scales where they are close
-// enough (nearly always), by TwoSum otherwise.
+// enough (nearly always), by TwoSum otherwise. `WithPremise` as for the ray's frame.
+template <bool WithPremise = true>
 inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Vec3f& p) {
   const std::uint8_t scale[3] = {float_scale(p[0]), float_scale(p[1]), float_scale(p[2])};
   bool close = true;
@@ -107,8 +111,31 @@ inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Ve
     double offset;
     for (int k = 0; k < 3; ++k) exact &= exact_difference(p[k], ray.org[k], offset);
   }
-  return VertexFrame{band_vertex(ray, f.ax, f.band, p), premise_vertex(ray, f.ax, f.premise, p), exact,
-                     {scale[0], scale[1], scale[2]}};
+  PremiseVertex premise;
+  if constexpr (WithPremise) premise = premise_vertex(ray, f.ax, f.premise, p);
+  return VertexFrame{band_vertex(ray, f.ax, f.band, p), premise, exact, {scale[0], scale[1], scale[2]}};
+}
+
+// A sufficient condition for the pair's premise stages to be plain (`plain_pair`: the
+// range moderate, no tiny shear constant, each vertex's float sheared coordinates 0 or
+// moderate, no tiny product) from the ray and the band's boxes alone, without the float
+// replay (docs/band.md, "Plain from the boxes"). Each box holds the kernel's float
+// coordinate, so a box of magnitudes within [2^-15, 2^15] holds a moderate one. The minor
+// direction components and the shear constants are 0 or at least 2^-100: then no
+// quotient of the ray's stage and no product of a vertex's is tiny (moderate boxes also
+// bound the major component: see the document). False says nothing.
+inline bool moderate_box(const Enc& c) {
+  const double a = std::fabs(c.m);
+  return (a - c.r >= 0x1p-15) & (a + c.r <= 0x1p15);
+}
+inline bool boxes_plain(const Ray& ray, const RayFrame& f, const VertexFrame v[3], bool edges_exact) {
+  const double dx = std::fabs(double(ray.dir[f.ax.kx])), dy = std::fabs(double(ray.dir[f.ax.ky]));
+  const bool shear = ((dx == 0.0) | ((dx >= 0x1p-100) & (std::fabs(f.band.sx) >= 0x1p-100))) &
+                     ((dy == 0.0) | ((dy >= 0x1p-100) & (std::fabs(f.band.sy) >= 0x1p-100)));
+  bool boxes = true;
+  for (int i = 0; i < 3; ++i)
+    boxes &= v[i].offset_exact & moderate_box(v[i].band.x) & moderate_box(v[i].band.y) & moderate_box(v[i].band.z);
+  return edges_exact & moderate_range(ray) & shear & boxes;
 }
 
 // The shortcut for robust misses by opposite signs (oracle.cpp) through the screen
@@ -132,6 +159,31 @@ struct ScreenVertex {
 inline ScreenVertex screen_vertex(const VertexFrame& v) {
   return {band_summary(v.band), v.offset_exact && v.premise.moderate && !v.premise.tiny};
 }
+// Whether a pair is plain: the ray's range is moderate, its shear constants and each
+// vertex's stage of the paper's float computation stay normal (screen_vertex's `plain`
+// for each vertex), and B - A and C - A are exact in double.
+[[gnu::always_inline]] inline bool plain_pair(const RayFrame& frame, bool plain_vertices, bool edges_exact) {
+  return edges_exact & frame.premise.moderate_range & !frame.premise.tiny & plain_vertices;
+}
+// The test of the shortcut for robust misses by opposite signs on three edge enclosures:
+// every edge sign fixed, two of them opposite, the determinant's fixed, the pair plain.
+// `s` and `det` get the signs whatever the answer. Computed whole and tested once: the
+// signs look random from pair to pair and from triangle to triangle of a mesh
+// (geometry/one_branch.h).
+[[gnu::always_inline]] inline bool fixed_opposite_signs(const Enc e[3], bool plain, std::int8_t s[3],
+                                                        std::int8_t& det) {
+  bool p[3], n[3];
+  for (int k = 0; k < 3; ++k) {
+    p[k] = e[k].m - e[k].r > 0.0;
+    n[k] = e[k].m + e[k].r < 0.0;
+    s[k] = std::int8_t(int(p[k]) - int(n[k]));
+  }
+  const Enc d = band_det(e);
+  const bool dp = d.m - d.r > 0.0, dn = d.m + d.r < 0.0;
+  det = std::int8_t(int(dp) - int(dn));
+  return one_branch(plain & (p[0] | p[1] | p[2]) & (n[0] | n[1] | n[2]) & (p[0] | n[0]) & (p[1] | n[1]) &
+                    (p[2] | n[2]) & (dp | dn));
+}
 // `sv[i]` is screen_vertex(*v[i]).
 [[gnu::always_inline]] inline ScreenedMiss screen_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3],
                                                                 const ScreenVertex* const sv[3], bool edges_exact) {
@@ -140,21 +192,8 @@ inline ScreenVertex screen_vertex(const VertexFrame& v) {
                     screen_edge(v[1]->band, sv[1]->summary, v[0]->band, sv[0]->summary)};
   ScreenedMiss m;
   m.edges_exact = edges_exact;
-  bool p[3], n[3];
-  for (int k = 0; k < 3; ++k) {
-    p[k] = e[k].m - e[k].r > 0.0;
-    n[k] = e[k].m + e[k].r < 0.0;
-    m.s[k] = std::int8_t(int(p[k]) - int(n[k]));
-  }
-  const Enc d = band_det(e);
-  const bool dp = d.m - d.r > 0.0, dn = d.m + d.r < 0.0;
-  m.det = std::int8_t(int(dp) - int(dn));
-  // Computed whole, without a branch per term: the signs look random from triangle to
-  // triangle of a mesh (geometry/one_branch.h).
-  const bool plain = edges_exact & frame.premise.moderate_range & !frame.premise.tiny & sv[0]->plain & sv[1]->plain &
-                     sv[2]->plain;
-  m.applies = one_branch(plain & (p[0] | p[1] | p[2]) & (n[0] | n[1] | n[2]) & (p[0] | n[0]) & (p[1] | n[1]) &
-                         (p[2] | n[2]) & (dp | dn));
+  m.applies = fixed_opposite_signs(e, plain_pair(frame, sv[0]->plain & sv[1]->plain & sv[2]->plain, edges_exact),
+                                   m.s, m.det);
   return m;
 }
 // Its result (the shortcut's, oracle.cpp), returned through the caller's storage.

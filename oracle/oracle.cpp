@@ -262,14 +262,6 @@ std::pair<double, double> t_enclosure(const Ray& ray, const Triangle& tri) {
 
 std::string_view to_string(Category c) { return kNames[int(c)]; }
 
-PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
-  const RayFrame frame = make_ray_frame(ray);
-  const VertexFrame v[3] = {make_vertex_frame(ray, frame, tri[0]), make_vertex_frame(ray, frame, tri[1]),
-                            make_vertex_frame(ray, frame, tri[2])};
-  const VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
-  return classify(ray, tri, frame, pv, stats);
-}
-
 namespace {
 
 // Most pairs of a campaign are robust misses by two opposite edge signs, with all three
@@ -278,30 +270,24 @@ namespace {
 // band's signs alone: this is the general decision below (`classify_general`) followed
 // through for them, which tests/test_oracle_frames.cpp checks pair by pair.
 //
-// The shortcut's test: on success `s` holds the three edge signs and `det` the
-// determinant's.
+// The shortcut's test (fixed_opposite_signs on the band's own enclosures): on success `s`
+// holds the three edge signs and `det` the determinant's.
 bool robust_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3], const Enc e[3], bool edges_exact,
-                          int s[3], int& det) {
-  for (int k = 0; k < 3; ++k) s[k] = sign(e[k]);
-  const bool pos = s[0] > 0 || s[1] > 0 || s[2] > 0, neg = s[0] < 0 || s[1] < 0 || s[2] < 0;
-  if (!(pos && neg) || s[0] == 0 || s[1] == 0 || s[2] == 0) return false;
-  bool plain = edges_exact && frame.premise.moderate_range && !frame.premise.tiny;
-  for (int i = 0; i < 3; ++i)
-    plain = plain && v[i]->offset_exact && v[i]->premise.moderate && !v[i]->premise.tiny;
-  if (!plain) return false;
-  det = sign(band_det(e));
-  return det != 0;
+                          std::int8_t s[3], std::int8_t& det) {
+  bool plain_vertices = true;
+  for (int i = 0; i < 3; ++i) plain_vertices &= v[i]->offset_exact & v[i]->premise.moderate & !v[i]->premise.tiny;
+  return fixed_opposite_signs(e, plain_pair(frame, plain_vertices, edges_exact), s, det);
 }
 
 // Its result, built where the caller keeps it (a copy of a just-written result would
 // stall on store forwarding). The signs are exact (signs_filtered); a fixed opposite
 // pair puts the line outside.
-PairResult opposite_miss_result(const int s[3], int det) {
+PairResult opposite_miss_result_of(const std::int8_t s[3], std::int8_t det) {
   PairResult r;
   r.category = Category::outside;
   for (int k = 0; k < 3; ++k) {
-    r.edge_sign[k] = std::int8_t(s[k]);
-    r.edge_robust[k] = robust_sign_of(s[k]);
+    r.edge_sign[k] = s[k];
+    r.edge_robust[k] = RobustSign(s[k]);  // -1, 0 or +1
   }
   r.facing = std::int8_t(det);
   r.facing_robust = true;
@@ -312,10 +298,10 @@ PairResult opposite_miss_result(const int s[3], int det) {
 [[gnu::always_inline]] inline PairResult decide(const Ray& ray, const Triangle& tri, const RayFrame& frame,
                                                 const VertexFrame* const v[3], const Enc e[3], bool edges_exact,
                                                 Stats& stats) {
-  int s[3], det;
+  std::int8_t s[3], det;
   if (robust_opposite_miss(frame, v, e, edges_exact, s, det)) {
     ++stats.pairs;
-    return opposite_miss_result(s, det);
+    return opposite_miss_result_of(s, det);
   }
   return classify_general(ray, tri, frame, v, e, edges_exact, stats);
 }
@@ -325,6 +311,43 @@ PairResult opposite_miss_result(const int s[3], int det) {
 PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
                     const Enc e[3], bool edges_exact, Stats& stats) {
   return decide(ray, tri, frame, v, e, edges_exact, stats);
+}
+
+// A lone pair from whole frames: the band's parts of `f` and `v` with the premise
+// replay's stages added, in new frames.
+[[gnu::noinline]] PairResult classify_framed(const Ray& ray, const Triangle& tri, const RayFrame& f,
+                                             const VertexFrame v[3], const Enc e[3], bool exact, Stats& stats) {
+  const RayFrame frame{f.ax, f.band, premise_ray(ray, f.ax), {f.org_scale[0], f.org_scale[1], f.org_scale[2]}};
+  const auto whole = [&](int i) {
+    return VertexFrame{v[i].band, premise_vertex(ray, frame.ax, frame.premise, tri[i]), v[i].offset_exact,
+                       {v[i].scale[0], v[i].scale[1], v[i].scale[2]}};
+  };
+  const VertexFrame w[3] = {whole(0), whole(1), whole(2)};
+  const VertexFrame* const pw[3] = {&w[0], &w[1], &w[2]};
+  return classify(ray, tri, frame, pw, e, exact, stats);
+}
+
+// A lone pair: the frames without the premise replay, the shortcut where the band's boxes
+// show the pair plain (`boxes_plain`), else the frames completed (new ones: a frame's
+// fresh narrow stores, reloaded wider, would stall the decision) and the decision from
+// them, whose shortcut may still apply.
+PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
+  {
+    const RayFrame frame = make_ray_frame<false>(ray);
+    const VertexFrame v[3] = {make_vertex_frame<false>(ray, frame, tri[0]),
+                              make_vertex_frame<false>(ray, frame, tri[1]),
+                              make_vertex_frame<false>(ray, frame, tri[2])};
+    const VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
+    const Enc e[3] = {band_edge(v[2].band, v[1].band), band_edge(v[0].band, v[2].band),
+                      band_edge(v[1].band, v[0].band)};
+    const bool exact = edges_exact(tri, pv);
+    std::int8_t s[3], det;
+    if (fixed_opposite_signs(e, boxes_plain(ray, frame, v, exact), s, det)) {
+      ++stats.pairs;
+      return opposite_miss_result_of(s, det);
+    }
+    return classify_framed(ray, tri, frame, v, e, exact, stats);
+  }
 }
 
 PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
@@ -466,9 +489,6 @@ IntervalSelfCheck interval_self_check() {
   return r;
 }
 
-PairResult opposite_miss_result(const std::int8_t s[3], std::int8_t det) {
-  const int signs[3] = {s[0], s[1], s[2]};
-  return opposite_miss_result(signs, det);
-}
+PairResult opposite_miss_result(const std::int8_t s[3], std::int8_t det) { return opposite_miss_result_of(s, det); }
 
 }  // namespace wtcheck::oracle

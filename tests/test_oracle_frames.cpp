@@ -320,5 +320,105 @@ TEST(OracleFrames, TheScreenDecidesMostPairsOfAMeshAsTheGeneralPath) {
   EXPECT_GT(screened, pairs * 9 / 10) << screened << " of " << pairs;
 }
 
+// A lone pair skips the premise replay where the band's boxes show it plain
+// (`boxes_plain`): that must never say plain where the replay's stages do not, and the
+// lone pair's result must be the one from whole frames. On every generator's pairs, and on
+// pairs of special magnitudes: coordinates at the ends of the moderate range and beyond,
+// zeros, subnormal and huge direction components.
+TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
+  std::uint64_t pairs = 0, box_plain = 0, stage_plain = 0;
+  auto check = [&](const Ray& ray, const Triangle& tri, const std::string& where) {
+    const oracle::RayFrame lean = oracle::make_ray_frame<false>(ray);
+    const oracle::VertexFrame lv[3] = {oracle::make_vertex_frame<false>(ray, lean, tri[0]),
+                                       oracle::make_vertex_frame<false>(ray, lean, tri[1]),
+                                       oracle::make_vertex_frame<false>(ray, lean, tri[2])};
+    const oracle::VertexFrame* const plv[3] = {&lv[0], &lv[1], &lv[2]};
+    const bool exact = oracle::edges_exact(tri, plv);
+    const oracle::RayFrame f = oracle::make_ray_frame(ray);
+    const PairFrames pf(ray, f, tri);
+    bool vertices = true;
+    for (const auto& v : pf.v) vertices &= oracle::screen_vertex(v).plain;
+    const bool by_boxes = oracle::boxes_plain(ray, lean, lv, exact);
+    const bool by_stages = oracle::plain_pair(f, vertices, oracle::edges_exact(tri, pf.pv));
+    ++pairs;
+    box_plain += by_boxes;
+    stage_plain += by_stages;
+    ASSERT_TRUE(!by_boxes || by_stages) << where;
+    oracle::Stats s1, s2;
+    expect_same(oracle::classify(ray, tri, s1), oracle::classify(ray, tri, f, pf.pv, s2), where);
+    EXPECT_EQ(s1.pairs, s2.pairs) << where;
+    EXPECT_EQ(s1.exact_path, s2.exact_path) << where;
+    EXPECT_EQ(s1.exact_t, s2.exact_t) << where;
+  };
+  for (const GeneratorInfo& g : all_generators())
+    for (std::uint64_t i = 0; i < 300; ++i) {
+      const Case c = g.make(17, i);
+      for (const Triangle& t : c.triangles) check(c.ray, t, std::string(g.name) + " case " + std::to_string(i));
+    }
+  EXPECT_GT(box_plain, pairs / 2);
+  // Special magnitudes: for a ray close to an axis the sheared x and y are about the world
+  // offsets and z' the offset over the major component, so offsets at the ends of
+  // [2^-16, 2^16] and [2^-15, 2^15] (z scaled by the major component) meet the ends of the
+  // moderate boxes; the minor components are 0, subnormal, near 2^-100 or moderate, the
+  // major one from 2^-60 to past 2^126, which leaves quotients and products tiny (a minor
+  // one of 2^-100 over a major one of 2^30 is a tiny shear constant).
+  std::mt19937_64 rng(23);
+  const float magnitudes[] = {0.0f,           0x1p-17f,        0x1.fffffep-17f, 0x1p-16f, 0x1.000002p-16f,
+                              0x1p-15f,       0x1.000002p-15f, 0.75f,           1.0f,     0x1.fffffep14f,
+                              0x1p15f,        0x1.000002p15f,  0x1.fffffep15f,  0x1p16f,  0x1p17f,
+                              0x1p-140f,      0x1p60f,         0x1p100f};
+  const float minor[] = {0.0f, 0x1p-149f, 0x1p-126f, 0x1p-101f, 0x1p-100f, 0x1.000002p-100f, 0x1p-60f, 0.25f, 1.0f};
+  const float major[] = {1.0f, 0x1p-60f, 0x1p-20f, 0x1p20f, 0x1p30f, 0x1p50f, 0x1p60f, 0x1.8p126f, 0x1p127f};
+  // Mostly well inside the range, so that whole pairs of moderate boxes are common.
+  const float inside[] = {0.75f, 1.0f, 1.5f, 0x1p-14f, 0x1p14f};
+  std::uniform_int_distribution<std::size_t> pm(0, std::size(magnitudes) - 1), pi(0, std::size(inside) - 1),
+      pd(0, std::size(minor) - 1), pj(0, std::size(major) - 1);
+  std::uniform_int_distribution<int> coin(0, 1), axis(0, 2), quarter(0, 3);
+  auto sgn = [&] { return coin(rng) ? -1.0f : 1.0f; };
+  for (int n = 0; n < 80000; ++n) {
+    const int kz = axis(rng);
+    Vec3f dir;
+    for (int k = 0; k < 3; ++k) dir[k] = sgn() * (k == kz ? major[pj(rng)] : minor[pd(rng)]);
+    Vec3f org;
+    for (int k = 0; k < 3; ++k) org[k] = coin(rng) ? 0.0f : sgn() * magnitudes[pm(rng)];
+    Triangle t;
+    for (int v = 0; v < 3; ++v)
+      for (int k = 0; k < 3; ++k) {
+        const float m = quarter(rng) == 0 ? magnitudes[pm(rng)] : inside[pi(rng)];
+        const float offset = k == kz ? float(double(m) * std::fabs(double(dir[kz]))) : m;
+        t[v][k] = org[k] + sgn() * (std::isfinite(offset) ? offset : 1.0f);
+      }
+    check(Ray{org, dir, 0.0f, INFINITY}, t, "special pair " + std::to_string(n));
+  }
+  EXPECT_GT(box_plain, 0u);
+  EXPECT_GT(stage_plain, box_plain);  // the boxes are a sufficient condition, not the rule
+  // Pairs with moderate boxes that the replay calls not plain, one for each condition on
+  // the ray: a tiny shear constant in x, then in y (2^-100 over 2^30), and a tiny product
+  // from a minor component below 2^-100 (2^-140 over 2^-60 makes 2^-80, times an offset
+  // of about 2^-60).
+  const float b = 0x1p14f;
+  struct Named {
+    const char* what;
+    Ray ray;
+    Triangle tri;
+  };
+  const Named cases[] = {
+      {"tiny shear constant in x", Ray{Vec3f(0, 0, 0), Vec3f(0x1p-100f, 0, 0x1p30f), 0.0f, INFINITY},
+       Triangle{{Vec3f(b, b, 0x1p30f), Vec3f(-b, b, 0x1.8p30f), Vec3f(b, -b, 0x1p30f)}}},
+      {"tiny shear constant in y", Ray{Vec3f(0, 0, 0), Vec3f(0, 0x1p-100f, 0x1p30f), 0.0f, INFINITY},
+       Triangle{{Vec3f(b, b, 0x1p30f), Vec3f(-b, b, 0x1.8p30f), Vec3f(b, -b, 0x1p30f)}}},
+      {"tiny product", Ray{Vec3f(0, 0, 0), Vec3f(0x1p-140f, 0, 0x1p-60f), 0.0f, INFINITY},
+       Triangle{{Vec3f(1, 1, 0x1p-60f), Vec3f(-1, 1, 0x1.8p-60f), Vec3f(1, -1, 0x1p-60f)}}},
+  };
+  for (const Named& n : cases) {
+    const oracle::RayFrame f = oracle::make_ray_frame(n.ray);
+    const PairFrames pf(n.ray, f, n.tri);
+    bool vertices = true;
+    for (const auto& v : pf.v) vertices &= oracle::screen_vertex(v).plain;
+    EXPECT_FALSE(oracle::plain_pair(f, vertices, oracle::edges_exact(n.tri, pf.pv))) << n.what;
+    check(n.ray, n.tri, n.what);
+  }
+}
+
 }  // namespace
 }  // namespace wtcheck
