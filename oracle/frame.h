@@ -8,9 +8,11 @@
 
 #include <algorithm>
 #include <bit>
+#include <cfloat>
 #include <cstdint>
 #include <utility>
 
+#include "geometry/lanes.h"
 #include "geometry/one_branch.h"
 #include "geometry/ray.h"
 #include "geometry/shear_axes.h"
@@ -75,19 +77,19 @@ inline bool edges_exact(const Triangle& tri, const VertexFrame* const v[3]) {
 }
 
 // The axes are made in place and read from there, not copied (a copy would reload their
-// narrow stores wider, which stalls store forwarding). `WithPremise = false` leaves the
-// premise replay's stage unmade (a lone pair makes it only where the band's boxes do not
-// decide: `boxes_plain`).
-template <bool WithPremise = true>
-inline RayFrame make_ray_frame(const Ray& ray) {
-  RayFrame f{shear_axes(ray.dir), {}, {}, {}};
-  f.band = band_ray(ray, f.ax);
-  if constexpr (WithPremise) f.premise = premise_ray(ray, f.ax);
+// narrow stores wider, which stalls store forwarding). `ray_frame_with` completes the
+// band's part of a frame already made (a lone pair's, oracle.cpp).
+inline RayFrame ray_frame_with(const Ray& ray, const ShearAxes& ax, const BandRay& band) {
+  RayFrame f{ax, band, premise_ray(ray, ax), {}};
   for (int k = 0; k < 3; ++k) {
     const int o = float_scale(ray.org[k]);
     f.org_scale[k] = o == 255 ? -1000 : o;
   }
   return f;
+}
+inline RayFrame make_ray_frame(const Ray& ray) {
+  const ShearAxes ax = shear_axes(ray.dir);
+  return ray_frame_with(ray, ax, band_ray(ray, ax));
 }
 
 // Whether a vertex coordinate of scale `s` differs from the origin's exactly in double by
@@ -100,9 +102,9 @@ inline bool close_to_origin(int s, int org_scale) {
 // Built as one prvalue, its parts initialised in place: the callers construct it where
 // it is kept (no copy of a just-written frame, whose narrow stores a wide reload would
 // stall on). The offset from the origin is exact by the scales where they are close
-// enough (nearly always), by TwoSum otherwise. `WithPremise` as for the ray's frame.
-template <bool WithPremise = true>
-inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Vec3f& p) {
+// enough (nearly always), by TwoSum otherwise. `vertex_frame_with` completes a band box
+// already made.
+inline VertexFrame vertex_frame_with(const Ray& ray, const RayFrame& f, const Vec3f& p, const BandVertex& band) {
   const std::uint8_t scale[3] = {float_scale(p[0]), float_scale(p[1]), float_scale(p[2])};
   bool close = true;
   for (int k = 0; k < 3; ++k) close &= close_to_origin(scale[k], f.org_scale[k]);
@@ -111,31 +113,49 @@ inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Ve
     double offset;
     for (int k = 0; k < 3; ++k) exact &= exact_difference(p[k], ray.org[k], offset);
   }
-  PremiseVertex premise;
-  if constexpr (WithPremise) premise = premise_vertex(ray, f.ax, f.premise, p);
-  return VertexFrame{band_vertex(ray, f.ax, f.band, p), premise, exact, {scale[0], scale[1], scale[2]}};
+  return VertexFrame{band, premise_vertex(ray, f.ax, f.premise, p), exact, {scale[0], scale[1], scale[2]}};
+}
+inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Vec3f& p) {
+  return vertex_frame_with(ray, f, p, band_vertex(ray, f.ax, f.band, p));
 }
 
-// A sufficient condition for the pair's premise stages to be plain (`plain_pair`: the
-// range moderate, no tiny shear constant, each vertex's float sheared coordinates 0 or
-// moderate, no tiny product) from the ray and the band's boxes alone, without the float
-// replay (docs/band.md, "Plain from the boxes"). Each box holds the kernel's float
-// coordinate, so a box of magnitudes within [2^-15, 2^15] holds a moderate one. The minor
-// direction components and the shear constants are 0 or at least 2^-100: then no
-// quotient of the ray's stage and no product of a vertex's is tiny (moderate boxes also
-// bound the major component: see the document). False says nothing.
+// A sufficient condition for a lone pair to be plain (`plain_pair`: the differences from
+// the origin and B - A, C - A exact in double, the range moderate, no tiny shear
+// constant, each vertex's float sheared coordinates 0 or moderate, no tiny product) from
+// the inputs and the band's boxes alone, without the float replay or the float scales
+// (docs/band.md, "Plain from the boxes"). False says nothing.
+//
+// Exact differences: on each axis the origin's and the vertices' coordinates are finite
+// and within a factor 2^27 of each other in magnitude (or all zero), so their float scales
+// differ by at most 28 (kExactScaleGap). Four lanes, one per axis and one of zeros.
+[[gnu::always_inline]] inline bool coordinates_close(const Ray& ray, const Triangle& tri) {
+  using lanes::F4;
+  const auto magnitude = [](const Vec3f& p) {
+    const F4 x = {p[0], p[1], p[2], 0.0f};
+    return F4((lanes::M4)x & (lanes::M4)lanes::splat<F4>(std::bit_cast<float>(0x7fffffffu)));
+  };
+  const F4 o = magnitude(ray.org), a = magnitude(tri[0]), b = magnitude(tri[1]), c = magnitude(tri[2]);
+  const F4 hi0 = o > a ? o : a, hi1 = b > c ? b : c, lo0 = o < a ? o : a, lo1 = b < c ? b : c;
+  const F4 hi = hi0 > hi1 ? hi0 : hi1, lo = lo0 < lo1 ? lo0 : lo1;
+  const lanes::M4 close = (hi <= lanes::splat<F4>(FLT_MAX)) & (lo >= hi * lanes::splat<F4>(0x1p-27f));
+  return lanes::lane_bits(close) == 0xfu;
+}
+// Moderate boxes: each box holds the kernel's float coordinate, so a box of magnitudes
+// within [2^-15, 2^15] holds a moderate one. No tiny quotient or product: the minor
+// direction components and the shear constants are 0 or at least 2^-100 (moderate boxes
+// also bound the major component: see the document).
 inline bool moderate_box(const Enc& c) {
   const double a = std::fabs(c.m);
   return (a - c.r >= 0x1p-15) & (a + c.r <= 0x1p15);
 }
-inline bool boxes_plain(const Ray& ray, const RayFrame& f, const VertexFrame v[3], bool edges_exact) {
-  const double dx = std::fabs(double(ray.dir[f.ax.kx])), dy = std::fabs(double(ray.dir[f.ax.ky]));
-  const bool shear = ((dx == 0.0) | ((dx >= 0x1p-100) & (std::fabs(f.band.sx) >= 0x1p-100))) &
-                     ((dy == 0.0) | ((dy >= 0x1p-100) & (std::fabs(f.band.sy) >= 0x1p-100)));
+[[gnu::always_inline]] inline bool lone_pair_plain(const Ray& ray, const Triangle& tri, const ShearAxes& ax,
+                                                   const BandRay& s, const BandVertex v[3]) {
+  const double dx = std::fabs(double(ray.dir[ax.kx])), dy = std::fabs(double(ray.dir[ax.ky]));
+  const bool shear = ((dx == 0.0) | ((dx >= 0x1p-100) & (std::fabs(s.sx) >= 0x1p-100))) &
+                     ((dy == 0.0) | ((dy >= 0x1p-100) & (std::fabs(s.sy) >= 0x1p-100)));
   bool boxes = true;
-  for (int i = 0; i < 3; ++i)
-    boxes &= v[i].offset_exact & moderate_box(v[i].band.x) & moderate_box(v[i].band.y) & moderate_box(v[i].band.z);
-  return edges_exact & moderate_range(ray) & shear & boxes;
+  for (int i = 0; i < 3; ++i) boxes &= moderate_box(v[i].x) & moderate_box(v[i].y) & moderate_box(v[i].z);
+  return coordinates_close(ray, tri) & moderate_range(ray) & shear & boxes;
 }
 
 // The shortcut for robust misses by opposite signs (oracle.cpp) through the screen

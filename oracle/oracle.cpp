@@ -313,41 +313,32 @@ PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, 
   return decide(ray, tri, frame, v, e, edges_exact, stats);
 }
 
-// A lone pair from whole frames: the band's parts of `f` and `v` with the premise
-// replay's stages added, in new frames.
-[[gnu::noinline]] PairResult classify_framed(const Ray& ray, const Triangle& tri, const RayFrame& f,
-                                             const VertexFrame v[3], const Enc e[3], bool exact, Stats& stats) {
-  const RayFrame frame{f.ax, f.band, premise_ray(ray, f.ax), {f.org_scale[0], f.org_scale[1], f.org_scale[2]}};
-  const auto whole = [&](int i) {
-    return VertexFrame{v[i].band, premise_vertex(ray, frame.ax, frame.premise, tri[i]), v[i].offset_exact,
-                       {v[i].scale[0], v[i].scale[1], v[i].scale[2]}};
-  };
-  const VertexFrame w[3] = {whole(0), whole(1), whole(2)};
-  const VertexFrame* const pw[3] = {&w[0], &w[1], &w[2]};
-  return classify(ray, tri, frame, pw, e, exact, stats);
+// A lone pair from whole frames, completed from the band's parts already made (new
+// frames, each built in place).
+[[gnu::noinline]] PairResult classify_framed(const Ray& ray, const Triangle& tri, const ShearAxes& ax,
+                                             const BandRay& s, const BandVertex b[3], const Enc e[3], Stats& stats) {
+  const RayFrame frame = ray_frame_with(ray, ax, s);
+  const VertexFrame v[3] = {vertex_frame_with(ray, frame, tri[0], b[0]), vertex_frame_with(ray, frame, tri[1], b[1]),
+                            vertex_frame_with(ray, frame, tri[2], b[2])};
+  const VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
+  return classify(ray, tri, frame, pv, e, edges_exact(tri, pv), stats);
 }
 
-// A lone pair: the frames without the premise replay, the shortcut where the band's boxes
-// show the pair plain (`boxes_plain`), else the frames completed (new ones: a frame's
-// fresh narrow stores, reloaded wider, would stall the decision) and the decision from
-// them, whose shortcut may still apply.
+// A lone pair: the shortcut from the band's boxes alone where they show the pair plain
+// (`lone_pair_plain`), else the decision from whole frames (whose shortcut may still
+// apply).
 PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
-  {
-    const RayFrame frame = make_ray_frame<false>(ray);
-    const VertexFrame v[3] = {make_vertex_frame<false>(ray, frame, tri[0]),
-                              make_vertex_frame<false>(ray, frame, tri[1]),
-                              make_vertex_frame<false>(ray, frame, tri[2])};
-    const VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
-    const Enc e[3] = {band_edge(v[2].band, v[1].band), band_edge(v[0].band, v[2].band),
-                      band_edge(v[1].band, v[0].band)};
-    const bool exact = edges_exact(tri, pv);
-    std::int8_t s[3], det;
-    if (fixed_opposite_signs(e, boxes_plain(ray, frame, v, exact), s, det)) {
-      ++stats.pairs;
-      return opposite_miss_result_of(s, det);
-    }
-    return classify_framed(ray, tri, frame, v, e, exact, stats);
+  const ShearAxes ax = shear_axes(ray.dir);
+  const BandRay s = band_ray(ray, ax);
+  const BandVertex v[3] = {band_vertex(ray, ax, s, tri[0]), band_vertex(ray, ax, s, tri[1]),
+                           band_vertex(ray, ax, s, tri[2])};
+  const Enc e[3] = {band_edge(v[2], v[1]), band_edge(v[0], v[2]), band_edge(v[1], v[0])};
+  std::int8_t sign[3], det;
+  if (fixed_opposite_signs(e, lone_pair_plain(ray, tri, ax, s, v), sign, det)) {
+    ++stats.pairs;
+    return opposite_miss_result_of(sign, det);
   }
+  return classify_framed(ray, tri, ax, s, v, e, stats);
 }
 
 PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],

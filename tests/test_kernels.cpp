@@ -2,9 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cfloat>
 #include <cmath>
+#include <utility>
 
 #include "generators/rng.h"
+#include "geometry/shear_axes.h"
 #include "kernels/plucker.h"
 #include "kernels/registry.h"
 #include "oracle/oracle.h"
@@ -131,6 +134,36 @@ TEST(Kernels, NoFallbackGivesFalsePositivesOnTinyFarTrianglesAndFallbackDoesNot)
   }
   EXPECT_GT(nofb_fp, 0);
   EXPECT_EQ(wt_fp, 0);
+}
+
+// The shear axes follow Appendix A's rule, written here as the plain comparisons: kz is the
+// first axis of largest |dir|, kx and ky the next two cyclically, swapped when dir[kz] < 0.
+// Every direction whose components are drawn from ties, both zeros, subnormals, the
+// largest float, an infinity and NaN.
+TEST(Kernels, ShearAxesFollowTheRuleOnEveryKindOfComponent) {
+  const float values[] = {0.0f, -0.0f, 1.0f, -1.0f, 2.0f, -2.0f, 0x1p-149f, -0x1p-149f, FLT_MAX, -FLT_MAX,
+                          INFINITY, -INFINITY, NAN};
+  int checked = 0;
+  for (float x : values)
+    for (float y : values)
+      for (float z : values) {
+        const Vec3f d(x, y, z);
+        int kz = 0;
+        if (std::fabs(d[1]) > std::fabs(d[kz])) kz = 1;
+        if (std::fabs(d[2]) > std::fabs(d[kz])) kz = 2;
+        int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+        if (d[kz] < 0.0f) std::swap(kx, ky);
+        const ShearAxes a = shear_axes(d);
+        EXPECT_EQ(a.kz, kz) << x << " " << y << " " << z;
+        EXPECT_EQ(a.kx, kx) << x << " " << y << " " << z;
+        EXPECT_EQ(a.ky, ky) << x << " " << y << " " << z;
+        const ShearAxes ad = shear_axes(Vec3<double>(x, y, z));
+        EXPECT_EQ(ad.kz, kz);
+        EXPECT_EQ(ad.kx, kx);
+        EXPECT_EQ(ad.ky, ky);
+        ++checked;
+      }
+  EXPECT_EQ(checked, 13 * 13 * 13);
 }
 
 }  // namespace

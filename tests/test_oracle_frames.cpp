@@ -320,25 +320,23 @@ TEST(OracleFrames, TheScreenDecidesMostPairsOfAMeshAsTheGeneralPath) {
   EXPECT_GT(screened, pairs * 9 / 10) << screened << " of " << pairs;
 }
 
-// A lone pair skips the premise replay where the band's boxes show it plain
-// (`boxes_plain`): that must never say plain where the replay's stages do not, and the
+// A lone pair skips the premise replay and the float scales where the inputs and the
+// band's boxes show it plain (`lone_pair_plain`): that must never say plain where the replay's stages do not, and the
 // lone pair's result must be the one from whole frames. On every generator's pairs, and on
 // pairs of special magnitudes: coordinates at the ends of the moderate range and beyond,
 // zeros, subnormal and huge direction components.
 TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
   std::uint64_t pairs = 0, box_plain = 0, stage_plain = 0;
   auto check = [&](const Ray& ray, const Triangle& tri, const std::string& where) {
-    const oracle::RayFrame lean = oracle::make_ray_frame<false>(ray);
-    const oracle::VertexFrame lv[3] = {oracle::make_vertex_frame<false>(ray, lean, tri[0]),
-                                       oracle::make_vertex_frame<false>(ray, lean, tri[1]),
-                                       oracle::make_vertex_frame<false>(ray, lean, tri[2])};
-    const oracle::VertexFrame* const plv[3] = {&lv[0], &lv[1], &lv[2]};
-    const bool exact = oracle::edges_exact(tri, plv);
+    const ShearAxes ax = shear_axes(ray.dir);
+    const oracle::BandRay s = oracle::band_ray(ray, ax);
+    const oracle::BandVertex bv[3] = {oracle::band_vertex(ray, ax, s, tri[0]), oracle::band_vertex(ray, ax, s, tri[1]),
+                                      oracle::band_vertex(ray, ax, s, tri[2])};
     const oracle::RayFrame f = oracle::make_ray_frame(ray);
     const PairFrames pf(ray, f, tri);
     bool vertices = true;
     for (const auto& v : pf.v) vertices &= oracle::screen_vertex(v).plain;
-    const bool by_boxes = oracle::boxes_plain(ray, lean, lv, exact);
+    const bool by_boxes = oracle::lone_pair_plain(ray, tri, ax, s, bv);
     const bool by_stages = oracle::plain_pair(f, vertices, oracle::edges_exact(tri, pf.pv));
     ++pairs;
     box_plain += by_boxes;
