@@ -130,20 +130,18 @@ inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Ve
 // differ by at most 28 (kExactScaleGap). Four lanes, one per axis and one of zeros.
 [[gnu::always_inline]] inline bool coordinates_close(const Ray& ray, const Triangle& tri) {
   using lanes::F4;
-  const auto magnitude = [](const Vec3f& p) {
-    const F4 x = {p[0], p[1], p[2], 0.0f};
-    return F4((lanes::M4)x & (lanes::M4)lanes::splat<F4>(std::bit_cast<float>(0x7fffffffu)));
-  };
+  const auto magnitude = [](const Vec3f& p) { return lanes::magnitude(F4{p[0], p[1], p[2], 0.0f}); };
   const F4 o = magnitude(ray.org), a = magnitude(tri[0]), b = magnitude(tri[1]), c = magnitude(tri[2]);
   const F4 hi0 = o > a ? o : a, hi1 = b > c ? b : c, lo0 = o < a ? o : a, lo1 = b < c ? b : c;
   const F4 hi = hi0 > hi1 ? hi0 : hi1, lo = lo0 < lo1 ? lo0 : lo1;
   const lanes::M4 close = (hi <= lanes::splat<F4>(FLT_MAX)) & (lo >= hi * lanes::splat<F4>(0x1p-27f));
   return lanes::lane_bits(close) == 0xfu;
 }
-// Moderate boxes: each box holds the kernel's float coordinate, so a box of magnitudes
-// within [2^-15, 2^15] holds a moderate one. No tiny quotient or product: the minor
-// direction components and the shear constants are 0 or at least 2^-100 (moderate boxes
-// also bound the major component: see the document).
+// Moderate boxes: each box holds the kernel's float coordinate where 1 / Dz is finite in
+// float (the major component at least 2^-100), so a box of magnitudes within
+// [2^-15, 2^15] holds a moderate one. No tiny quotient or product: the minor direction
+// components and the shear constants are 0 or at least 2^-100 (moderate boxes also bound
+// the major component from above: see the document).
 inline bool moderate_box(const Enc& c) {
   const double a = std::fabs(c.m);
   return (a - c.r >= 0x1p-15) & (a + c.r <= 0x1p15);
@@ -152,7 +150,8 @@ inline bool moderate_box(const Enc& c) {
                                                    const BandRay& s, const BandVertex v[3]) {
   const double dx = std::fabs(double(ray.dir[ax.kx])), dy = std::fabs(double(ray.dir[ax.ky]));
   const bool shear = ((dx == 0.0) | ((dx >= 0x1p-100) & (std::fabs(s.sx) >= 0x1p-100))) &
-                     ((dy == 0.0) | ((dy >= 0x1p-100) & (std::fabs(s.sy) >= 0x1p-100)));
+                     ((dy == 0.0) | ((dy >= 0x1p-100) & (std::fabs(s.sy) >= 0x1p-100))) &
+                     (std::fabs(double(ray.dir[ax.kz])) >= 0x1p-100);
   bool boxes = true;
   for (int i = 0; i < 3; ++i) boxes &= moderate_box(v[i].x) & moderate_box(v[i].y) & moderate_box(v[i].z);
   return coordinates_close(ray, tri) & moderate_range(ray) & shear & boxes;

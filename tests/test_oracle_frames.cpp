@@ -358,15 +358,16 @@ TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
   // offsets and z' the offset over the major component, so offsets at the ends of
   // [2^-16, 2^16] and [2^-15, 2^15] (z scaled by the major component) meet the ends of the
   // moderate boxes; the minor components are 0, subnormal, near 2^-100 or moderate, the
-  // major one from 2^-60 to past 2^126, which leaves quotients and products tiny (a minor
-  // one of 2^-100 over a major one of 2^30 is a tiny shear constant).
+  // major one from 2^-149 to past 2^126, which leaves quotients and products tiny (a minor
+  // one of 2^-100 over a major one of 2^30 is a tiny shear constant) or 1 / Dz infinite.
   std::mt19937_64 rng(23);
   const float magnitudes[] = {0.0f,           0x1p-17f,        0x1.fffffep-17f, 0x1p-16f, 0x1.000002p-16f,
                               0x1p-15f,       0x1.000002p-15f, 0.75f,           1.0f,     0x1.fffffep14f,
                               0x1p15f,        0x1.000002p15f,  0x1.fffffep15f,  0x1p16f,  0x1p17f,
                               0x1p-140f,      0x1p60f,         0x1p100f};
   const float minor[] = {0.0f, 0x1p-149f, 0x1p-126f, 0x1p-101f, 0x1p-100f, 0x1.000002p-100f, 0x1p-60f, 0.25f, 1.0f};
-  const float major[] = {1.0f, 0x1p-60f, 0x1p-20f, 0x1p20f, 0x1p30f, 0x1p50f, 0x1p60f, 0x1.8p126f, 0x1p127f};
+  const float major[] = {1.0f,    0x1p-149f, 0x1p-130f, 0x1p-101f, 0x1p-60f,   0x1p-20f,
+                         0x1p20f, 0x1p30f,   0x1p50f,   0x1p60f,   0x1.8p126f, 0x1p127f};
   // Mostly well inside the range, so that whole pairs of moderate boxes are common.
   const float inside[] = {0.75f, 1.0f, 1.5f, 0x1p-14f, 0x1p14f};
   std::uniform_int_distribution<std::size_t> pm(0, std::size(magnitudes) - 1), pi(0, std::size(inside) - 1),
@@ -391,9 +392,9 @@ TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
   EXPECT_GT(box_plain, 0u);
   EXPECT_GT(stage_plain, box_plain);  // the boxes are a sufficient condition, not the rule
   // Pairs with moderate boxes that the replay calls not plain, one for each condition on
-  // the ray: a tiny shear constant in x, then in y (2^-100 over 2^30), and a tiny product
+  // the ray: a tiny shear constant in x, then in y (2^-100 over 2^30), a tiny product
   // from a minor component below 2^-100 (2^-140 over 2^-60 makes 2^-80, times an offset
-  // of about 2^-60).
+  // of about 2^-60), and a float 1 / Dz that overflows (Dz = 2^-130).
   const float b = 0x1p14f;
   struct Named {
     const char* what;
@@ -407,6 +408,9 @@ TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
        Triangle{{Vec3f(b, b, 0x1p30f), Vec3f(-b, b, 0x1.8p30f), Vec3f(b, -b, 0x1p30f)}}},
       {"tiny product", Ray{Vec3f(0, 0, 0), Vec3f(0x1p-140f, 0, 0x1p-60f), 0.0f, INFINITY},
        Triangle{{Vec3f(1, 1, 0x1p-60f), Vec3f(-1, 1, 0x1.8p-60f), Vec3f(1, -1, 0x1p-60f)}}},
+      {"1 / Dz overflows", Ray{Vec3f(0.5f, 0.5f, 0x1p-140f), Vec3f(0, 0, 0x1p-130f), 0.0f, INFINITY},
+       Triangle{{Vec3f(1, 0.75f, 0x1p-140f + 0x1p-130f), Vec3f(-1, 1, 0x1p-140f + 0x1.8p-130f),
+                 Vec3f(0.75f, -1, 0x1p-140f + 0x1p-130f)}}},
   };
   for (const Named& n : cases) {
     const oracle::RayFrame f = oracle::make_ray_frame(n.ray);

@@ -9,6 +9,7 @@
 // exception flags the per-triangle test would not; nothing in the project reads them.
 #pragma once
 
+#include <bit>
 #include <cstddef>
 #include <cstring>
 #include <type_traits>
@@ -47,6 +48,14 @@ template <class L, class S>
   L v;
   for (int i = 0; i < kWidth<L>; ++i) v[i] = x;
   return v;
+}
+// |x| in every lane: the sign bit cleared, as std::fabs does.
+template <class L>
+[[gnu::always_inline]] inline L magnitude(L x) {
+  if constexpr (std::is_same_v<L, F4>)
+    return L((M4)x & (M4)splat<F4>(std::bit_cast<float>(0x7fffffffu)));
+  else
+    return L((M2)x & (M2)splat<D2>(std::bit_cast<double>(0x7fffffffffffffffull)));
 }
 // A vector with the same value in every lane.
 template <class L, class S>
