@@ -306,22 +306,25 @@ PairResult opposite_miss_result_of(const std::int8_t s[3], std::int8_t det) {
   return classify_general(ray, tri, frame, v, e, edges_exact, stats);
 }
 
+// A lone pair from whole frames, completed from the band's parts already made (new
+// frames, each built in place). `plain`: the pair was shown plain, so the shortcut, which
+// failed on these enclosures, fails again and the general decision is taken at once.
+[[gnu::noinline]] PairResult classify_framed(const Ray& ray, const Triangle& tri, const ShearAxes& ax,
+                                             const BandRay& s, const BandVertex b[3], const Enc e[3], bool plain,
+                                             Stats& stats) {
+  const RayFrame frame = ray_frame_with(ray, ax, s);
+  const VertexFrame v[3] = {vertex_frame_with(ray, frame, tri[0], b[0]), vertex_frame_with(ray, frame, tri[1], b[1]),
+                            vertex_frame_with(ray, frame, tri[2], b[2])};
+  const VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
+  const bool exact = edges_exact(tri, pv);
+  return plain ? classify_general(ray, tri, frame, pv, e, exact, stats) : decide(ray, tri, frame, pv, e, exact, stats);
+}
+
 }  // namespace
 
 PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
                     const Enc e[3], bool edges_exact, Stats& stats) {
   return decide(ray, tri, frame, v, e, edges_exact, stats);
-}
-
-// A lone pair from whole frames, completed from the band's parts already made (new
-// frames, each built in place).
-[[gnu::noinline]] PairResult classify_framed(const Ray& ray, const Triangle& tri, const ShearAxes& ax,
-                                             const BandRay& s, const BandVertex b[3], const Enc e[3], Stats& stats) {
-  const RayFrame frame = ray_frame_with(ray, ax, s);
-  const VertexFrame v[3] = {vertex_frame_with(ray, frame, tri[0], b[0]), vertex_frame_with(ray, frame, tri[1], b[1]),
-                            vertex_frame_with(ray, frame, tri[2], b[2])};
-  const VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
-  return classify(ray, tri, frame, pv, e, edges_exact(tri, pv), stats);
 }
 
 // A lone pair: the shortcut from the band's boxes alone where they show the pair plain
@@ -333,12 +336,13 @@ PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
   const BandVertex v[3] = {band_vertex(ray, ax, s, tri[0]), band_vertex(ray, ax, s, tri[1]),
                            band_vertex(ray, ax, s, tri[2])};
   const Enc e[3] = {band_edge(v[2], v[1]), band_edge(v[0], v[2]), band_edge(v[1], v[0])};
+  const bool plain = lone_pair_plain(ray, tri, ax, s, v);
   std::int8_t sign[3], det;
-  if (fixed_opposite_signs(e, lone_pair_plain(ray, tri, ax, s, v), sign, det)) {
+  if (fixed_opposite_signs(e, plain, sign, det)) {
     ++stats.pairs;
     return opposite_miss_result_of(sign, det);
   }
-  return classify_framed(ray, tri, ax, s, v, e, stats);
+  return classify_framed(ray, tri, ax, s, v, e, plain, stats);
 }
 
 PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],

@@ -391,10 +391,11 @@ TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
   }
   EXPECT_GT(box_plain, 0u);
   EXPECT_GT(stage_plain, box_plain);  // the boxes are a sufficient condition, not the rule
-  // Pairs with moderate boxes that the replay calls not plain, one for each condition on
-  // the ray: a tiny shear constant in x, then in y (2^-100 over 2^30), a tiny product
+  // Pairs with moderate boxes and close coordinates that the replay calls not plain, one
+  // for each condition on the ray: a tiny shear constant in x, then in y (2^-100 over 2^30), a tiny product
   // from a minor component below 2^-100 (2^-140 over 2^-60 makes 2^-80, times an offset
-  // of about 2^-60), and a float 1 / Dz that overflows (Dz = 2^-130).
+  // of about 2^-60), and a float 1 / Dz that overflows (Dz = 2^-130); and a range that is
+  // not moderate.
   const float b = 0x1p14f;
   struct Named {
     const char* what;
@@ -402,12 +403,16 @@ TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
     Triangle tri;
   };
   const Named cases[] = {
-      {"tiny shear constant in x", Ray{Vec3f(0, 0, 0), Vec3f(0x1p-100f, 0, 0x1p30f), 0.0f, INFINITY},
+      {"tiny shear constant in x", Ray{Vec3f(1, 1, 1024), Vec3f(0x1p-100f, 0, 0x1p30f), 0.0f, INFINITY},
        Triangle{{Vec3f(b, b, 0x1p30f), Vec3f(-b, b, 0x1.8p30f), Vec3f(b, -b, 0x1p30f)}}},
-      {"tiny shear constant in y", Ray{Vec3f(0, 0, 0), Vec3f(0, 0x1p-100f, 0x1p30f), 0.0f, INFINITY},
+      {"tiny shear constant in y", Ray{Vec3f(1, 1, 1024), Vec3f(0, 0x1p-100f, 0x1p30f), 0.0f, INFINITY},
        Triangle{{Vec3f(b, b, 0x1p30f), Vec3f(-b, b, 0x1.8p30f), Vec3f(b, -b, 0x1p30f)}}},
-      {"tiny product", Ray{Vec3f(0, 0, 0), Vec3f(0x1p-140f, 0, 0x1p-60f), 0.0f, INFINITY},
+      {"tiny product in x", Ray{Vec3f(0.5f, 0.5f, 0x1p-70f), Vec3f(0x1p-140f, 0, 0x1p-60f), 0.0f, INFINITY},
        Triangle{{Vec3f(1, 1, 0x1p-60f), Vec3f(-1, 1, 0x1.8p-60f), Vec3f(1, -1, 0x1p-60f)}}},
+      {"tiny product in y", Ray{Vec3f(0.5f, 0.5f, 0x1p-70f), Vec3f(0, 0x1p-140f, 0x1p-60f), 0.0f, INFINITY},
+       Triangle{{Vec3f(1, 1, 0x1p-60f), Vec3f(-1, 1, 0x1.8p-60f), Vec3f(1, -1, 0x1p-60f)}}},
+      {"tnear below the moderate range", Ray{Vec3f(0.25f, 0.5f, 0.25f), Vec3f(0, 0, 1), 0x1p-20f, INFINITY},
+       Triangle{{Vec3f(1, 1, 1), Vec3f(-1, 1, 1.5f), Vec3f(1, -1, 1)}}},
       {"1 / Dz overflows", Ray{Vec3f(0.5f, 0.5f, 0x1p-140f), Vec3f(0, 0, 0x1p-130f), 0.0f, INFINITY},
        Triangle{{Vec3f(1, 0.75f, 0x1p-140f + 0x1p-130f), Vec3f(-1, 1, 0x1p-140f + 0x1.8p-130f),
                  Vec3f(0.75f, -1, 0x1p-140f + 0x1p-130f)}}},
@@ -418,6 +423,10 @@ TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
     bool vertices = true;
     for (const auto& v : pf.v) vertices &= oracle::screen_vertex(v).plain;
     EXPECT_FALSE(oracle::plain_pair(f, vertices, oracle::edges_exact(n.tri, pf.pv))) << n.what;
+    EXPECT_TRUE(oracle::coordinates_close(n.ray, n.tri)) << n.what;
+    for (const auto& v : pf.v)
+      EXPECT_TRUE(oracle::moderate_box(v.band.x) && oracle::moderate_box(v.band.y) && oracle::moderate_box(v.band.z))
+          << n.what;
     check(n.ray, n.tri, n.what);
   }
 }
