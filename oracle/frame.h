@@ -79,8 +79,8 @@ inline bool edges_exact(const Triangle& tri, const VertexFrame* const v[3]) {
 // The axes are made in place and read from there, not copied (a copy would reload their
 // narrow stores wider, which stalls store forwarding). `ray_frame_with` completes the
 // band's part of a frame already made (a lone pair's, oracle.cpp).
-inline RayFrame ray_frame_with(const Ray& ray, const ShearAxes& ax, const BandRay& band) {
-  RayFrame f{ax, band, premise_ray(ray, ax), {}};
+inline RayFrame ray_frame_with(const Ray& ray, const ShearAxes& ax, const BandRay& band, const PremiseRay& premise) {
+  RayFrame f{ax, band, premise, {}};
   for (int k = 0; k < 3; ++k) {
     const int o = float_scale(ray.org[k]);
     f.org_scale[k] = o == 255 ? -1000 : o;
@@ -89,7 +89,7 @@ inline RayFrame ray_frame_with(const Ray& ray, const ShearAxes& ax, const BandRa
 }
 inline RayFrame make_ray_frame(const Ray& ray) {
   const ShearAxes ax = shear_axes(ray.dir);
-  return ray_frame_with(ray, ax, band_ray(ray, ax));
+  return ray_frame_with(ray, ax, band_ray(ray, ax), premise_ray(ray, ax));
 }
 
 // Whether a vertex coordinate of scale `s` differs from the origin's exactly in double by
@@ -202,6 +202,16 @@ inline ScreenVertex screen_vertex(const VertexFrame& v) {
   det = std::int8_t(int(dp) - int(dn));
   return one_branch(plain & (p[0] | p[1] | p[2]) & (n[0] | n[1] | n[2]) & (p[0] | n[0]) & (p[1] | n[1]) &
                     (p[2] | n[2]) & (dp | dn));
+}
+// Whether two edge enclosures have fixed opposite signs: a necessary condition of the
+// shortcut, cheaper than its whole test.
+[[gnu::always_inline]] inline bool opposite_signs(const Enc e[3]) {
+  bool p = false, n = false;
+  for (int k = 0; k < 3; ++k) {
+    p |= e[k].m - e[k].r > 0.0;
+    n |= e[k].m + e[k].r < 0.0;
+  }
+  return p & n;
 }
 // `sv[i]` is screen_vertex(*v[i]).
 [[gnu::always_inline]] inline ScreenedMiss screen_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3],

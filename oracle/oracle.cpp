@@ -307,17 +307,19 @@ PairResult opposite_miss_result_of(const std::int8_t s[3], std::int8_t det) {
 }
 
 // A lone pair from whole frames, completed from the band's parts already made (new
-// frames, each built in place). `plain`: the pair was shown plain, so the shortcut, which
-// failed on these enclosures, fails again and the general decision is taken at once.
+// frames, each built in place). `ruled_out`: the shortcut cannot apply, its signs being
+// unfit or the pair shown plain (then it failed on these very enclosures), and the
+// general decision is taken at once.
 [[gnu::noinline]] PairResult classify_framed(const Ray& ray, const Triangle& tri, const ShearAxes& ax,
-                                             const BandRay& s, const BandVertex b[3], const Enc e[3], bool plain,
-                                             Stats& stats) {
-  const RayFrame frame = ray_frame_with(ray, ax, s);
+                                             const BandRay& s, const PremiseRay& pr, const BandVertex b[3],
+                                             const Enc e[3], bool ruled_out, Stats& stats) {
+  const RayFrame frame = ray_frame_with(ray, ax, s, pr);
   const VertexFrame v[3] = {vertex_frame_with(ray, frame, tri[0], b[0]), vertex_frame_with(ray, frame, tri[1], b[1]),
                             vertex_frame_with(ray, frame, tri[2], b[2])};
   const VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
   const bool exact = edges_exact(tri, pv);
-  return plain ? classify_general(ray, tri, frame, pv, e, exact, stats) : decide(ray, tri, frame, pv, e, exact, stats);
+  return ruled_out ? classify_general(ray, tri, frame, pv, e, exact, stats)
+                   : decide(ray, tri, frame, pv, e, exact, stats);
 }
 
 }  // namespace
@@ -333,16 +335,19 @@ PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, 
 PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
   const ShearAxes ax = shear_axes(ray.dir);
   const BandRay s = band_ray(ray, ax);
+  const PremiseRay pr = premise_ray(ray, ax);
   const BandVertex v[3] = {band_vertex(ray, ax, s, tri[0]), band_vertex(ray, ax, s, tri[1]),
                            band_vertex(ray, ax, s, tri[2])};
   const Enc e[3] = {band_edge(v[2], v[1]), band_edge(v[0], v[2]), band_edge(v[1], v[0])};
+  // Hits and pairs in the band fail on their signs alone: they skip the rest of the test.
+  if (!opposite_signs(e)) return classify_framed(ray, tri, ax, s, pr, v, e, true, stats);
   const bool plain = lone_pair_plain(ray, tri, ax, s, v);
   std::int8_t sign[3], det;
   if (fixed_opposite_signs(e, plain, sign, det)) {
     ++stats.pairs;
     return opposite_miss_result_of(sign, det);
   }
-  return classify_framed(ray, tri, ax, s, v, e, plain, stats);
+  return classify_framed(ray, tri, ax, s, pr, v, e, plain, stats);
 }
 
 PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
