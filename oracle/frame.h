@@ -175,12 +175,13 @@ struct ScreenVertex {
   BandSummary summary;
   bool plain = false;
 };
-inline ScreenVertex screen_vertex(const VertexFrame& v) {
-  return {band_summary(v.band), v.offset_exact && v.premise.moderate && !v.premise.tiny};
-}
-// Whether a pair is plain: the ray's range is moderate, its shear constants and each
-// vertex's stage of the paper's float computation stay normal (screen_vertex's `plain`
-// for each vertex), and B - A and C - A are exact in double.
+// Whether a vertex is plain: its offset from the origin is exact, and its stage of the
+// paper's float computation stays normal and of moderate magnitude.
+inline bool plain_vertex(const VertexFrame& v) { return v.offset_exact & v.premise.moderate & !v.premise.tiny; }
+inline ScreenVertex screen_vertex(const VertexFrame& v) { return {band_summary(v.band), plain_vertex(v)}; }
+// Whether a pair is plain: the ray's range is moderate, its shear constants stay normal,
+// every vertex is plain (`plain_vertices`, plain_vertex of each), and B - A and C - A are
+// exact in double.
 [[gnu::always_inline]] inline bool plain_pair(const RayFrame& frame, bool plain_vertices, bool edges_exact) {
   return edges_exact & frame.premise.moderate_range & !frame.premise.tiny & plain_vertices;
 }

@@ -274,15 +274,16 @@ namespace {
 // holds the three edge signs and `det` the determinant's.
 bool robust_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3], const Enc e[3], bool edges_exact,
                           std::int8_t s[3], std::int8_t& det) {
-  bool plain_vertices = true;
-  for (int i = 0; i < 3; ++i) plain_vertices &= v[i]->offset_exact & v[i]->premise.moderate & !v[i]->premise.tiny;
-  return fixed_opposite_signs(e, plain_pair(frame, plain_vertices, edges_exact), s, det);
+  return fixed_opposite_signs(
+      e, plain_pair(frame, plain_vertex(*v[0]) & plain_vertex(*v[1]) & plain_vertex(*v[2]), edges_exact), s, det);
 }
 
-// Its result, built where the caller keeps it (a copy of a just-written result would
-// stall on store forwarding). The signs are exact (signs_filtered); a fixed opposite
+}  // namespace
+
+// The shortcut's result, built where the caller keeps it (a copy of a just-written result
+// would stall on store forwarding). The signs are exact (signs_filtered); a fixed opposite
 // pair puts the line outside.
-PairResult opposite_miss_result_of(const std::int8_t s[3], std::int8_t det) {
+PairResult opposite_miss_result(const std::int8_t s[3], std::int8_t det) {
   PairResult r;
   r.category = Category::outside;
   for (int k = 0; k < 3; ++k) {
@@ -294,6 +295,8 @@ PairResult opposite_miss_result_of(const std::int8_t s[3], std::int8_t det) {
   return r;
 }
 
+namespace {
+
 // The shortcut, else the general decision (inlined into both entry points below).
 [[gnu::always_inline]] inline PairResult decide(const Ray& ray, const Triangle& tri, const RayFrame& frame,
                                                 const VertexFrame* const v[3], const Enc e[3], bool edges_exact,
@@ -301,7 +304,7 @@ PairResult opposite_miss_result_of(const std::int8_t s[3], std::int8_t det) {
   std::int8_t s[3], det;
   if (robust_opposite_miss(frame, v, e, edges_exact, s, det)) {
     ++stats.pairs;
-    return opposite_miss_result_of(s, det);
+    return opposite_miss_result(s, det);
   }
   return classify_general(ray, tri, frame, v, e, edges_exact, stats);
 }
@@ -345,7 +348,7 @@ PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
   std::int8_t sign[3], det;
   if (fixed_opposite_signs(e, plain, sign, det)) {
     ++stats.pairs;
-    return opposite_miss_result_of(sign, det);
+    return opposite_miss_result(sign, det);
   }
   return classify_framed(ray, tri, ax, s, pr, v, e, plain, stats);
 }
@@ -489,6 +492,5 @@ IntervalSelfCheck interval_self_check() {
   return r;
 }
 
-PairResult opposite_miss_result(const std::int8_t s[3], std::int8_t det) { return opposite_miss_result_of(s, det); }
 
 }  // namespace wtcheck::oracle
