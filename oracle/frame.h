@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <bit>
 #include <cfloat>
+#include <cmath>
 #include <cstdint>
 #include <utility>
 
@@ -122,8 +123,8 @@ inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Ve
 // A sufficient condition for a lone pair to be plain (`plain_pair`: the differences from
 // the origin and B - A, C - A exact in double, the range moderate, no tiny shear
 // constant, each vertex's float sheared coordinates 0 or moderate, no tiny product) from
-// the inputs and the band's boxes alone, without the float replay or the float scales
-// (docs/band.md, "Plain from the boxes"). False says nothing.
+// the inputs, the ray's stage and the band's boxes, without the vertices' float replay or
+// the float scales (docs/band.md, "Plain from the boxes"). False says nothing.
 //
 // Exact differences: on each axis the origin's and the vertices' coordinates are finite
 // and within a factor 2^27 of each other in magnitude (or all zero), so their float scales
@@ -138,23 +139,21 @@ inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Ve
   return lanes::lane_bits(close) == 0xfu;
 }
 // Moderate boxes: each box holds the kernel's float coordinate where 1 / Dz is finite in
-// float (the major component at least 2^-100), so a box of magnitudes within
-// [2^-15, 2^15] holds a moderate one. No tiny quotient or product: the minor direction
-// components and the shear constants are 0 or at least 2^-100 (moderate boxes also bound
-// the major component from above: see the document).
+// float, so a box of magnitudes within [2^-15, 2^15] holds a moderate one.
 inline bool moderate_box(const Enc& c) {
   const double a = std::fabs(c.m);
   return (a - c.r >= 0x1p-15) & (a + c.r <= 0x1p15);
 }
+// The ray's stage `pr` (premise_ray) gives the range and the shear constants as the
+// replay has them: the range moderate, no tiny constant, a finite 1 / Dz. No tiny
+// product: each minor direction component is 0 or at least 2^-100.
 [[gnu::always_inline]] inline bool lone_pair_plain(const Ray& ray, const Triangle& tri, const ShearAxes& ax,
-                                                   const BandRay& s, const BandVertex v[3]) {
+                                                   const PremiseRay& pr, const BandVertex v[3]) {
   const double dx = std::fabs(double(ray.dir[ax.kx])), dy = std::fabs(double(ray.dir[ax.ky]));
-  const bool shear = ((dx == 0.0) | ((dx >= 0x1p-100) & (std::fabs(s.sx) >= 0x1p-100))) &
-                     ((dy == 0.0) | ((dy >= 0x1p-100) & (std::fabs(s.sy) >= 0x1p-100))) &
-                     (std::fabs(double(ray.dir[ax.kz])) >= 0x1p-100);
+  const bool products = ((dx == 0.0) | (dx >= 0x1p-100)) & ((dy == 0.0) | (dy >= 0x1p-100));
   bool boxes = true;
   for (int i = 0; i < 3; ++i) boxes &= moderate_box(v[i].x) & moderate_box(v[i].y) & moderate_box(v[i].z);
-  return coordinates_close(ray, tri) & moderate_range(ray) & shear & boxes;
+  return coordinates_close(ray, tri) & pr.moderate_range & !pr.tiny & std::isfinite(pr.Sz) & products & boxes;
 }
 
 // The shortcut for robust misses by opposite signs (oracle.cpp) through the screen

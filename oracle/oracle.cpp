@@ -332,9 +332,9 @@ PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, 
   return decide(ray, tri, frame, v, e, edges_exact, stats);
 }
 
-// A lone pair: the shortcut from the band's boxes alone where they show the pair plain
-// (`lone_pair_plain`), else the decision from whole frames (whose shortcut may still
-// apply).
+// A lone pair: the shortcut from the ray's stage and the band's boxes where they show the
+// pair plain (`lone_pair_plain`), else the decision from whole frames (whose shortcut may
+// still apply).
 PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
   const ShearAxes ax = shear_axes(ray.dir);
   const BandRay s = band_ray(ray, ax);
@@ -344,7 +344,7 @@ PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
   const Enc e[3] = {band_edge(v[2], v[1]), band_edge(v[0], v[2]), band_edge(v[1], v[0])};
   // Hits and pairs in the band fail on their signs alone: they skip the rest of the test.
   if (!opposite_signs(e)) return classify_framed(ray, tri, ax, s, pr, v, e, true, stats);
-  const bool plain = lone_pair_plain(ray, tri, ax, s, v);
+  const bool plain = lone_pair_plain(ray, tri, ax, pr, v);
   std::int8_t sign[3], det;
   if (fixed_opposite_signs(e, plain, sign, det)) {
     ++stats.pairs;
@@ -491,6 +491,5 @@ IntervalSelfCheck interval_self_check() {
   }
   return r;
 }
-
 
 }  // namespace wtcheck::oracle

@@ -79,18 +79,12 @@ PremiseVertex vertex_stage(const Ray& ray, const ShearAxes& ax, const PremiseRay
 
 }  // namespace premise_detail
 
-// Whether tnear and a finite tfar are moderate (PremiseRay::moderate_range).
-inline bool moderate_range(const Ray& ray) {
-  using premise_detail::moderate;
-  return moderate(ray.tnear) & (std::isinf(ray.tfar) | moderate(ray.tfar));
-}
-
 inline PremiseRay premise_ray(const Ray& ray, const ShearAxes& ax) {
   using namespace premise_detail;
   Screen screen;
   PremiseRay r = shear_stage(ray, ax, screen);
   r.tiny = screen.tiny;
-  r.moderate_range = moderate_range(ray);
+  r.moderate_range = moderate(ray.tnear) && (std::isinf(ray.tfar) || moderate(ray.tfar));
   return r;
 }
 

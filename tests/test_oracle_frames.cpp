@@ -320,11 +320,12 @@ TEST(OracleFrames, TheScreenDecidesMostPairsOfAMeshAsTheGeneralPath) {
   EXPECT_GT(screened, pairs * 9 / 10) << screened << " of " << pairs;
 }
 
-// A lone pair skips the premise replay and the float scales where the inputs and the
-// band's boxes show it plain (`lone_pair_plain`): that must never say plain where the replay's stages do not, and the
-// lone pair's result must be the one from whole frames. On every generator's pairs, and on
-// pairs of special magnitudes: coordinates at the ends of the moderate range and beyond,
-// zeros, subnormal and huge direction components.
+// A lone pair skips the vertices' premise replay and the float scales where the inputs,
+// the ray's stage and the band's boxes show it plain (`lone_pair_plain`): that must never
+// say plain where the replay's stages do not, and the lone pair's result must be the one
+// from whole frames. On every generator's pairs, and on pairs of special magnitudes:
+// coordinates at the ends of the moderate range and beyond, zeros, subnormal and huge
+// direction components.
 TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
   std::uint64_t pairs = 0, box_plain = 0, stage_plain = 0;
   auto check = [&](const Ray& ray, const Triangle& tri, const std::string& where) {
@@ -336,7 +337,7 @@ TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
     const PairFrames pf(ray, f, tri);
     bool vertices = true;
     for (const auto& v : pf.v) vertices &= oracle::screen_vertex(v).plain;
-    const bool by_boxes = oracle::lone_pair_plain(ray, tri, ax, s, bv);
+    const bool by_boxes = oracle::lone_pair_plain(ray, tri, ax, oracle::premise_ray(ray, ax), bv);
     const bool by_stages = oracle::plain_pair(f, vertices, oracle::edges_exact(tri, pf.pv));
     ++pairs;
     box_plain += by_boxes;
@@ -392,10 +393,10 @@ TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
   EXPECT_GT(box_plain, 0u);
   EXPECT_GT(stage_plain, box_plain);  // the boxes are a sufficient condition, not the rule
   // Pairs with moderate boxes and close coordinates that the replay calls not plain, one
-  // for each condition on the ray: a tiny shear constant in x, then in y (2^-100 over 2^30), a tiny product
-  // from a minor component below 2^-100 (2^-140 over 2^-60 makes 2^-80, times an offset
-  // of about 2^-60), and a float 1 / Dz that overflows (Dz = 2^-130); and a range that is
-  // not moderate.
+  // for each condition on the ray: a tiny shear constant in x, then in y (2^-100 over
+  // 2^30); a tiny product in x, then in y, from a minor component below 2^-100 (2^-140 over
+  // 2^-60 makes 2^-80, times an offset of about 2^-60); a range that is not moderate; a
+  // float 1 / Dz that overflows (Dz = 2^-130).
   const float b = 0x1p14f;
   struct Named {
     const char* what;
