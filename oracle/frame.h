@@ -123,8 +123,9 @@ inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Ve
 // A sufficient condition for a lone pair to be plain (`plain_pair`: the differences from
 // the origin and B - A, C - A exact in double, the range moderate, no tiny shear
 // constant, each vertex's float sheared coordinates 0 or moderate, no tiny product) from
-// the inputs, the ray's stage and the band's boxes, without the vertices' float replay or
-// the float scales (docs/band.md, "Plain from the boxes"). False says nothing.
+// the inputs and the band's boxes, without the float replay (neither the ray's divisions
+// nor the vertices' stages) or the float scales (docs/band.md, "Plain from the boxes").
+// False says nothing.
 //
 // Exact differences: on each axis the origin's and the vertices' coordinates are finite
 // and within a factor 2^27 of each other in magnitude (or all zero), so their float scales
@@ -139,21 +140,37 @@ inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Ve
   return lanes::lane_bits(close) == 0xfu;
 }
 // Moderate boxes: each box holds the kernel's float coordinate where 1 / Dz is finite in
-// float, so a box of magnitudes within [2^-15, 2^15] holds a moderate one.
-inline bool moderate_box(const Enc& c) {
-  const double a = std::fabs(c.m);
-  return (a - c.r >= 0x1p-15) & (a + c.r <= 0x1p15);
+// float, so a box of magnitudes within [2^-15, 2^15] holds a moderate one. The nine boxes
+// of a pair are tested by the smallest lower and the largest upper end of their
+// magnitudes (two comparisons, not eighteen). That needs finite boxes, which the other
+// conditions of `lone_pair_plain` give: the coordinates are finite (coordinates_close),
+// so is 1 / Dz (plain_ray), and a minor direction component that is not a NaN is at most
+// the major one (the shear axes' rule), so each shear constant is finite too.
+inline bool moderate_boxes(const BandVertex v[3]) {
+  double lo = INFINITY, hi = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (const Enc& c : {v[i].x, v[i].y, v[i].z}) {
+      const double a = std::fabs(c.m), l = a - c.r, h = a + c.r;
+      lo = l < lo ? l : lo;
+      hi = h > hi ? h : hi;
+    }
+  return (lo >= 0x1p-15) & (hi <= 0x1p15);
 }
-// The ray's stage `pr` (premise_ray) gives the range and the shear constants as the
-// replay has them: the range moderate, no tiny constant, a finite 1 / Dz. No tiny
-// product: each minor direction component is 0 or at least 2^-100.
-[[gnu::always_inline]] inline bool lone_pair_plain(const Ray& ray, const Triangle& tri, const ShearAxes& ax,
-                                                   const PremiseRay& pr, const BandVertex v[3]) {
+// A sufficient condition for the ray's stage (premise_ray) to be plain, without its
+// three divisions: the range is moderate, and |Dz| lies in [2^-125, 2^24] while each minor
+// component is 0 or at least 2^-100 in magnitude (a NaN is neither). Then 1 / Dz lies in
+// [2^-24, 2^125] and |Dx / Dz|, |Dy / Dz| (at most 1 by the axes' rule) are 0 or at least
+// 2^-124: no shear constant is tiny or infinite however it rounds. The bound on the minor
+// components also keeps every vertex product from being tiny (docs/band.md).
+[[gnu::always_inline]] inline bool plain_ray(const Ray& ray, const ShearAxes& ax) {
   const double dx = std::fabs(double(ray.dir[ax.kx])), dy = std::fabs(double(ray.dir[ax.ky]));
-  const bool products = ((dx == 0.0) | (dx >= 0x1p-100)) & ((dy == 0.0) | (dy >= 0x1p-100));
-  bool boxes = true;
-  for (int i = 0; i < 3; ++i) boxes &= moderate_box(v[i].x) & moderate_box(v[i].y) & moderate_box(v[i].z);
-  return coordinates_close(ray, tri) & pr.moderate_range & !pr.tiny & std::isfinite(pr.Sz) & products & boxes;
+  const double dz = std::fabs(double(ray.dir[ax.kz]));
+  const bool minor = ((dx == 0.0) | (dx >= 0x1p-100)) & ((dy == 0.0) | (dy >= 0x1p-100));
+  return premise_detail::moderate_range(ray) & (dz >= 0x1p-125) & (dz <= 0x1p24) & minor;
+}
+[[gnu::always_inline]] inline bool lone_pair_plain(const Ray& ray, const Triangle& tri, const ShearAxes& ax,
+                                                   const BandVertex v[3]) {
+  return coordinates_close(ray, tri) & plain_ray(ray, ax) & moderate_boxes(v);
 }
 
 // The shortcut for robust misses by opposite signs (oracle.cpp) through the screen
@@ -186,9 +203,9 @@ inline ScreenVertex screen_vertex(const VertexFrame& v) { return {band_summary(v
 }
 // The test of the shortcut for robust misses by opposite signs on three edge enclosures:
 // every edge sign fixed, two of them opposite, the determinant's fixed, the pair plain.
-// `s` and `det` get the signs whatever the answer. Computed whole and tested once: the
-// signs look random from pair to pair and from triangle to triangle of a mesh
-// (geometry/one_branch.h).
+// `s` and `det` get the signs whatever the answer (0: undecided). Computed whole and
+// tested once: the signs look random from pair to pair and from triangle to triangle of
+// a mesh (geometry/one_branch.h).
 [[gnu::always_inline]] inline bool fixed_opposite_signs(const Enc e[3], bool plain, std::int8_t s[3],
                                                         std::int8_t& det) {
   bool p[3], n[3];
@@ -203,16 +220,6 @@ inline ScreenVertex screen_vertex(const VertexFrame& v) { return {band_summary(v
   return one_branch(plain & (p[0] | p[1] | p[2]) & (n[0] | n[1] | n[2]) & (p[0] | n[0]) & (p[1] | n[1]) &
                     (p[2] | n[2]) & (dp | dn));
 }
-// Whether two edge enclosures have fixed opposite signs: a necessary condition of the
-// shortcut, cheaper than its whole test.
-[[gnu::always_inline]] inline bool opposite_signs(const Enc e[3]) {
-  bool p = false, n = false;
-  for (int k = 0; k < 3; ++k) {
-    p |= e[k].m - e[k].r > 0.0;
-    n |= e[k].m + e[k].r < 0.0;
-  }
-  return p & n;
-}
 // `sv[i]` is screen_vertex(*v[i]).
 [[gnu::always_inline]] inline ScreenedMiss screen_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3],
                                                                 const ScreenVertex* const sv[3], bool edges_exact) {
@@ -225,8 +232,22 @@ inline ScreenVertex screen_vertex(const VertexFrame& v) { return {band_summary(v
                                    m.s, m.det);
   return m;
 }
-// Its result (the shortcut's, oracle.cpp), returned through the caller's storage.
-PairResult opposite_miss_result(const std::int8_t s[3], std::int8_t det);
+// Its result, returned through the caller's storage (a copy of a just-written result
+// would stall on store forwarding). Inline, so that the signs stay in registers: read
+// back from the caller's narrow stores, they stall the same way. The signs are exact
+// (the band's enclosures contain the exact values); a fixed opposite pair puts the line
+// outside.
+[[gnu::always_inline]] inline PairResult opposite_miss_result(const std::int8_t s[3], std::int8_t det) {
+  PairResult r;
+  r.category = Category::outside;
+  for (int k = 0; k < 3; ++k) {
+    r.edge_sign[k] = s[k];
+    r.edge_robust[k] = RobustSign(s[k]);  // -1, 0 or +1
+  }
+  r.facing = det;
+  r.facing_robust = true;
+  return r;
+}
 // The decision for a pair the screen leaves: the shortcut on the band's own enclosures,
 // else the general decision.
 PairResult classify_unscreened(const Ray& ray, const Triangle& tri, const RayFrame& frame,

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -87,6 +88,16 @@ Signs signs_exact(const Ray& ray, const Triangle& tri) {
   return s;
 }
 
+// Every sign from the band, where it fixes them all (the band's enclosures contain the
+// exact values); d . n != 0 implies n != 0, so the pair is not degenerate. False, with `s`
+// untouched, where some sign is undecided.
+bool signs_from_band(const Band& band, Signs& s) {
+  if (band.det_sign == 0 || band.robust[0] == 0 || band.robust[1] == 0 || band.robust[2] == 0) return false;
+  s.dn = -band.det_sign;
+  for (int k = 0; k < 3; ++k) s.e[k] = band.robust[k];
+  return true;
+}
+
 // Filtered predicates on exact double points; false when some difference is inexact
 // (a vertex minus the origin, or B - A or C - A: `edges_exact`). A sign the band already
 // fixes is taken from it: the band's enclosures contain the unperturbed sheared values,
@@ -96,12 +107,7 @@ Signs signs_exact(const Ray& ray, const Triangle& tri) {
 bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* const v[3], bool edges_exact,
                     const Band& band, Signs& s) {
   if (!v[0]->offset_exact || !v[1]->offset_exact || !v[2]->offset_exact || !edges_exact) return false;
-  // d . n != 0 implies n != 0: only a parallel pair can be degenerate.
-  if (band.det_sign != 0 && band.robust[0] != 0 && band.robust[1] != 0 && band.robust[2] != 0) {
-    s.dn = -band.det_sign;
-    for (int k = 0; k < 3; ++k) s.e[k] = band.robust[k];
-    return true;
-  }
+  if (signs_from_band(band, s)) return true;
   const double D[3] = {ray.dir[0], ray.dir[1], ray.dir[2]};
   if (band.det_sign != 0) {
     s.dn = -band.det_sign;
@@ -193,13 +199,13 @@ std::pair<double, double> t_interval(const Ray& ray, const Triangle& tri) {
 // puts the origin on the hull. Two exact shortcuts come first: a box that holds the
 // origin puts it in the hull, and corners all strictly on one side of an axis put it
 // outside.
-bool origin_outside_boxes_hull(const VertexFrame* const v[3]) {
+bool origin_outside_boxes_hull(const BandVertex* const v[3]) {
   P2 pts[12];
   int n = 0;
   double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
   for (int i = 0; i < 3; ++i) {
-    const double xs[2] = {lower(v[i]->band.x), upper(v[i]->band.x)};
-    const double ys[2] = {lower(v[i]->band.y), upper(v[i]->band.y)};
+    const double xs[2] = {lower(v[i]->x), upper(v[i]->x)};
+    const double ys[2] = {lower(v[i]->y), upper(v[i]->y)};
     if (xs[0] <= 0 && xs[1] >= 0 && ys[0] <= 0 && ys[1] >= 0) return false;
     lo[0] = std::min(lo[0], xs[0]), hi[0] = std::max(hi[0], xs[1]);
     lo[1] = std::min(lo[1], ys[0]), hi[1] = std::max(hi[1], ys[1]);
@@ -219,160 +225,10 @@ bool origin_outside_boxes_hull(const VertexFrame* const v[3]) {
   return true;
 }
 
-}  // namespace
-
-// The inputs are floats and exact differences of floats, multiples of 2^-149 below 2^130
-// in magnitude: no product underflows or overflows.
-std::pair<double, double> t_enclosure(const Ray& ray, const Triangle& tri) {
-  constexpr double u = 0x1p-53;
-  double a[3], e1[3], e2[3];
-  for (int k = 0; k < 3; ++k) {
-    a[k] = double(tri[0][k]) - double(ray.org[k]);
-    e1[k] = double(tri[1][k]) - double(tri[0][k]);
-    e2[k] = double(tri[2][k]) - double(tri[0][k]);
-  }
-  // n = e1 x e2, each component within (2u + u^2) N_k of its computed value.
-  double n[3], N[3];
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3, k = (i + 2) % 3;
-    const double p = e1[j] * e2[k], q = e1[k] * e2[j];
-    n[i] = p - q;
-    N[i] = std::fabs(p) + std::fabs(q);
-  }
-  // A dot product with n errs by less than 6u sum |x_k| N_k (gamma(3) for the sum, the
-  // error of n); 2u of the value is added as a margin, and 2^-48 for the bound's rounding.
-  auto dot = [&](const double* x, double& value, double& err) {
-    value = x[0] * n[0] + x[1] * n[1] + x[2] * n[2];
-    err = (6 * u * (std::fabs(x[0]) * N[0] + std::fabs(x[1]) * N[1] + std::fabs(x[2]) * N[2]) +
-           2 * u * std::fabs(value)) * (1 + 0x1p-48);
-  };
-  const double d[3] = {ray.dir[0], ray.dir[1], ray.dir[2]};
-  double an, ea, dn, ed;
-  dot(a, an, ea);
-  dot(d, dn, ed);
-  const double ra = ea / std::fabs(an), rd = ed / std::fabs(dn);
-  if (!(an != 0.0 && rd <= 0.5 && ra <= 0.5)) return {-1.0, 1.0};
-  // t = (an / dn) (1 + alpha) / (1 + beta), |alpha| <= ra, |beta| <= rd <= 1/2: within
-  // (ra + rd) / (1 - rd) <= 2 (ra + rd) of the quotient, which rounds by u; the rest of
-  // the 6u covers the rounding of ra, rd, the radius and the two ends.
-  const double t = an / dn;
-  const double w = ((2 * (ra + rd) + 6 * u) * std::fabs(t)) * (1 + 0x1p-48);
-  return {t - w, t + w};
-}
-
-std::string_view to_string(Category c) { return kNames[int(c)]; }
-
-namespace {
-
-// Most pairs of a campaign are robust misses by two opposite edge signs, with all three
-// edge signs and the determinant's fixed by the band, inside the paper's premise by its
-// moderate-range shortcut and with every difference exact. Their result follows from the
-// band's signs alone: this is the general decision below (`classify_general`) followed
-// through for them, which tests/test_oracle_frames.cpp checks pair by pair.
-//
-// The shortcut's test (fixed_opposite_signs on the band's own enclosures): on success `s`
-// holds the three edge signs and `det` the determinant's.
-bool robust_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3], const Enc e[3], bool edges_exact,
-                          std::int8_t s[3], std::int8_t& det) {
-  return fixed_opposite_signs(
-      e, plain_pair(frame, plain_vertex(*v[0]) & plain_vertex(*v[1]) & plain_vertex(*v[2]), edges_exact), s, det);
-}
-
-}  // namespace
-
-// The shortcut's result, built where the caller keeps it (a copy of a just-written result
-// would stall on store forwarding). The signs are exact (signs_filtered); a fixed opposite
-// pair puts the line outside.
-PairResult opposite_miss_result(const std::int8_t s[3], std::int8_t det) {
-  PairResult r;
-  r.category = Category::outside;
-  for (int k = 0; k < 3; ++k) {
-    r.edge_sign[k] = s[k];
-    r.edge_robust[k] = RobustSign(s[k]);  // -1, 0 or +1
-  }
-  r.facing = std::int8_t(det);
-  r.facing_robust = true;
-  return r;
-}
-
-namespace {
-
-// The shortcut, else the general decision (inlined into both entry points below).
-[[gnu::always_inline]] inline PairResult decide(const Ray& ray, const Triangle& tri, const RayFrame& frame,
-                                                const VertexFrame* const v[3], const Enc e[3], bool edges_exact,
-                                                Stats& stats) {
-  std::int8_t s[3], det;
-  if (robust_opposite_miss(frame, v, e, edges_exact, s, det)) {
-    ++stats.pairs;
-    return opposite_miss_result(s, det);
-  }
-  return classify_general(ray, tri, frame, v, e, edges_exact, stats);
-}
-
-// A lone pair from whole frames, completed from the band's parts already made (new
-// frames, each built in place). `ruled_out`: the shortcut cannot apply, its signs being
-// unfit or the pair shown plain (then it failed on these very enclosures), and the
-// general decision is taken at once.
-[[gnu::noinline]] PairResult classify_framed(const Ray& ray, const Triangle& tri, const ShearAxes& ax,
-                                             const BandRay& s, const PremiseRay& pr, const BandVertex b[3],
-                                             const Enc e[3], bool ruled_out, Stats& stats) {
-  const RayFrame frame = ray_frame_with(ray, ax, s, pr);
-  const VertexFrame v[3] = {vertex_frame_with(ray, frame, tri[0], b[0]), vertex_frame_with(ray, frame, tri[1], b[1]),
-                            vertex_frame_with(ray, frame, tri[2], b[2])};
-  const VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
-  const bool exact = edges_exact(tri, pv);
-  return ruled_out ? classify_general(ray, tri, frame, pv, e, exact, stats)
-                   : decide(ray, tri, frame, pv, e, exact, stats);
-}
-
-}  // namespace
-
-PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
-                    const Enc e[3], bool edges_exact, Stats& stats) {
-  return decide(ray, tri, frame, v, e, edges_exact, stats);
-}
-
-// A lone pair: the shortcut from the ray's stage and the band's boxes where they show the
-// pair plain (`lone_pair_plain`), else the decision from whole frames (whose shortcut may
-// still apply).
-PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
-  const ShearAxes ax = shear_axes(ray.dir);
-  const BandRay s = band_ray(ray, ax);
-  const PremiseRay pr = premise_ray(ray, ax);
-  const BandVertex v[3] = {band_vertex(ray, ax, s, tri[0]), band_vertex(ray, ax, s, tri[1]),
-                           band_vertex(ray, ax, s, tri[2])};
-  const Enc e[3] = {band_edge(v[2], v[1]), band_edge(v[0], v[2]), band_edge(v[1], v[0])};
-  // Hits and pairs in the band fail on their signs alone: they skip the rest of the test.
-  if (!opposite_signs(e)) return classify_framed(ray, tri, ax, s, pr, v, e, true, stats);
-  const bool plain = lone_pair_plain(ray, tri, ax, pr, v);
-  std::int8_t sign[3], det;
-  if (fixed_opposite_signs(e, plain, sign, det)) {
-    ++stats.pairs;
-    return opposite_miss_result(sign, det);
-  }
-  return classify_framed(ray, tri, ax, s, pr, v, e, plain, stats);
-}
-
-PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
-                    Stats& stats) {
-  const Enc e[3] = {band_edge(v[2]->band, v[1]->band), band_edge(v[0]->band, v[2]->band),
-                    band_edge(v[1]->band, v[0]->band)};
-  return decide(ray, tri, frame, v, e, edges_exact(tri, v), stats);
-}
-
-PairResult classify_general(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
-                            const Enc e[3], bool edges_exact, Stats& stats) {
-  ++stats.pairs;
-  const PremiseVertex* const pv[3] = {&v[0]->premise, &v[1]->premise, &v[2]->premise};
-  const Premise premise = paper_premise(ray, tri, frame.premise, pv);
-  const BandVertex* const bv[3] = {&v[0]->band, &v[1]->band, &v[2]->band};
-  const Band b = compute_band(ray, bv, e, premise.holds());
-  Signs s;
-  const bool differences_exact = signs_filtered(ray, tri, v, edges_exact, b, s);
-  if (!differences_exact) {
-    ++stats.exact_path;
-    s = signs_exact(ray, tri);
-  }
+// The general decision from what it is made of: the premise, the band, the exact signs
+// and whether the differences are exact in double.
+PairResult decide_from_band(const Ray& ray, const Triangle& tri, const BandVertex* const v[3], const Premise& premise,
+                            const Band& b, const Signs& s, bool differences_exact, Stats& stats) {
   PairResult r;
   r.premise = premise;
   for (int k = 0; k < 3; ++k) r.edge_sign[k] = std::int8_t(s.e[k]);
@@ -456,6 +312,160 @@ PairResult classify_general(const Ray& ray, const Triangle& tri, const RayFrame&
   const bool miss1 = any_neg || line_miss || range_out;
   r.in_band_cull = !hit1 && !miss1;
   return r;
+}
+
+}  // namespace
+
+// The inputs are floats and exact differences of floats, multiples of 2^-149 below 2^130
+// in magnitude: no product underflows or overflows.
+std::pair<double, double> t_enclosure(const Ray& ray, const Triangle& tri) {
+  constexpr double u = 0x1p-53;
+  double a[3], e1[3], e2[3];
+  for (int k = 0; k < 3; ++k) {
+    a[k] = double(tri[0][k]) - double(ray.org[k]);
+    e1[k] = double(tri[1][k]) - double(tri[0][k]);
+    e2[k] = double(tri[2][k]) - double(tri[0][k]);
+  }
+  // n = e1 x e2, each component within (2u + u^2) N_k of its computed value.
+  double n[3], N[3];
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    const double p = e1[j] * e2[k], q = e1[k] * e2[j];
+    n[i] = p - q;
+    N[i] = std::fabs(p) + std::fabs(q);
+  }
+  // A dot product with n errs by less than 6u sum |x_k| N_k (gamma(3) for the sum, the
+  // error of n); 2u of the value is added as a margin, and 2^-48 for the bound's rounding.
+  auto dot = [&](const double* x, double& value, double& err) {
+    value = x[0] * n[0] + x[1] * n[1] + x[2] * n[2];
+    err = (6 * u * (std::fabs(x[0]) * N[0] + std::fabs(x[1]) * N[1] + std::fabs(x[2]) * N[2]) +
+           2 * u * std::fabs(value)) * (1 + 0x1p-48);
+  };
+  const double d[3] = {ray.dir[0], ray.dir[1], ray.dir[2]};
+  double an, ea, dn, ed;
+  dot(a, an, ea);
+  dot(d, dn, ed);
+  const double ra = ea / std::fabs(an), rd = ed / std::fabs(dn);
+  if (!(an != 0.0 && rd <= 0.5 && ra <= 0.5)) return {-1.0, 1.0};
+  // t = (an / dn) (1 + alpha) / (1 + beta), |alpha| <= ra, |beta| <= rd <= 1/2: within
+  // (ra + rd) / (1 - rd) <= 2 (ra + rd) of the quotient, which rounds by u; the rest of
+  // the 6u covers the rounding of ra, rd, the radius and the two ends.
+  const double t = an / dn;
+  const double w = ((2 * (ra + rd) + 6 * u) * std::fabs(t)) * (1 + 0x1p-48);
+  return {t - w, t + w};
+}
+
+std::string_view to_string(Category c) { return kNames[int(c)]; }
+
+namespace {
+
+// Most pairs of a campaign are robust misses by two opposite edge signs, with all three
+// edge signs and the determinant's fixed by the band, inside the paper's premise by its
+// moderate-range shortcut and with every difference exact. Their result follows from the
+// band's signs alone: this is the general decision below (`classify_general`) followed
+// through for them, which tests/test_oracle_frames.cpp checks pair by pair.
+//
+// The shortcut's test (fixed_opposite_signs on the band's own enclosures): on success `s`
+// holds the three edge signs and `det` the determinant's.
+bool robust_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3], const Enc e[3], bool edges_exact,
+                          std::int8_t s[3], std::int8_t& det) {
+  return fixed_opposite_signs(
+      e, plain_pair(frame, plain_vertex(*v[0]) & plain_vertex(*v[1]) & plain_vertex(*v[2]), edges_exact), s, det);
+}
+
+// The shortcut, else the general decision (inlined into both entry points below).
+[[gnu::always_inline]] inline PairResult decide(const Ray& ray, const Triangle& tri, const RayFrame& frame,
+                                                const VertexFrame* const v[3], const Enc e[3], bool edges_exact,
+                                                Stats& stats) {
+  std::int8_t s[3], det;
+  if (robust_opposite_miss(frame, v, e, edges_exact, s, det)) {
+    ++stats.pairs;
+    return opposite_miss_result(s, det);
+  }
+  return classify_general(ray, tri, frame, v, e, edges_exact, stats);
+}
+
+// A lone pair from whole frames, completed from the band's parts already made (new
+// frames, each built in place). `ruled_out`:
+// the shortcut cannot apply, a sign being undecided, and the general decision is taken
+// at once.
+[[gnu::noinline]] PairResult classify_framed(const Ray& ray, const Triangle& tri, const ShearAxes& ax,
+                                             const BandRay& s, const BandVertex b[3], const Enc e[3],
+                                             bool ruled_out, Stats& stats) {
+  const RayFrame frame = ray_frame_with(ray, ax, s, premise_ray(ray, ax));
+  const VertexFrame v[3] = {vertex_frame_with(ray, frame, tri[0], b[0]), vertex_frame_with(ray, frame, tri[1], b[1]),
+                            vertex_frame_with(ray, frame, tri[2], b[2])};
+  const VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
+  const bool exact = edges_exact(tri, pv);
+  return ruled_out ? classify_general(ray, tri, frame, pv, e, exact, stats)
+                   : decide(ray, tri, frame, pv, e, exact, stats);
+}
+
+// A plain pair whose band fixes its three edge signs and its determinant's (a robust hit,
+// mostly), decided without frames: a plain pair is inside the paper's premise by its
+// moderate-range shortcut (paper_premise), its differences are exact, and its signs are
+// the band's (signs_filtered), so this is classify_general without the replay.
+[[gnu::noinline]] PairResult classify_fixed(const Ray& ray, const Triangle& tri, const BandVertex b[3],
+                                            const Enc e[3], Stats& stats) {
+  ++stats.pairs;
+  const BandVertex* const bv[3] = {&b[0], &b[1], &b[2]};
+  const Band band = compute_band(ray, bv, e, true);
+  Signs s;
+  [[maybe_unused]] const bool fixed = signs_from_band(band, s);
+  assert(fixed);  // the same enclosures fixed them in the caller
+  return decide_from_band(ray, tri, bv, Premise{}, band, s, true, stats);
+}
+
+}  // namespace
+
+PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
+                    const Enc e[3], bool edges_exact, Stats& stats) {
+  return decide(ray, tri, frame, v, e, edges_exact, stats);
+}
+
+// A lone pair: where the band fixes every sign and the inputs and the boxes show the pair
+// plain (`lone_pair_plain`), the shortcut or the decision without frames; else the
+// decision from whole frames, which tries the shortcut again from the replay where the
+// signs allow it.
+PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
+  const ShearAxes ax = shear_axes(ray.dir);
+  const BandRay s = band_ray(ray, ax);
+  const BandVertex v[3] = {band_vertex(ray, ax, s, tri[0]), band_vertex(ray, ax, s, tri[1]),
+                           band_vertex(ray, ax, s, tri[2])};
+  const Enc e[3] = {band_edge(v[2], v[1]), band_edge(v[0], v[2]), band_edge(v[1], v[0])};
+  const bool plain = lone_pair_plain(ray, tri, ax, v);
+  std::int8_t sign[3], det;
+  if (fixed_opposite_signs(e, plain, sign, det)) {
+    ++stats.pairs;
+    return opposite_miss_result(sign, det);
+  }
+  const bool fixed = (sign[0] != 0) & (sign[1] != 0) & (sign[2] != 0) & (det != 0);
+  if (plain & fixed) return classify_fixed(ray, tri, v, e, stats);
+  const bool opposite = ((sign[0] > 0) | (sign[1] > 0) | (sign[2] > 0)) & ((sign[0] < 0) | (sign[1] < 0) | (sign[2] < 0));
+  return classify_framed(ray, tri, ax, s, v, e, !(fixed & opposite), stats);
+}
+
+PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
+                    Stats& stats) {
+  const Enc e[3] = {band_edge(v[2]->band, v[1]->band), band_edge(v[0]->band, v[2]->band),
+                    band_edge(v[1]->band, v[0]->band)};
+  return decide(ray, tri, frame, v, e, edges_exact(tri, v), stats);
+}
+
+PairResult classify_general(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
+                            const Enc e[3], bool edges_exact, Stats& stats) {
+  ++stats.pairs;
+  const PremiseVertex* const pv[3] = {&v[0]->premise, &v[1]->premise, &v[2]->premise};
+  const Premise premise = paper_premise(ray, tri, frame.premise, pv);
+  const BandVertex* const bv[3] = {&v[0]->band, &v[1]->band, &v[2]->band};
+  const Band b = compute_band(ray, bv, e, premise.holds());
+  Signs s;
+  const bool differences_exact = signs_filtered(ray, tri, v, edges_exact, b, s);
+  if (!differences_exact) {
+    ++stats.exact_path;
+    s = signs_exact(ray, tri);
+  }
+  return decide_from_band(ray, tri, bv, premise, b, s, differences_exact, stats);
 }
 
 std::optional<std::string> exact_plane_t(const Ray& ray, const Triangle& tri) {

@@ -48,6 +48,10 @@ inline bool moderate(float v) {
   return (a == 0) | ((a >= std::bit_cast<std::uint32_t>(0x1p-16f)) & (a <= std::bit_cast<std::uint32_t>(0x1p16f)));
 }
 
+// The ray's range in that moderate range: tnear zero or moderate, tfar too or infinite.
+inline bool moderate_range(const Ray& ray) {
+  return moderate(ray.tnear) & (std::isinf(ray.tfar) | moderate(ray.tfar));
+}
 
 // Appendix A's float computation of the pair through the operations of `Ops`: the
 // stages that depend on the ray alone and on one vertex (the triangle's is in
@@ -84,7 +88,7 @@ inline PremiseRay premise_ray(const Ray& ray, const ShearAxes& ax) {
   Screen screen;
   PremiseRay r = shear_stage(ray, ax, screen);
   r.tiny = screen.tiny;
-  r.moderate_range = moderate(ray.tnear) && (std::isinf(ray.tfar) || moderate(ray.tfar));
+  r.moderate_range = moderate_range(ray);
   return r;
 }
 

@@ -320,8 +320,8 @@ TEST(OracleFrames, TheScreenDecidesMostPairsOfAMeshAsTheGeneralPath) {
   EXPECT_GT(screened, pairs * 9 / 10) << screened << " of " << pairs;
 }
 
-// A lone pair skips the vertices' premise replay and the float scales where the inputs,
-// the ray's stage and the band's boxes show it plain (`lone_pair_plain`): that must never
+// A lone pair skips the premise replay and the float scales where the inputs and the
+// band's boxes show it plain (`lone_pair_plain`): that must never
 // say plain where the replay's stages do not, and the lone pair's result must be the one
 // from whole frames. On every generator's pairs, and on pairs of special magnitudes:
 // coordinates at the ends of the moderate range and beyond, zeros, subnormal and huge
@@ -337,7 +337,7 @@ TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
     const PairFrames pf(ray, f, tri);
     bool vertices = true;
     for (const auto& v : pf.v) vertices &= oracle::screen_vertex(v).plain;
-    const bool by_boxes = oracle::lone_pair_plain(ray, tri, ax, oracle::premise_ray(ray, ax), bv);
+    const bool by_boxes = oracle::lone_pair_plain(ray, tri, ax, bv);
     const bool by_stages = oracle::plain_pair(f, vertices, oracle::edges_exact(tri, pf.pv));
     ++pairs;
     box_plain += by_boxes;
@@ -392,6 +392,22 @@ TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
   }
   EXPECT_GT(box_plain, 0u);
   EXPECT_GT(stage_plain, box_plain);  // the boxes are a sufficient condition, not the rule
+  // A direction with a NaN or an infinite component is never plain: the boxes' test reads
+  // finite boxes only, and a NaN box would pass unseen through its smallest and largest
+  // ends. (Not classified: no case file gives the oracle such a ray.)
+  for (const float bad : {NAN, INFINITY, -INFINITY})
+    for (int k = 0; k < 3; ++k) {
+      Vec3f dir(0.25f, 0.5f, 1.0f);
+      dir[k] = bad;
+      const Ray ray{Vec3f(0.25f, 0.5f, 0.25f), dir, 0.0f, INFINITY};
+      const Triangle tri{{Vec3f(1, 1, 1), Vec3f(-1, 1, 1.5f), Vec3f(1, -1, 1)}};
+      const ShearAxes ax = shear_axes(ray.dir);
+      const oracle::BandRay s = oracle::band_ray(ray, ax);
+      const oracle::BandVertex bv[3] = {oracle::band_vertex(ray, ax, s, tri[0]),
+                                        oracle::band_vertex(ray, ax, s, tri[1]),
+                                        oracle::band_vertex(ray, ax, s, tri[2])};
+      EXPECT_FALSE(oracle::lone_pair_plain(ray, tri, ax, bv)) << bad << " in component " << k;
+    }
   // Pairs with moderate boxes and close coordinates that the replay calls not plain, one
   // for each condition on the ray: a tiny shear constant in x, then in y (2^-100 over
   // 2^30); a tiny product in x, then in y, from a minor component below 2^-100 (2^-140 over
@@ -425,9 +441,8 @@ TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
     for (const auto& v : pf.v) vertices &= oracle::screen_vertex(v).plain;
     EXPECT_FALSE(oracle::plain_pair(f, vertices, oracle::edges_exact(n.tri, pf.pv))) << n.what;
     EXPECT_TRUE(oracle::coordinates_close(n.ray, n.tri)) << n.what;
-    for (const auto& v : pf.v)
-      EXPECT_TRUE(oracle::moderate_box(v.band.x) && oracle::moderate_box(v.band.y) && oracle::moderate_box(v.band.z))
-          << n.what;
+    const oracle::BandVertex boxes[3] = {pf.v[0].band, pf.v[1].band, pf.v[2].band};
+    EXPECT_TRUE(oracle::moderate_boxes(boxes)) << n.what;
     check(n.ray, n.tri, n.what);
   }
 }
