@@ -5,3 +5,7 @@ add_library(wtcheck_oracle STATIC oracle.cpp secondary.cpp classify_each.cpp ban
 add_library(wtcheck::oracle ALIAS wtcheck_oracle)
 target_include_directories(wtcheck_oracle PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wtcheck_oracle PUBLIC wtcheck::geometry PRIVATE CGAL::CGAL)
+# The four-double lanes of band_lanes.h (AVX2 only) pass between always-inline functions
+# inside one AVX2 function and never cross a call: the ABI note GCC gives for them on the
+# baseline target does not apply.
+target_compile_options(wtcheck_oracle PRIVATE -Wno-psabi)

@@ -17,17 +17,6 @@ namespace {
 
 }  // namespace
 
-BandRay band_ray(const Ray& ray, const ShearAxes& ax) {
-  // One reciprocal: rz = fl(1/Dz) errs by u relative, so the shear constants
-  // sx = fl(Dx rz) err by at most 2u (1 + u) |Dx/Dz| <= 2.01u (kz is dominant) and
-  // z midpoints fl(Z rz) by 2.01u of the exact z'.
-  BandRay r;
-  r.rz = 1.0 / double(ray.dir[ax.kz]);
-  r.sx = double(ray.dir[ax.kx]) * r.rz;
-  r.sy = double(ray.dir[ax.ky]) * r.rz;
-  return r;
-}
-
 Band compute_band(const Ray& ray, const Triangle& tri, bool premise) {
   const ShearAxes ax = shear_axes(ray.dir);
   const BandRay s = band_ray(ray, ax);

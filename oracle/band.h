@@ -37,49 +37,73 @@ Band compute_band(const Ray& ray, const Triangle& tri, bool premise);
 struct BandRay {
   double rz = 0, sx = 0, sy = 0;  // 1/Dz and the shear constants, in double
 };
-struct BandVertex {
-  Enc x, y, z;  // the sheared vertex widened by Section 3.3's bound
+// The sheared vertex widened by Section 3.3's bound: of one vertex, or of a lane per vertex
+// (oracle/band_lanes.h).
+template <class T>
+struct BoxOf {
+  EncOf<T> x, y, z;
 };
-BandRay band_ray(const Ray& ray, const ShearAxes& ax);
-// Inline: a pair alone makes three, which then interleave.
-inline BandVertex band_vertex(const Ray& ray, const ShearAxes& ax, const BandRay& s, const Vec3f& p) {
-  // Float differences in double: exact or within u of the result.
-  const double X = double(p[ax.kx]) - double(ray.org[ax.kx]);
-  const double Y = double(p[ax.ky]) - double(ray.org[ax.ky]);
-  const double Z = double(p[ax.kz]) - double(ray.org[ax.kz]);
-  const double aX = std::fabs(X), aY = std::fabs(Y), aZ = std::fabs(Z);
+using BandVertex = BoxOf<double>;
+// Inline: its division overlaps the vertex boxes' first steps.
+inline BandRay band_ray(const Ray& ray, const ShearAxes& ax) {
+  // One reciprocal: rz = fl(1/Dz) errs by u relative, so the shear constants
+  // sx = fl(Dx rz) err by at most 2u (1 + u) |Dx/Dz| <= 2.01u (kz is dominant) and
+  // z midpoints fl(Z rz) by 2.01u of the exact z'.
+  BandRay r;
+  r.rz = 1.0 / double(ray.dir[ax.kz]);
+  r.sx = double(ray.dir[ax.kx]) * r.rz;
+  r.sy = double(ray.dir[ax.ky]) * r.rz;
+  return r;
+}
+// The box of a vertex from its offsets from the origin in double, X = Px - Ox and so on
+// (float differences in double: exact or within u of the result). Written once for one
+// vertex (T = double) and for lanes of them: the same operations in the same order, so
+// each lane has the bits of the scalar box.
+template <class T>
+[[gnu::always_inline]] inline BoxOf<T> band_box(const T& X, const T& Y, const T& Z, const BandRay& s) {
+  const T aX = abs_of(X), aY = abs_of(Y), aZ = abs_of(Z);
   // Section 3.3: the kernel's float x' is within 5 eps (|x - Px| + |z - Pz|) of the exact
   // x'; subnormal results of its two rounded products add at most 2^-150 each (scaled by
   // |z - Pz| for the first). The double midpoint below is within 6.1u (|X| + |Z|) of the
   // exact x' (rounded differences u each, shear constant 2.01u, product and difference u
   // each), so 5 eps + 8u covers both.
-  const double floor_xy = kEta * (1.0 + 2.0 * aZ);
-  BandVertex v;
+  const T floor_xy = kEta * (1.0 + 2.0 * aZ);
+  BoxOf<T> v;
   v.x = {X - s.sx * Z, ((5 * kEps + 8 * kU) * (aX + aZ) + floor_xy) * kGrow};
   v.y = {Y - s.sy * Z, ((5 * kEps + 8 * kU) * (aY + aZ) + floor_xy) * kGrow};
   // z' = Sz (z - Pz): the kernel rounds three times, (1 + eps)^3 - 1 < 4 eps; the double
   // midpoint Z rz is within 3.1u of the exact z' (Z itself may be rounded by u).
-  const double zm = Z * s.rz;
-  v.z = {zm, ((4 * kEps + 4 * kU) * std::fabs(zm) + kEta * (1.0 + 2.0 * aZ)) * kGrow};
+  const T zm = Z * s.rz;
+  v.z = {zm, ((4 * kEps + 4 * kU) * abs_of(zm) + kEta * (1.0 + 2.0 * aZ)) * kGrow};
   return v;
+}
+// Inline: a pair alone makes three, which then interleave.
+inline BandVertex band_vertex(const Ray& ray, const ShearAxes& ax, const BandRay& s, const Vec3f& p) {
+  return band_box(double(p[ax.kx]) - double(ray.org[ax.kx]), double(p[ax.ky]) - double(ray.org[ax.ky]),
+                  double(p[ax.kz]) - double(ray.org[ax.kz]), s);
 }
 
 Band compute_band(const Ray& ray, const BandVertex* const v[3], bool premise);
 // The range of x1 * y1 - x2 * y2 over the boxes, the four variables independent
 // (each occurs once, so this is the exact range up to rounding). The computed
 // midpoint fl(fl(x1 y1) - fl(x2 y2)) is within 2u (1 + u) (|x1 y1| + |x2 y2|) of the
-// exact midpoint value.
-[[gnu::always_inline]] inline Enc band_cross2(const Enc& x1, const Enc& y1, const Enc& x2, const Enc& y2) {
-  const double p1 = x1.m * y1.m, p2 = x2.m * y2.m;
-  const double ax1 = std::fabs(x1.m), ay1 = std::fabs(y1.m), ax2 = std::fabs(x2.m), ay2 = std::fabs(y2.m);
-  const double spread = ax1 * y1.r + ay1 * x1.r + x1.r * y1.r + ax2 * y2.r + ay2 * x2.r + x2.r * y2.r;
-  return {p1 - p2, (spread + 2.01 * kU * (std::fabs(p1) + std::fabs(p2))) * kGrow};
+// exact midpoint value. Of one value or of lanes, as band_box.
+template <class T>
+[[gnu::always_inline]] inline EncOf<T> band_cross2(const EncOf<T>& x1, const EncOf<T>& y1, const EncOf<T>& x2,
+                                                  const EncOf<T>& y2) {
+  const T p1 = x1.m * y1.m, p2 = x2.m * y2.m;
+  const T ax1 = abs_of(x1.m), ay1 = abs_of(y1.m), ax2 = abs_of(x2.m), ay2 = abs_of(y2.m);
+  const T spread = ax1 * y1.r + ay1 * x1.r + x1.r * y1.r + ax2 * y2.r + ay2 * x2.r + x2.r * y2.r;
+  return {p1 - p2, (spread + 2.01 * kU * (abs_of(p1) + abs_of(p2))) * kGrow};
 }
 
 // The edge function x_a y_b - y_a x_b over the boxes of vertices a and b; the triangle's
 // edge k (opposite vertex k) is band_edge(v[k + 2], v[k + 1]), indices mod 3. Inline: the
 // three edges of a pair are interleaved.
-inline Enc band_edge(const BandVertex& a, const BandVertex& b) { return band_cross2(a.x, b.y, a.y, b.x); }
+template <class T>
+[[gnu::always_inline]] inline EncOf<T> band_edge(const BoxOf<T>& a, const BoxOf<T>& b) {
+  return band_cross2(a.x, b.y, a.y, b.x);
+}
 // U + V + W from the three edge enclosures (the midpoint sum errs by at most 2u of the
 // midpoints' magnitudes).
 inline Enc band_det(const Enc e[3]) {

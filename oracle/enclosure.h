@@ -3,6 +3,9 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
+
+#include "geometry/lanes.h"
 
 namespace wtcheck::oracle {
 
@@ -13,10 +16,22 @@ constexpr double kU = 0x1p-53;     // unit roundoff of double
 // products of non-negative doubles, relative error a few u << 2^-48).
 constexpr double kGrow = 1.0 + 0x1p-48;
 
-// Midpoint-radius enclosure: the exact value lies in [m - r, m + r].
-struct Enc {
-  double m = 0.0, r = 0.0;
+// Midpoint-radius enclosure: the exact value lies in [m - r, m + r]. Of one double, or of
+// lanes of them (oracle/band_lanes.h), one enclosure per lane.
+template <class T>
+struct EncOf {
+  T m{}, r{};
 };
+using Enc = EncOf<double>;
+
+// |x| of a double or of each lane of a vector of them (the sign bit cleared).
+template <class T>
+[[gnu::always_inline]] inline T abs_of(const T& x) {
+  if constexpr (std::is_floating_point_v<T>)
+    return std::fabs(x);
+  else
+    return lanes::magnitude(x);
+}
 
 // +1 / -1 when the whole enclosure is positive / negative; fl(m - r) > 0 implies m > r
 // because rounding is monotone and fl(0) = 0. (r >= 0, so the two tests never both hold;

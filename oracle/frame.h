@@ -142,10 +142,11 @@ inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Ve
 // Moderate boxes: each box holds the kernel's float coordinate where 1 / Dz is finite in
 // float, so a box of magnitudes within [2^-15, 2^15] holds a moderate one. The nine boxes
 // of a pair are tested by the smallest lower and the largest upper end of their
-// magnitudes (two comparisons, not eighteen). That needs finite boxes, which the other
+// magnitudes (`moderate_ends`: two comparisons, not eighteen). That needs finite boxes, which the other
 // conditions of `lone_pair_plain` give: the coordinates are finite (coordinates_close),
 // so is 1 / Dz (plain_ray), and a minor direction component that is not a NaN is at most
 // the major one (the shear axes' rule), so each shear constant is finite too.
+inline bool moderate_ends(double lo, double hi) { return (lo >= 0x1p-15) & (hi <= 0x1p15); }
 inline bool moderate_boxes(const BandVertex v[3]) {
   double lo = INFINITY, hi = 0.0;
   for (int i = 0; i < 3; ++i)
@@ -154,7 +155,7 @@ inline bool moderate_boxes(const BandVertex v[3]) {
       lo = l < lo ? l : lo;
       hi = h > hi ? h : hi;
     }
-  return (lo >= 0x1p-15) & (hi <= 0x1p15);
+  return moderate_ends(lo, hi);
 }
 // A sufficient condition for the ray's stage (premise_ray) to be plain, without its
 // three divisions: the range is moderate, and |Dz| lies in [2^-125, 2^24] while each minor
@@ -168,9 +169,10 @@ inline bool moderate_boxes(const BandVertex v[3]) {
   const bool minor = ((dx == 0.0) | (dx >= 0x1p-100)) & ((dy == 0.0) | (dy >= 0x1p-100));
   return premise_detail::moderate_range(ray) & (dz >= 0x1p-125) & (dz <= 0x1p24) & minor;
 }
+// `moderate`: the nine boxes are (moderate_boxes, or the lanes' box_ends).
 [[gnu::always_inline]] inline bool lone_pair_plain(const Ray& ray, const Triangle& tri, const ShearAxes& ax,
-                                                   const BandVertex v[3]) {
-  return coordinates_close(ray, tri) & plain_ray(ray, ax) & moderate_boxes(v);
+                                                   bool moderate) {
+  return coordinates_close(ray, tri) & plain_ray(ray, ax) & moderate;
 }
 
 // The shortcut for robust misses by opposite signs (oracle.cpp) through the screen
@@ -262,6 +264,14 @@ PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, 
 // the tests hold it to.
 PairResult classify_general(const Ray& ray, const Triangle& tri, const RayFrame& frame,
                             const VertexFrame* const v[3], const Enc e[3], bool edges_exact, Stats& stats);
+
+// A lone pair's decision (`classify(ray, tri, stats)`) in either build of its band: one
+// value at a time, or a lane per vertex and per edge where the CPU has AVX2
+// (`lone_lanes_available`; oracle/band_lanes.h). `classify` takes the lanes where it can;
+// `lanes` falls back to `scalar` where the CPU has no AVX2. The two give the same results.
+enum class LoneBuild { scalar, lanes };
+bool lone_lanes_available();
+PairResult classify_lone(const Ray& ray, const Triangle& tri, LoneBuild build, Stats& stats);
 
 // An enclosure of t = (a . n) / (d . n) in double under the default rounding mode, for a
 // pair whose differences a = A - o, B - A and C - A are exact in double (docs/band.md,

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "oracle/band.h"
+#include "oracle/band_lanes.h"
 #include "oracle/exact_det.h"
 #include "oracle/exact_q.h"
 #include "oracle/frame.h"
@@ -416,6 +417,59 @@ bool robust_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3], 
   return decide_from_band(ray, tri, bv, Premise{}, band, s, true, stats);
 }
 
+// A lone pair once its band is made (`e` its edges, `moderate` whether its nine boxes are,
+// `boxes()` the boxes themselves, made only off the shortcut): where the band fixes every
+// sign and the inputs and the boxes show the pair plain (`lone_pair_plain`), the shortcut
+// or the decision without frames; else the decision from whole frames, which tries the
+// shortcut again from the replay where the signs allow it.
+template <class Boxes>
+[[gnu::always_inline]] inline PairResult lone_pair(const Ray& ray, const Triangle& tri, const ShearAxes& ax,
+                                                   const BandRay& s, const Enc e[3], bool moderate,
+                                                   const Boxes& boxes, Stats& stats) {
+  const bool plain = lone_pair_plain(ray, tri, ax, moderate);
+  std::int8_t sign[3], det;
+  if (fixed_opposite_signs(e, plain, sign, det)) {
+    ++stats.pairs;
+    return opposite_miss_result(sign, det);
+  }
+  const std::array<BandVertex, 3> v = boxes();
+  const bool fixed = (sign[0] != 0) & (sign[1] != 0) & (sign[2] != 0) & (det != 0);
+  if (plain & fixed) return classify_fixed(ray, tri, v.data(), e, stats);
+  const bool opposite = ((sign[0] > 0) | (sign[1] > 0) | (sign[2] > 0)) & ((sign[0] < 0) | (sign[1] < 0) | (sign[2] < 0));
+  return classify_framed(ray, tri, ax, s, v.data(), e, !(fixed & opposite), stats);
+}
+
+// The lone pair's band one value at a time.
+PairResult classify_lone_scalar(const Ray& ray, const Triangle& tri, Stats& stats) {
+  const ShearAxes ax = shear_axes(ray.dir);
+  const BandRay s = band_ray(ray, ax);
+  const BandVertex v[3] = {band_vertex(ray, ax, s, tri[0]), band_vertex(ray, ax, s, tri[1]),
+                           band_vertex(ray, ax, s, tri[2])};
+  const Enc e[3] = {band_edge(v[2], v[1]), band_edge(v[0], v[2]), band_edge(v[1], v[0])};
+  return lone_pair(ray, tri, ax, s, e, moderate_boxes(v), [&v] { return std::array<BandVertex, 3>{v[0], v[1], v[2]}; },
+                   stats);
+}
+
+// The same with a lane per vertex and per edge (oracle/band_lanes.h), for a CPU with AVX2.
+[[gnu::target("avx2")]] PairResult classify_lone_avx2(const Ray& ray, const Triangle& tri, Stats& stats) {
+  const ShearAxes ax = shear_axes(ray.dir);
+  const BandRay s = band_ray(ray, ax);
+  const LaneBand b = lane_band(ray, tri, ax, s);
+  const Enc e[3] = {b.edge(0), b.edge(1), b.edge(2)};
+  double lo, hi;
+  box_ends(b, lo, hi);
+  return lone_pair(ray, tri, ax, s, e, moderate_ends(lo, hi),
+                   [&b] { return std::array<BandVertex, 3>{b.vertex(0), b.vertex(1), b.vertex(2)}; }, stats);
+}
+
+// Whether the CPU runs AVX2, asked once (before any other static initialiser asks it,
+// hence the explicit init).
+bool cpu_has_avx2() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2");
+}
+const bool kLoneLanes = cpu_has_avx2();
+
 }  // namespace
 
 PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
@@ -423,26 +477,15 @@ PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, 
   return decide(ray, tri, frame, v, e, edges_exact, stats);
 }
 
-// A lone pair: where the band fixes every sign and the inputs and the boxes show the pair
-// plain (`lone_pair_plain`), the shortcut or the decision without frames; else the
-// decision from whole frames, which tries the shortcut again from the replay where the
-// signs allow it.
+bool lone_lanes_available() { return kLoneLanes; }
+
+PairResult classify_lone(const Ray& ray, const Triangle& tri, LoneBuild build, Stats& stats) {
+  if (build == LoneBuild::lanes && kLoneLanes) return classify_lone_avx2(ray, tri, stats);
+  return classify_lone_scalar(ray, tri, stats);
+}
+
 PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
-  const ShearAxes ax = shear_axes(ray.dir);
-  const BandRay s = band_ray(ray, ax);
-  const BandVertex v[3] = {band_vertex(ray, ax, s, tri[0]), band_vertex(ray, ax, s, tri[1]),
-                           band_vertex(ray, ax, s, tri[2])};
-  const Enc e[3] = {band_edge(v[2], v[1]), band_edge(v[0], v[2]), band_edge(v[1], v[0])};
-  const bool plain = lone_pair_plain(ray, tri, ax, v);
-  std::int8_t sign[3], det;
-  if (fixed_opposite_signs(e, plain, sign, det)) {
-    ++stats.pairs;
-    return opposite_miss_result(sign, det);
-  }
-  const bool fixed = (sign[0] != 0) & (sign[1] != 0) & (sign[2] != 0) & (det != 0);
-  if (plain & fixed) return classify_fixed(ray, tri, v, e, stats);
-  const bool opposite = ((sign[0] > 0) | (sign[1] > 0) | (sign[2] > 0)) & ((sign[0] < 0) | (sign[1] < 0) | (sign[2] < 0));
-  return classify_framed(ray, tri, ax, s, v, e, !(fixed & opposite), stats);
+  return kLoneLanes ? classify_lone_avx2(ray, tri, stats) : classify_lone_scalar(ray, tri, stats);
 }
 
 PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],

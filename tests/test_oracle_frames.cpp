@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "generators/generator.h"
+#include "oracle/band_lanes.h"
 #include "oracle/frame.h"
 #include "oracle/oracle.h"
 #include "oracle/premise.h"
@@ -320,43 +321,11 @@ TEST(OracleFrames, TheScreenDecidesMostPairsOfAMeshAsTheGeneralPath) {
   EXPECT_GT(screened, pairs * 9 / 10) << screened << " of " << pairs;
 }
 
-// A lone pair skips the premise replay and the float scales where the inputs and the
-// band's boxes show it plain (`lone_pair_plain`): that must never
-// say plain where the replay's stages do not, and the lone pair's result must be the one
-// from whole frames. On every generator's pairs, and on pairs of special magnitudes:
-// coordinates at the ends of the moderate range and beyond, zeros, subnormal and huge
-// direction components.
-TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
-  std::uint64_t pairs = 0, box_plain = 0, stage_plain = 0;
-  auto check = [&](const Ray& ray, const Triangle& tri, const std::string& where) {
-    const ShearAxes ax = shear_axes(ray.dir);
-    const oracle::BandRay s = oracle::band_ray(ray, ax);
-    const oracle::BandVertex bv[3] = {oracle::band_vertex(ray, ax, s, tri[0]), oracle::band_vertex(ray, ax, s, tri[1]),
-                                      oracle::band_vertex(ray, ax, s, tri[2])};
-    const oracle::RayFrame f = oracle::make_ray_frame(ray);
-    const PairFrames pf(ray, f, tri);
-    bool vertices = true;
-    for (const auto& v : pf.v) vertices &= oracle::screen_vertex(v).plain;
-    const bool by_boxes = oracle::lone_pair_plain(ray, tri, ax, bv);
-    const bool by_stages = oracle::plain_pair(f, vertices, oracle::edges_exact(tri, pf.pv));
-    ++pairs;
-    box_plain += by_boxes;
-    stage_plain += by_stages;
-    ASSERT_TRUE(!by_boxes || by_stages) << where;
-    oracle::Stats s1, s2;
-    expect_same(oracle::classify(ray, tri, s1), oracle::classify(ray, tri, f, pf.pv, s2), where);
-    EXPECT_EQ(s1.pairs, s2.pairs) << where;
-    EXPECT_EQ(s1.exact_path, s2.exact_path) << where;
-    EXPECT_EQ(s1.exact_t, s2.exact_t) << where;
-  };
-  for (const GeneratorInfo& g : all_generators())
-    for (std::uint64_t i = 0; i < 300; ++i) {
-      const Case c = g.make(17, i);
-      for (const Triangle& t : c.triangles) check(c.ray, t, std::string(g.name) + " case " + std::to_string(i));
-    }
-  EXPECT_GT(box_plain, pairs / 2);
-  // Special magnitudes: for a ray close to an axis the sheared x and y are about the world
-  // offsets and z' the offset over the major component, so offsets at the ends of
+// Pairs of special magnitudes, `fn(ray, triangle, n)` for the n-th of `count`.
+template <class Fn>
+void for_each_special_pair(int count, const Fn& fn) {
+  // For a ray close to an axis the sheared x and y are about the world offsets and z' the
+  // offset over the major component, so offsets at the ends of
   // [2^-16, 2^16] and [2^-15, 2^15] (z scaled by the major component) meet the ends of the
   // moderate boxes; the minor components are 0, subnormal, near 2^-100 or moderate, the
   // major one from 2^-149 to past 2^126, which leaves quotients and products tiny (a minor
@@ -375,7 +344,7 @@ TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
       pd(0, std::size(minor) - 1), pj(0, std::size(major) - 1);
   std::uniform_int_distribution<int> coin(0, 1), axis(0, 2), quarter(0, 3);
   auto sgn = [&] { return coin(rng) ? -1.0f : 1.0f; };
-  for (int n = 0; n < 80000; ++n) {
+  for (int n = 0; n < count; ++n) {
     const int kz = axis(rng);
     Vec3f dir;
     for (int k = 0; k < 3; ++k) dir[k] = sgn() * (k == kz ? major[pj(rng)] : minor[pd(rng)]);
@@ -388,8 +357,48 @@ TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
         const float offset = k == kz ? float(double(m) * std::fabs(double(dir[kz]))) : m;
         t[v][k] = org[k] + sgn() * (std::isfinite(offset) ? offset : 1.0f);
       }
-    check(Ray{org, dir, 0.0f, INFINITY}, t, "special pair " + std::to_string(n));
+    fn(Ray{org, dir, 0.0f, INFINITY}, t, n);
   }
+}
+
+// A lone pair skips the premise replay and the float scales where the inputs and the
+// band's boxes show it plain (`lone_pair_plain`): that must never
+// say plain where the replay's stages do not, and the lone pair's result must be the one
+// from whole frames. On every generator's pairs, and on pairs of special magnitudes:
+// coordinates at the ends of the moderate range and beyond, zeros, subnormal and huge
+// direction components.
+TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
+  std::uint64_t pairs = 0, box_plain = 0, stage_plain = 0;
+  auto check = [&](const Ray& ray, const Triangle& tri, const std::string& where) {
+    const ShearAxes ax = shear_axes(ray.dir);
+    const oracle::BandRay s = oracle::band_ray(ray, ax);
+    const oracle::BandVertex bv[3] = {oracle::band_vertex(ray, ax, s, tri[0]), oracle::band_vertex(ray, ax, s, tri[1]),
+                                      oracle::band_vertex(ray, ax, s, tri[2])};
+    const oracle::RayFrame f = oracle::make_ray_frame(ray);
+    const PairFrames pf(ray, f, tri);
+    bool vertices = true;
+    for (const auto& v : pf.v) vertices &= oracle::screen_vertex(v).plain;
+    const bool by_boxes = oracle::lone_pair_plain(ray, tri, ax, oracle::moderate_boxes(bv));
+    const bool by_stages = oracle::plain_pair(f, vertices, oracle::edges_exact(tri, pf.pv));
+    ++pairs;
+    box_plain += by_boxes;
+    stage_plain += by_stages;
+    ASSERT_TRUE(!by_boxes || by_stages) << where;
+    oracle::Stats s1, s2;
+    expect_same(oracle::classify(ray, tri, s1), oracle::classify(ray, tri, f, pf.pv, s2), where);
+    EXPECT_EQ(s1.pairs, s2.pairs) << where;
+    EXPECT_EQ(s1.exact_path, s2.exact_path) << where;
+    EXPECT_EQ(s1.exact_t, s2.exact_t) << where;
+  };
+  for (const GeneratorInfo& g : all_generators())
+    for (std::uint64_t i = 0; i < 300; ++i) {
+      const Case c = g.make(17, i);
+      for (const Triangle& t : c.triangles) check(c.ray, t, std::string(g.name) + " case " + std::to_string(i));
+    }
+  EXPECT_GT(box_plain, pairs / 2);
+  for_each_special_pair(80000, [&](const Ray& ray, const Triangle& tri, int n) {
+    check(ray, tri, "special pair " + std::to_string(n));
+  });
   EXPECT_GT(box_plain, 0u);
   EXPECT_GT(stage_plain, box_plain);  // the boxes are a sufficient condition, not the rule
   // A direction with a NaN or an infinite component is never plain: the boxes' test reads
@@ -406,7 +415,7 @@ TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
       const oracle::BandVertex bv[3] = {oracle::band_vertex(ray, ax, s, tri[0]),
                                         oracle::band_vertex(ray, ax, s, tri[1]),
                                         oracle::band_vertex(ray, ax, s, tri[2])};
-      EXPECT_FALSE(oracle::lone_pair_plain(ray, tri, ax, bv)) << bad << " in component " << k;
+      EXPECT_FALSE(oracle::lone_pair_plain(ray, tri, ax, oracle::moderate_boxes(bv))) << bad << " in component " << k;
     }
   // Pairs with moderate boxes and close coordinates that the replay calls not plain, one
   // for each condition on the ray: a tiny shear constant in x, then in y (2^-100 over
@@ -445,6 +454,60 @@ TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
     EXPECT_TRUE(oracle::moderate_boxes(boxes)) << n.what;
     check(n.ray, n.tri, n.what);
   }
+}
+
+// The lanes' band against the scalar one, bit for bit (a -0 and a +0 differ here): every
+// box and edge enclosure of the pair, and the verdict of the boxes' ends. In a function
+// built for AVX2, as the lanes are; "" where they agree.
+[[gnu::target("avx2")]] std::string lane_band_differs(const Ray& ray, const Triangle& tri) {
+  const ShearAxes ax = shear_axes(ray.dir);
+  const oracle::BandRay s = oracle::band_ray(ray, ax);
+  const oracle::LaneBand lanes = oracle::lane_band(ray, tri, ax, s);
+  const oracle::BandVertex v[3] = {oracle::band_vertex(ray, ax, s, tri[0]), oracle::band_vertex(ray, ax, s, tri[1]),
+                                   oracle::band_vertex(ray, ax, s, tri[2])};
+  const oracle::Enc e[3] = {oracle::band_edge(v[2], v[1]), oracle::band_edge(v[0], v[2]),
+                            oracle::band_edge(v[1], v[0])};
+  const auto same = [](const oracle::Enc& a, const oracle::Enc& b) {
+    return std::bit_cast<std::uint64_t>(a.m) == std::bit_cast<std::uint64_t>(b.m) &&
+           std::bit_cast<std::uint64_t>(a.r) == std::bit_cast<std::uint64_t>(b.r);
+  };
+  for (int i = 0; i < 3; ++i) {
+    const oracle::BandVertex l = lanes.vertex(i);
+    if (!same(l.x, v[i].x) || !same(l.y, v[i].y) || !same(l.z, v[i].z)) return "box " + std::to_string(i);
+    if (!same(lanes.edge(i), e[i])) return "edge " + std::to_string(i);
+  }
+  double lo, hi;
+  oracle::box_ends(lanes, lo, hi);
+  if (oracle::moderate_ends(lo, hi) != oracle::moderate_boxes(v)) return "moderate boxes";
+  return "";
+}
+
+// The lone pair's two builds (oracle/band_lanes.h): the lanes' band has the scalar band's
+// bits, and the two builds give the same result and stats, on every generator's pairs and
+// on the special pairs. Skipped on a CPU without AVX2, where only the scalar build runs.
+TEST(OracleFrames, LaneBandIsTheScalarBandBitForBit) {
+  if (!oracle::lone_lanes_available()) GTEST_SKIP() << "this CPU has no AVX2: the lone pair runs its scalar build only";
+  std::uint64_t pairs = 0;
+  auto check = [&](const Ray& ray, const Triangle& tri, const std::string& where) {
+    ++pairs;
+    const std::string differs = lane_band_differs(ray, tri);
+    ASSERT_EQ(differs, "") << where;
+    oracle::Stats s1, s2;
+    expect_same(oracle::classify_lone(ray, tri, oracle::LoneBuild::scalar, s1),
+                oracle::classify_lone(ray, tri, oracle::LoneBuild::lanes, s2), where);
+    EXPECT_EQ(s1.pairs, s2.pairs) << where;
+    EXPECT_EQ(s1.exact_path, s2.exact_path) << where;
+    EXPECT_EQ(s1.exact_t, s2.exact_t) << where;
+  };
+  for (const GeneratorInfo& g : all_generators())
+    for (std::uint64_t i = 0; i < 300; ++i) {
+      const Case c = g.make(29, i);
+      for (const Triangle& t : c.triangles) check(c.ray, t, std::string(g.name) + " case " + std::to_string(i));
+    }
+  for_each_special_pair(80000, [&](const Ray& ray, const Triangle& tri, int n) {
+    check(ray, tri, "special pair " + std::to_string(n));
+  });
+  EXPECT_GT(pairs, 80000u);
 }
 
 }  // namespace

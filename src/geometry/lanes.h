@@ -26,6 +26,11 @@ using F4 = float __attribute__((vector_size(16)));   // four floats
 using D2 = double __attribute__((vector_size(16)));  // two doubles: a screen in double runs twice
 using M4 = decltype(F4{} < F4{});                   // the mask of an F4 comparison
 using M2 = decltype(D2{} < D2{});                   // the mask of a D2 comparison
+// Four doubles (32 bytes), for functions built for AVX2 only (`target("avx2")`): on the
+// 16-byte baseline the compiler splits them and moves lanes between the halves through
+// memory, which is slower than scalar code.
+using D4 = double __attribute__((vector_size(32)));
+using MD4 = decltype(D4{} < D4{});  // the mask of a D4 comparison
 
 // Consecutive floats from `p`, no alignment needed: four, or two widened to double.
 template <class L>
@@ -51,11 +56,13 @@ template <class L, class S>
 }
 // |x| in every lane: the sign bit cleared, as std::fabs does.
 template <class L>
-[[gnu::always_inline]] inline L magnitude(L x) {
+[[gnu::always_inline]] inline L magnitude(const L& x) {
   if constexpr (std::is_same_v<L, F4>)
     return L((M4)x & (M4)splat<F4>(std::bit_cast<float>(0x7fffffffu)));
-  else
+  else if constexpr (std::is_same_v<L, D2>)
     return L((M2)x & (M2)splat<D2>(std::bit_cast<double>(0x7fffffffffffffffull)));
+  else
+    return L((MD4)x & (MD4)splat<D4>(std::bit_cast<double>(0x7fffffffffffffffull)));
 }
 // A vector with the same value in every lane.
 template <class L, class S>
