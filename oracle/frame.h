@@ -267,10 +267,10 @@ PairResult classify_general(const Ray& ray, const Triangle& tri, const RayFrame&
 
 // A lone pair's decision (`classify(ray, tri, stats)`) in either build of its band: one
 // value at a time, or a lane per vertex and per edge where the CPU has AVX2
-// (`lone_lanes_available`; oracle/band_lanes.h). `classify` takes the lanes where it can;
-// `lanes` falls back to `scalar` where the CPU has no AVX2. The two give the same results.
+// (`lone_lanes_available`, oracle.h; oracle/band_lanes.h). `classify` takes the lanes
+// where it can; `lanes` falls back to `scalar` where the CPU has no AVX2. The two give the
+// same results.
 enum class LoneBuild { scalar, lanes };
-bool lone_lanes_available();
 PairResult classify_lone(const Ray& ray, const Triangle& tri, LoneBuild build, Stats& stats);
 
 // An enclosure of t = (a . n) / (d . n) in double under the default rounding mode, for a

@@ -81,6 +81,10 @@ struct Stats {
 };
 
 PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats);
+// Whether `classify` builds a pair's band in four-double lanes, a lane per vertex and per
+// edge (this CPU has AVX2), or one value at a time: the same results either way
+// (docs/band.md, "The band in lanes"), at different speeds.
+bool lone_lanes_available();
 
 // The same decision from the ray's frame and the frames of the triangle's three vertices
 // (oracle/frame.h), which triangles sharing a ray or a vertex share.

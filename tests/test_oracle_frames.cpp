@@ -321,6 +321,26 @@ TEST(OracleFrames, TheScreenDecidesMostPairsOfAMeshAsTheGeneralPath) {
   EXPECT_GT(screened, pairs * 9 / 10) << screened << " of " << pairs;
 }
 
+// Two ways of deciding one pair (`a(stats)`, `b(stats)`): the same result, the same stats.
+template <class A, class B>
+void expect_same_decision(const A& a, const B& b, const std::string& where) {
+  oracle::Stats s1, s2;
+  expect_same(a(s1), b(s2), where);
+  EXPECT_EQ(s1.pairs, s2.pairs) << where;
+  EXPECT_EQ(s1.exact_path, s2.exact_path) << where;
+  EXPECT_EQ(s1.exact_t, s2.exact_t) << where;
+}
+
+// Every pair of the first 300 cases of every generator with `seed`: `fn(ray, triangle, where)`.
+template <class Fn>
+void for_each_generator_pair(std::uint64_t seed, const Fn& fn) {
+  for (const GeneratorInfo& g : all_generators())
+    for (std::uint64_t i = 0; i < 300; ++i) {
+      const Case c = g.make(seed, i);
+      for (const Triangle& t : c.triangles) fn(c.ray, t, std::string(g.name) + " case " + std::to_string(i));
+    }
+}
+
 // Pairs of special magnitudes, `fn(ray, triangle, n)` for the n-th of `count`.
 template <class Fn>
 void for_each_special_pair(int count, const Fn& fn) {
@@ -384,17 +404,10 @@ TEST(OracleFrames, PlainFromTheBoxesOnlyWhereTheReplayIsPlain) {
     box_plain += by_boxes;
     stage_plain += by_stages;
     ASSERT_TRUE(!by_boxes || by_stages) << where;
-    oracle::Stats s1, s2;
-    expect_same(oracle::classify(ray, tri, s1), oracle::classify(ray, tri, f, pf.pv, s2), where);
-    EXPECT_EQ(s1.pairs, s2.pairs) << where;
-    EXPECT_EQ(s1.exact_path, s2.exact_path) << where;
-    EXPECT_EQ(s1.exact_t, s2.exact_t) << where;
+    expect_same_decision([&](oracle::Stats& st) { return oracle::classify(ray, tri, st); },
+                         [&](oracle::Stats& st) { return oracle::classify(ray, tri, f, pf.pv, st); }, where);
   };
-  for (const GeneratorInfo& g : all_generators())
-    for (std::uint64_t i = 0; i < 300; ++i) {
-      const Case c = g.make(17, i);
-      for (const Triangle& t : c.triangles) check(c.ray, t, std::string(g.name) + " case " + std::to_string(i));
-    }
+  for_each_generator_pair(17, check);
   EXPECT_GT(box_plain, pairs / 2);
   for_each_special_pair(80000, [&](const Ray& ray, const Triangle& tri, int n) {
     check(ray, tri, "special pair " + std::to_string(n));
@@ -492,18 +505,11 @@ TEST(OracleFrames, LaneBandIsTheScalarBandBitForBit) {
     ++pairs;
     const std::string differs = lane_band_differs(ray, tri);
     ASSERT_EQ(differs, "") << where;
-    oracle::Stats s1, s2;
-    expect_same(oracle::classify_lone(ray, tri, oracle::LoneBuild::scalar, s1),
-                oracle::classify_lone(ray, tri, oracle::LoneBuild::lanes, s2), where);
-    EXPECT_EQ(s1.pairs, s2.pairs) << where;
-    EXPECT_EQ(s1.exact_path, s2.exact_path) << where;
-    EXPECT_EQ(s1.exact_t, s2.exact_t) << where;
+    expect_same_decision(
+        [&](oracle::Stats& st) { return oracle::classify_lone(ray, tri, oracle::LoneBuild::scalar, st); },
+        [&](oracle::Stats& st) { return oracle::classify_lone(ray, tri, oracle::LoneBuild::lanes, st); }, where);
   };
-  for (const GeneratorInfo& g : all_generators())
-    for (std::uint64_t i = 0; i < 300; ++i) {
-      const Case c = g.make(29, i);
-      for (const Triangle& t : c.triangles) check(c.ray, t, std::string(g.name) + " case " + std::to_string(i));
-    }
+  for_each_generator_pair(29, check);
   for_each_special_pair(80000, [&](const Ray& ray, const Triangle& tri, int n) {
     check(ray, tri, "special pair " + std::to_string(n));
   });

@@ -24,6 +24,7 @@
 #include "cli/options.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
+#include "oracle/oracle.h"
 
 namespace wtcheck::cli {
 namespace {
@@ -134,6 +135,7 @@ int run(const BenchOptions& o) {
   ci.repetitions = repetitions;
   ci.hardware_threads = threads;
   ci.build = build;
+  ci.oracle_lanes = oracle::lone_lanes_available();
   ci.notes = notes;
   const std::string md = bench::cost_markdown(ci);
 
