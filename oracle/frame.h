@@ -142,10 +142,11 @@ inline VertexFrame make_vertex_frame(const Ray& ray, const RayFrame& f, const Ve
 // Moderate boxes: each box holds the kernel's float coordinate where 1 / Dz is finite in
 // float, so a box of magnitudes within [2^-15, 2^15] holds a moderate one. The nine boxes
 // of a pair are tested by the smallest lower and the largest upper end of their
-// magnitudes (`moderate_ends`: two comparisons, not eighteen). That needs finite boxes, which the other
-// conditions of `lone_pair_plain` give: the coordinates are finite (coordinates_close),
-// so is 1 / Dz (plain_ray), and a minor direction component that is not a NaN is at most
-// the major one (the shear axes' rule), so each shear constant is finite too.
+// magnitudes (`moderate_ends`: two comparisons, not eighteen). That needs finite boxes,
+// which the other conditions of `lone_pair_plain` give: the coordinates are finite
+// (coordinates_close), so is 1 / Dz (plain_ray), and a minor direction component that is
+// not a NaN is at most the major one (the shear axes' rule), so each shear constant is
+// finite too.
 inline bool moderate_ends(double lo, double hi) { return (lo >= 0x1p-15) & (hi <= 0x1p15); }
 inline bool moderate_boxes(const BandVertex v[3]) {
   double lo = INFINITY, hi = 0.0;

@@ -387,9 +387,8 @@ bool robust_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3], 
 }
 
 // A lone pair from whole frames, completed from the band's parts already made (new
-// frames, each built in place). `ruled_out`:
-// the shortcut cannot apply, a sign being undecided, and the general decision is taken
-// at once.
+// frames, each built in place). `ruled_out`: the band leaves a sign undecided or no two
+// signs opposite, so the shortcut cannot apply, and the general decision is taken at once.
 [[gnu::noinline]] PairResult classify_framed(const Ray& ray, const Triangle& tri, const ShearAxes& ax,
                                              const BandRay& s, const BandVertex b[3], const Enc e[3],
                                              bool ruled_out, Stats& stats) {
@@ -462,8 +461,9 @@ PairResult classify_lone_scalar(const Ray& ray, const Triangle& tri, Stats& stat
                    [&b] { return std::array<BandVertex, 3>{b.vertex(0), b.vertex(1), b.vertex(2)}; }, stats);
 }
 
-// Whether the CPU runs AVX2, asked once (before any other static initialiser asks it,
-// hence the explicit init).
+// Whether the CPU runs AVX2, asked once (the explicit init: a static initialiser may run
+// before the CPU model is). A pair classified by another static initialiser before this
+// one runs takes the scalar build, with the same result.
 bool cpu_has_avx2() {
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx2");
