@@ -127,7 +127,8 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchId
   }
   // A larger one: the frames in one straight pass over the ids, each from any of its uses
   // (equal bits share an id; made at first use, a mesh's vertex order makes the flag
-  // unpredictable), with what the screen reads of each. Then the screen over every
+  // unpredictable), with what the screen reads of each and the patch's range of float
+  // scales (where it is narrow, no triangle's B - A and C - A are checked one by one). Then the screen over every
   // triangle, a loop without a branch that lets the pairs' long chains of products
   // overlap; then each result, the screen's or the band's.
   thread_local std::vector<const Vec3f*> position;
@@ -141,10 +142,13 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchId
   ScreenedMiss* const screen = screened.data();
   for (std::size_t t = 0; t < tris.size(); ++t)
     for (int i = 0; i < 3; ++i) where[ids.vertex[t][std::size_t(i)]] = &tris[t][i];
+  ScaleRange scales;
   for (std::size_t id = 0; id < nv; ++id) {
     ::new (static_cast<void*>(&frames[id])) VertexFrame(make_vertex_frame(ray, frame, *where[id]));
     sv[id] = screen_vertex(frames[id]);
+    scales.add(frames[id]);
   }
+  const bool all_edges_exact = scales.edges_exact();
   const auto vertices_of = [&](std::size_t t, const VertexFrame* pv[3]) {
     const std::array<int, 3>& vid = ids.vertex[t];
     for (int i = 0; i < 3; ++i) pv[i] = &frames[std::size_t(vid[std::size_t(i)])];
@@ -154,7 +158,7 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchId
     vertices_of(t, pv);
     const std::array<int, 3>& vid = ids.vertex[t];
     const ScreenVertex* const psv[3] = {&sv[vid[0]], &sv[vid[1]], &sv[vid[2]]};
-    screen[t] = screen_opposite_miss(frame, pv, psv, edges_exact(tris[t], pv));
+    screen[t] = screen_opposite_miss(frame, pv, psv, all_edges_exact || edges_exact(tris[t], pv));
   }
   for (std::size_t t = 0; t < tris.size(); ++t) {
     if (screen[t].applies) {

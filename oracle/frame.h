@@ -77,6 +77,22 @@ inline bool edges_exact(const Triangle& tri, const VertexFrame* const v[3]) {
   return exact;
 }
 
+// The float scales' range over a patch's vertices, on each axis. Where it is within
+// kExactScaleGap on every axis, so is each triangle's (edges_exact's rule), and every
+// B - A and C - A of the patch is exact in double: no triangle is checked again.
+struct ScaleRange {
+  int lo[3] = {255, 255, 255}, hi[3] = {0, 0, 0};
+  void add(const VertexFrame& v) {
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], int(v.scale[k]));
+      hi[k] = std::max(hi[k], int(v.scale[k]));
+    }
+  }
+  bool edges_exact() const {
+    return (hi[0] - lo[0] <= kExactScaleGap) & (hi[1] - lo[1] <= kExactScaleGap) & (hi[2] - lo[2] <= kExactScaleGap);
+  }
+};
+
 // The axes are made in place and read from there, not copied (a copy would reload their
 // narrow stores wider, which stalls store forwarding). `ray_frame_with` completes the
 // band's part of a frame already made (a lone pair's, oracle.cpp).

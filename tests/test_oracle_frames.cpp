@@ -80,6 +80,38 @@ TEST(OracleFrames, SharedVertexFramesDecideEveryPairAsAlone) {
   EXPECT_GT(shared, 0u);  // some cases have vertices to share
 }
 
+// A patch whose float scales on one axis span more than kExactScaleGap: the patch-wide
+// range (ScaleRange) cannot vouch for its edges, and each triangle's B - A and C - A are
+// checked, here found inexact. A fan of nine triangles in the plane z = 0 around a hub
+// whose x is 2^-40 (1 + 2^-23), the rim's about -4 with its last bit set: the hub's offsets
+// from the origin are exact (the origin's x is 0), its edges to the rim are not. The ray
+// misses every triangle by two opposite signs, so a patch path that took the edges for
+// exact would take the shortcut and count no exact path where the lone pair counts one.
+TEST(OracleFrames, PatchScaleRangeLeavesEachTriangleItsEdgeCheck) {
+  const Ray ray{Vec3f(0.0f, 0.5f, -10.0f), Vec3f(0.25f, 0.0f, 1.0f), 0.0f, INFINITY};
+  const Vec3f hub(0x1.000002p-40f, 0.5f, 0.0f);
+  std::vector<Vec3f> rim;
+  for (int i = 0; i < 10; ++i) {
+    const float a = 0.3f * float(i);
+    rim.emplace_back(-(4.0f + 0x1p-21f) - 0.25f * std::cos(a), 0.5f + 3.0f * std::sin(a) - 1.0f, 0.0f);
+  }
+  std::vector<Triangle> tris;
+  for (int i = 0; i + 1 < 10; ++i) tris.push_back(Triangle{{hub, rim[std::size_t(i)], rim[std::size_t(i) + 1]}});
+  PatchTopology topo;
+  analyze_patch(tris, {}, topo);
+  std::vector<oracle::PairResult> by_ids(tris.size());
+  oracle::Stats patch, lone;
+  oracle::classify_each(ray, tris, oracle::PatchIds{topo.vertex_id, int(topo.vertex_use.size())}, by_ids, patch);
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    const oracle::PairResult r = oracle::classify(ray, tris[t], lone);
+    expect_same(by_ids[t], r, "fan triangle " + std::to_string(t));
+    EXPECT_EQ(r.category, oracle::Category::outside);
+  }
+  EXPECT_EQ(patch.pairs, tris.size());
+  EXPECT_EQ(patch.exact_path, lone.exact_path);
+  EXPECT_EQ(lone.exact_path, tris.size());  // every triangle's edges are inexact in double
+}
+
 // The judge's path: vertex frames by the patch topology's ids, each pair through the
 // shortcut for robust misses by opposite signs where it applies. Both must decide as the
 // general path does, pair by pair, and the shortcut must have been taken.
