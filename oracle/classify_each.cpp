@@ -128,9 +128,9 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchId
   // A larger one: the frames in one straight pass over the ids, each from any of its uses
   // (equal bits share an id; made at first use, a mesh's vertex order makes the flag
   // unpredictable), with what the screen reads of each and the patch's range of float
-  // scales (where it is narrow, no triangle's B - A and C - A are checked one by one). Then the screen over every
-  // triangle, a loop without a branch that lets the pairs' long chains of products
-  // overlap; then each result, the screen's or the band's.
+  // scales (where it is narrow, no triangle's B - A and C - A are checked one by one).
+  // Then the screen over every triangle, a loop without a branch that lets the pairs' long
+  // chains of products overlap; then each result, the screen's or the band's.
   thread_local std::vector<const Vec3f*> position;
   thread_local std::vector<ScreenVertex> screen_vertices;
   thread_local std::vector<ScreenedMiss> screened;
