@@ -105,19 +105,22 @@ template <class T>
   return band_cross2(a.x, b.y, a.y, b.x);
 }
 // U + V + W from the three edge enclosures (the midpoint sum errs by at most 2u of the
-// midpoints' magnitudes).
-inline Enc band_det(const Enc e[3]) {
+// midpoints' magnitudes). Of one value or of lanes, as band_box.
+template <class T>
+[[gnu::always_inline]] inline EncOf<T> band_det(const EncOf<T> e[3]) {
   return {e[0].m + e[1].m + e[2].m,
-          (e[0].r + e[1].r + e[2].r + 2 * kU * (std::fabs(e[0].m) + std::fabs(e[1].m) + std::fabs(e[2].m))) * kGrow};
+          (e[0].r + e[1].r + e[2].r + 2 * kU * (abs_of(e[0].m) + abs_of(e[1].m) + abs_of(e[2].m))) * kGrow};
 }
 // The screen: a coarser radius for each edge function from two numbers per vertex
 // (docs/band.md, "The screen"). `mu` bounds |x| and |y| over the vertex's box, `rho2` is
 // twice the larger of its two radii. An edge's screened radius is never below the radius
 // band_edge computes for it, and its midpoint is band_edge's, bit for bit: a sign the
 // screen fixes is the sign band_edge fixes.
-struct BandSummary {
-  double mu = 0.0, rho2 = 0.0;
+template <class T>
+struct SummaryOf {
+  T mu{}, rho2{};
 };
+using BandSummary = SummaryOf<double>;
 inline BandSummary band_summary(const BandVertex& v) {
   return {std::fmax(std::fabs(v.x.m) + v.x.r, std::fabs(v.y.m) + v.y.r), 2 * std::fmax(v.x.r, v.y.r)};
 }
@@ -126,11 +129,17 @@ inline BandSummary band_summary(const BandVertex& v) {
 constexpr double kScreenGrow = 1.0 + 0x1p-40;
 // band_cross2 on the boxes of band_edge(a, b), with the screened radius
 // 2 (mu_a rho_b + mu_b rho_a) + 4.03u mu_a mu_b (rounded: 5u) covering its spread and
-// its products' rounding term.
+// its products' rounding term. From the box midpoints (xa, ya), (xb, yb) and the
+// summaries; of one value or of lanes, as band_box.
+template <class T>
+[[gnu::always_inline]] inline EncOf<T> screen_cross(const T& xa, const T& ya, const SummaryOf<T>& sa, const T& xb,
+                                                    const T& yb, const SummaryOf<T>& sb) {
+  const T p1 = xa * yb, p2 = ya * xb;
+  return {p1 - p2, (sa.mu * sb.rho2 + sb.mu * sa.rho2 + 5 * kU * (sa.mu * sb.mu)) * kScreenGrow};
+}
 [[gnu::always_inline]] inline Enc screen_edge(const BandVertex& a, const BandSummary& sa, const BandVertex& b,
                                               const BandSummary& sb) {
-  const double p1 = a.x.m * b.y.m, p2 = a.y.m * b.x.m;
-  return {p1 - p2, (sa.mu * sb.rho2 + sb.mu * sa.rho2 + 5 * kU * (sa.mu * sb.mu)) * kScreenGrow};
+  return screen_cross(a.x.m, a.y.m, sa, b.x.m, b.y.m, sb);
 }
 
 // The band from the three edge enclosures, e[k] = band_edge(*v[k + 2], *v[k + 1]).

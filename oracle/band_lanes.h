@@ -3,7 +3,7 @@
 // ends; never read). Only for functions built for AVX2 (oracle.cpp dispatches on the CPU):
 // on the 16-byte baseline these lanes are slower than the scalar band. Each lane is
 // band_box's and band_edge's own arithmetic (oracle/band.h), so it has the bits of the
-// scalar box or edge enclosure (tests/test_band_lanes.cpp).
+// scalar box or edge enclosure (tests/test_oracle_frames.cpp).
 #pragma once
 
 #include "geometry/lanes.h"

@@ -8,6 +8,7 @@
 
 #include "oracle/frame.h"
 #include "oracle/oracle.h"
+#include "oracle/patch_lanes.h"
 
 namespace wtcheck::oracle {
 namespace {
@@ -36,6 +37,34 @@ static_assert(std::is_trivially_destructible_v<VertexFrame> && std::is_trivially
 // The smallest patch the screen is run over (a cost measured, not a result: the results
 // are the same either way).
 constexpr std::size_t kScreenedPatch = 8;
+
+// Vertex frames made at their first use, over the thread's storage: `of` gives a
+// triangle's three, made where they are not yet.
+class FramesAtFirstUse {
+ public:
+  FramesAtFirstUse(const Ray& ray, const RayFrame& frame, VertexFrame* frames, std::size_t vertices)
+      : ray_(ray), frame_(frame), frames_(frames) {
+    thread_local std::vector<char> made_vertex;
+    made_vertex.assign(vertices, 0);
+    made_ = made_vertex.data();
+  }
+  void of(const Triangle& tri, const std::array<int, 3>& vid, const VertexFrame* pv[3]) {
+    for (int i = 0; i < 3; ++i) {
+      const std::size_t id = std::size_t(vid[std::size_t(i)]);
+      if (!made_[id]) {
+        ::new (static_cast<void*>(&frames_[id])) VertexFrame(make_vertex_frame(ray_, frame_, tri[i]));
+        made_[id] = 1;
+      }
+      pv[i] = &frames_[id];
+    }
+  }
+
+ private:
+  const Ray& ray_;
+  const RayFrame& frame_;
+  VertexFrame* frames_;
+  char* made_;
+};
 
 }  // namespace
 
@@ -87,44 +116,12 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<Pai
   }
 }
 
-void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchIds& ids, std::span<PairResult> out,
-                   Stats& stats) {
-  // A lone triangle has nothing to share.
-  if (tris.size() == 1) {
-    ::new (static_cast<void*>(&out[0])) PairResult(classify(ray, tris[0], stats));
-    return;
-  }
-  const RayFrame frame = make_ray_frame(ray);
-  // One frame per vertex id. The storage is the thread's, kept from case to case (frames
-  // are trivially destructible and are constructed over the previous case's); the loops
-  // reach it through plain pointers, not the thread's address of the vectors. Edge
-  // enclosures are made per triangle: sharing them between the two triangles of an edge
-  // was measured slower than computing them again.
-  thread_local std::vector<VertexFrame> vertices;
+namespace {
+
+// A larger patch, one value at a time: 
+void classify_patch_scalar(const Ray& ray, const RayFrame& frame, std::span<const Triangle> tris, const PatchIds& ids,
+                           VertexFrame* const frames, std::span<PairResult> out, Stats& stats) {
   const std::size_t nv = std::size_t(ids.vertices);
-  if (vertices.size() < nv) vertices.resize(nv);
-  VertexFrame* const frames = vertices.data();
-  if (tris.size() < kScreenedPatch) {
-    // A small patch, pair by pair, each frame made at its first use: its pairs are mostly
-    // near the ray, where the screen would seldom decide.
-    thread_local std::vector<char> made_vertex;
-    made_vertex.assign(nv, 0);
-    char* const made = made_vertex.data();
-    for (std::size_t t = 0; t < tris.size(); ++t) {
-      const std::array<int, 3>& vid = ids.vertex[t];
-      const VertexFrame* pv[3];
-      for (int i = 0; i < 3; ++i) {
-        const std::size_t id = std::size_t(vid[std::size_t(i)]);
-        if (!made[id]) {
-          ::new (static_cast<void*>(&frames[id])) VertexFrame(make_vertex_frame(ray, frame, tris[t][i]));
-          made[id] = 1;
-        }
-        pv[i] = &frames[id];
-      }
-      ::new (static_cast<void*>(&out[t])) PairResult(classify(ray, tris[t], frame, pv, stats));
-    }
-    return;
-  }
   // A larger one: the frames in one straight pass over the ids, each from any of its uses
   // (equal bits share an id; made at first use, a mesh's vertex order makes the flag
   // unpredictable), with what the screen reads of each and the patch's range of float
@@ -171,6 +168,100 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchId
     ::new (static_cast<void*>(&out[t]))
         PairResult(classify_unscreened(ray, tris[t], frame, pv, screen[t].edges_exact, stats));
   }
+}
+
+// The same screen in lanes (oracle/patch_lanes.h), for a CPU with AVX2: four vertices at
+// a time, what the screen reads of each; then four triangles at a time; each triangle
+// it leaves is decided from whole frames, made at their first use.
+[[gnu::target("avx2")]] void classify_patch_avx2(const Ray& ray, const RayFrame& frame, std::span<const Triangle> tris,
+                                                 const PatchIds& ids, VertexFrame* const frames,
+                                                 std::span<PairResult> out, Stats& stats) {
+  using namespace patch_lanes;
+  const std::size_t nv = std::size_t(ids.vertices), n = tris.size();
+  const std::size_t nv4 = (nv + 3) & ~std::size_t(3);
+  thread_local std::vector<const Vec3f*> position;
+  thread_local std::vector<ScreenPoint> screen_points_of;
+  if (position.size() < nv4) position.resize(nv4);
+  if (screen_points_of.size() < nv4) screen_points_of.resize(nv4);
+  const Vec3f** const where = position.data();
+  ScreenPoint* const points = screen_points_of.data();
+  for (std::size_t t = 0; t < n; ++t)
+    for (int i = 0; i < 3; ++i) where[ids.vertex[t][std::size_t(i)]] = &tris[t][i];
+  // The last group's spare lanes repeat the last vertex (its scales change no range).
+  for (std::size_t id = nv; id < nv4; ++id) where[id] = where[nv - 1];
+  const int axis[3] = {frame.ax.kx, frame.ax.ky, frame.ax.kz};
+  const RayConstants c = ray_constants(ray, frame);
+  ScaleLanes range;
+  for (std::size_t i = 0; i < nv4; i += 4) screen_points(c, axis, where + i, points + i, range);
+  if (!(patch_lanes::edges_exact(range) & frame.premise.moderate_range & !frame.premise.tiny)) {
+    // No triangle the screen could decide without its own checks: the scalar path.
+    classify_patch_scalar(ray, frame, tris, ids, frames, out, stats);
+    return;
+  }
+  FramesAtFirstUse lazy(ray, frame, frames, nv);
+  for (std::size_t t0 = 0; t0 < n; t0 += 4) {
+    const ScreenPoint* v[3][4];
+    for (std::size_t l = 0; l < 4; ++l) {
+      const std::array<int, 3>& vid = ids.vertex[std::min(t0 + l, n - 1)];
+      for (int i = 0; i < 3; ++i) v[i][l] = &points[std::size_t(vid[std::size_t(i)])];
+    }
+    const Decision d = screen_triangles(v);
+    for (std::size_t l = 0; l < 4 && t0 + l < n; ++l) {
+      const std::size_t t = t0 + l;
+      if ((d.applies >> l) & 1u) {
+        ++stats.pairs;
+        const unsigned signs = ((d.pos[0] >> l) & 1u) | ((d.pos[1] >> l) & 1u) << 1 | ((d.pos[2] >> l) & 1u) << 2 |
+                               ((d.det_pos >> l) & 1u) << 3;
+        ::new (static_cast<void*>(&out[t])) PairResult(kOppositeMiss.r[signs]);
+        continue;
+      }
+      const VertexFrame* pv[3];
+      lazy.of(tris[t], ids.vertex[t], pv);
+      // Every B - A and C - A of the patch is exact (the scale ranges).
+      ::new (static_cast<void*>(&out[t])) PairResult(classify_unscreened(ray, tris[t], frame, pv, true, stats));
+    }
+  }
+}
+
+}  // namespace
+
+void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchIds& ids, OracleBuild build,
+                   std::span<PairResult> out, Stats& stats) {
+  // A lone triangle has nothing to share.
+  if (tris.size() == 1) {
+    ::new (static_cast<void*>(&out[0])) PairResult(classify_lone(ray, tris[0], build, stats));
+    return;
+  }
+  const RayFrame frame = make_ray_frame(ray);
+  // One frame per vertex id. The storage is the thread's, kept from case to case (frames
+  // are trivially destructible and are constructed over the previous case's); the loops
+  // reach it through plain pointers, not the thread's address of the vectors. Edge
+  // enclosures are made per triangle: sharing them between the two triangles of an edge
+  // was measured slower than computing them again.
+  thread_local std::vector<VertexFrame> vertices;
+  const std::size_t nv = std::size_t(ids.vertices);
+  if (vertices.size() < nv) vertices.resize(nv);
+  VertexFrame* const frames = vertices.data();
+  if (tris.size() < kScreenedPatch) {
+    // A small patch, pair by pair, each frame made at its first use: its pairs are mostly
+    // near the ray, where the screen would seldom decide.
+    FramesAtFirstUse lazy(ray, frame, frames, nv);
+    for (std::size_t t = 0; t < tris.size(); ++t) {
+      const VertexFrame* pv[3];
+      lazy.of(tris[t], ids.vertex[t], pv);
+      ::new (static_cast<void*>(&out[t])) PairResult(classify(ray, tris[t], frame, pv, stats));
+    }
+    return;
+  }
+  if (build == OracleBuild::lanes && oracle_lanes_available())
+    classify_patch_avx2(ray, frame, tris, ids, frames, out, stats);
+  else
+    classify_patch_scalar(ray, frame, tris, ids, frames, out, stats);
+}
+
+void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchIds& ids, std::span<PairResult> out,
+                   Stats& stats) {
+  classify_each(ray, tris, ids, OracleBuild::lanes, out, stats);
 }
 
 }  // namespace wtcheck::oracle

@@ -282,13 +282,18 @@ PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, 
 PairResult classify_general(const Ray& ray, const Triangle& tri, const RayFrame& frame,
                             const VertexFrame* const v[3], const Enc e[3], bool edges_exact, Stats& stats);
 
-// A lone pair's decision (`classify(ray, tri, stats)`) in either build of its band: one
-// value at a time, or a lane per vertex and per edge where the CPU has AVX2
-// (`lone_lanes_available`, oracle.h; oracle/band_lanes.h). `classify` takes the lanes
-// where it can; `lanes` falls back to `scalar` where the CPU has no AVX2. The two give the
+// The oracle's two builds: one value at a time, or in four-double lanes where the CPU has
+// AVX2 (`oracle_lanes_available`, oracle.h). The public entry points take the lanes where
+// they can; `lanes` falls back to `scalar` where the CPU has no AVX2. The two give the
 // same results.
-enum class LoneBuild { scalar, lanes };
-PairResult classify_lone(const Ray& ray, const Triangle& tri, LoneBuild build, Stats& stats);
+enum class OracleBuild { scalar, lanes };
+// A lone pair's decision (`classify(ray, tri, stats)`), its band a lane per vertex and per
+// edge in the lanes build (oracle/band_lanes.h).
+PairResult classify_lone(const Ray& ray, const Triangle& tri, OracleBuild build, Stats& stats);
+// A patch's decisions (`classify_each(ray, tris, ids, out, stats)`), its screen four
+// vertices and then four triangles at a time in the lanes build (oracle/patch_lanes.h).
+void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchIds& ids, OracleBuild build,
+                   std::span<PairResult> out, Stats& stats);
 
 // An enclosure of t = (a . n) / (d . n) in double under the default rounding mode, for a
 // pair whose differences a = A - o, B - A and C - A are exact in double (docs/band.md,

@@ -468,7 +468,7 @@ bool cpu_has_avx2() {
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx2");
 }
-const bool kLoneLanes = cpu_has_avx2();
+const bool kLanes = cpu_has_avx2();
 
 }  // namespace
 
@@ -477,15 +477,15 @@ PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, 
   return decide(ray, tri, frame, v, e, edges_exact, stats);
 }
 
-bool lone_lanes_available() { return kLoneLanes; }
+bool oracle_lanes_available() { return kLanes; }
 
-PairResult classify_lone(const Ray& ray, const Triangle& tri, LoneBuild build, Stats& stats) {
-  if (build == LoneBuild::lanes && kLoneLanes) return classify_lone_avx2(ray, tri, stats);
+PairResult classify_lone(const Ray& ray, const Triangle& tri, OracleBuild build, Stats& stats) {
+  if (build == OracleBuild::lanes && kLanes) return classify_lone_avx2(ray, tri, stats);
   return classify_lone_scalar(ray, tri, stats);
 }
 
 PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats) {
-  return kLoneLanes ? classify_lone_avx2(ray, tri, stats) : classify_lone_scalar(ray, tri, stats);
+  return kLanes ? classify_lone_avx2(ray, tri, stats) : classify_lone_scalar(ray, tri, stats);
 }
 
 PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],

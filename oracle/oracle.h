@@ -81,10 +81,11 @@ struct Stats {
 };
 
 PairResult classify(const Ray& ray, const Triangle& tri, Stats& stats);
-// Whether `classify` builds a pair's band in four-double lanes, a lane per vertex and per
-// edge (this CPU has AVX2), or one value at a time: the same results either way
-// (docs/band.md, "The band in lanes"), at different speeds.
-bool lone_lanes_available();
+// Whether the oracle computes in four-double lanes (this CPU has AVX2): a lone pair's band
+// with a lane per vertex and per edge, a patch's screen four vertices and then four
+// triangles at a time. Else one value at a time: the same results either way
+// (docs/band.md, "The band in lanes" and "The screen in lanes"), at different speeds.
+bool oracle_lanes_available();
 
 // The same decision from the ray's frame and the frames of the triangle's three vertices
 // (oracle/frame.h), which triangles sharing a ray or a vertex share.

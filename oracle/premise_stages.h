@@ -43,9 +43,11 @@ struct Screen {
 // [2^-16, 2^16] (docs/band.md, "A moderate triangle"). When every sheared coordinate of
 // the three vertices and the ray's tnear and finite tfar are zero or moderate, no
 // operation of the triangle stage can underflow or overflow.
+constexpr float kModerateLow = 0x1p-16f, kModerateHigh = 0x1p16f;
 inline bool moderate(float v) {
   const std::uint32_t a = magnitude_bits(v);  // on the bits: a NaN or an infinity is not moderate
-  return (a == 0) | ((a >= std::bit_cast<std::uint32_t>(0x1p-16f)) & (a <= std::bit_cast<std::uint32_t>(0x1p16f)));
+  return (a == 0) |
+         ((a >= std::bit_cast<std::uint32_t>(kModerateLow)) & (a <= std::bit_cast<std::uint32_t>(kModerateHigh)));
 }
 
 // The ray's range in that moderate range: tnear zero or moderate, tfar too or infinite.

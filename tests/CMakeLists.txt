@@ -22,6 +22,8 @@ wtcheck_test(test_oracle test_oracle.cpp)
 wtcheck_test(test_oracle_frames test_oracle_frames.cpp)
 # Its lanes test instantiates the band in four-double lanes: see oracle/CMakeLists.txt.
 target_compile_options(test_oracle_frames PRIVATE -Wno-psabi)
+wtcheck_test(test_patch_lanes test_patch_lanes.cpp)
+target_compile_options(test_patch_lanes PRIVATE -Wno-psabi)
 wtcheck_test(test_exact_det test_exact_det.cpp)
 wtcheck_test(test_premise test_premise.cpp)
 wtcheck_test(test_crosscheck test_crosscheck.cpp)

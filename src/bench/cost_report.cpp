@@ -323,9 +323,9 @@ std::string cost_markdown(const CostInputs& in) {
         "`Exact_predicates_inexact_constructions_kernel` on the same pairs (oracle/cgal_baseline.h: it ignores the "
         "ray's range and rounds `org + dir` in double, so it may disagree with the oracle's hit/miss). The speed-up is CGAL's time over the oracle's: below 1 the oracle "
         "is the slower. ";
-  md += in.oracle_lanes ? "This CPU has AVX2: a pair's band was built in four-double lanes"
-                        : "This CPU has no AVX2: a pair's band was built one value at a time";
-  md += " (docs/band.md, \"The band in lanes\").\n\n"
+  md += in.oracle_lanes ? "This CPU has AVX2: the oracle computed in four-double lanes"
+                        : "This CPU has no AVX2: the oracle computed one value at a time";
+  md += " (docs/band.md, \"The band in lanes\" and \"The screen in lanes\").\n\n"
         "| generator | oracle speed-up | oracle ns/pair | CGAL ns/pair | oracle exact path per M pairs | "
         "CGAL disagrees with the oracle |\n|---|---:|---:|---:|---:|---:|\n";
   for (std::size_t i = 0; i < G; ++i) {

@@ -40,7 +40,7 @@ struct CostInputs {
   int repetitions = 0;
   unsigned hardware_threads = 0;
   BuildMeta build;
-  bool oracle_lanes = false;  // oracle::lone_lanes_available() in the measuring process
+  bool oracle_lanes = false;  // oracle::oracle_lanes_available() in the measuring process
   std::vector<std::string> notes;  // extra lines for the method paragraph
 };
 

@@ -135,7 +135,7 @@ int run(const BenchOptions& o) {
   ci.repetitions = repetitions;
   ci.hardware_threads = threads;
   ci.build = build;
-  ci.oracle_lanes = oracle::lone_lanes_available();
+  ci.oracle_lanes = oracle::oracle_lanes_available();
   ci.notes = notes;
   const std::string md = bench::cost_markdown(ci);
 

@@ -11,6 +11,7 @@
 
 #include <bit>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <type_traits>
 
@@ -26,6 +27,7 @@ using F4 = float __attribute__((vector_size(16)));   // four floats
 using D2 = double __attribute__((vector_size(16)));  // two doubles: a screen in double runs twice
 using M4 = decltype(F4{} < F4{});                   // the mask of an F4 comparison
 using M2 = decltype(D2{} < D2{});                   // the mask of a D2 comparison
+using I4 = std::int32_t __attribute__((vector_size(16)));  // four 32-bit integers
 // Four doubles (32 bytes), for functions built for AVX2 only (`target("avx2")`): on the
 // 16-byte baseline the compiler splits them and moves lanes between the halves through
 // memory, which is slower than scalar code.

@@ -6,14 +6,17 @@ namespace wtcheck {
 void CaseFacts::identify_vertices(const Case& c) { analyze_patch(c.triangles, {}, context_.all); }
 
 void CaseFacts::classify(const Case& c, oracle::Stats& stats) {
-  oracle_.resize(c.triangles.size());
+  // The storage only grows: the oracle constructs every result in place, so results
+  // made by a resize would be written twice.
+  oracle_size_ = c.triangles.size();
+  if (oracle_.size() < oracle_size_) oracle_.resize(oracle_size_);
   const PatchTopology& p = context_.all;
   const oracle::PatchIds ids{p.vertex_id, int(p.vertex_use.size())};
-  oracle::classify_each(c.ray, c.triangles, ids, oracle_, stats);
+  oracle::classify_each(c.ray, c.triangles, ids, results(), stats);
 }
 
 void CaseFacts::build_context(const Case& c) {
-  finish_case_context(c.triangles, oracle_, context_);
+  finish_case_context(c.triangles, oracle(), context_);
   columns_.assign(c.triangles);
 }
 

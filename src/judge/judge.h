@@ -45,13 +45,15 @@ class CaseFacts {
   void classify(const Case& c, oracle::Stats& stats);
   void build_context(const Case& c);
 
-  std::span<const oracle::PairResult> oracle() const { return oracle_; }
+  std::span<const oracle::PairResult> oracle() const { return {oracle_.data(), oracle_size_}; }
   const CaseContext& context() const { return context_; }
   // The case's triangles by columns, for the kernels' lane screens (made with the context).
   const TriangleColumns& columns() const { return columns_.columns(); }
 
  private:
-  std::vector<oracle::PairResult> oracle_;
+  std::span<oracle::PairResult> results() { return {oracle_.data(), oracle_size_}; }
+  std::vector<oracle::PairResult> oracle_;  // the first oracle_size_ are the case's
+  std::size_t oracle_size_ = 0;
   CaseContext context_;
   TriangleColumnStore columns_;
 };
