@@ -38,8 +38,12 @@ static_assert(std::is_trivially_destructible_v<VertexFrame> && std::is_trivially
 // are the same either way).
 constexpr std::size_t kScreenedPatch = 8;
 
+// The patches this thread has screened in lanes (lane_patches_screened).
+thread_local std::uint64_t lane_patches = 0;
+
 // Vertex frames made at their first use, over the thread's storage: `of` gives a
-// triangle's three, made where they are not yet.
+// triangle's three, made where they are not yet. One at a time per thread (its flags are
+// the thread's): classify_each makes one and calls nothing that makes another.
 class FramesAtFirstUse {
  public:
   FramesAtFirstUse(const Ray& ray, const RayFrame& frame, VertexFrame* frames, std::size_t vertices)
@@ -118,16 +122,16 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<Pai
 
 namespace {
 
-// A larger patch, one value at a time: 
+// A patch of kScreenedPatch triangles or more, one value at a time: the frames in one
+// straight pass over the ids, each from any of its uses (equal bits share an id; made at
+// first use, a mesh's vertex order makes the flag unpredictable), with what the screen
+// reads of each and the patch's range of float scales (where it is narrow, no triangle's
+// B - A and C - A are checked one by one). Then the screen over every triangle, a loop
+// without a branch that lets the pairs' long chains of products overlap; then each
+// result, the screen's or the band's.
 void classify_patch_scalar(const Ray& ray, const RayFrame& frame, std::span<const Triangle> tris, const PatchIds& ids,
                            VertexFrame* const frames, std::span<PairResult> out, Stats& stats) {
   const std::size_t nv = std::size_t(ids.vertices);
-  // A larger one: the frames in one straight pass over the ids, each from any of its uses
-  // (equal bits share an id; made at first use, a mesh's vertex order makes the flag
-  // unpredictable), with what the screen reads of each and the patch's range of float
-  // scales (where it is narrow, no triangle's B - A and C - A are checked one by one).
-  // Then the screen over every triangle, a loop without a branch that lets the pairs' long
-  // chains of products overlap; then each result, the screen's or the band's.
   thread_local std::vector<const Vec3f*> position;
   thread_local std::vector<ScreenVertex> screen_vertices;
   thread_local std::vector<ScreenedMiss> screened;
@@ -177,6 +181,11 @@ void classify_patch_scalar(const Ray& ray, const RayFrame& frame, std::span<cons
                                                  const PatchIds& ids, VertexFrame* const frames,
                                                  std::span<PairResult> out, Stats& stats) {
   using namespace patch_lanes;
+  // A ray whose range or shear constants are not plain leaves no pair to the screen.
+  if (!(frame.premise.moderate_range & !frame.premise.tiny)) {
+    classify_patch_scalar(ray, frame, tris, ids, frames, out, stats);
+    return;
+  }
   const std::size_t nv = std::size_t(ids.vertices), n = tris.size();
   const std::size_t nv4 = (nv + 3) & ~std::size_t(3);
   thread_local std::vector<const Vec3f*> position;
@@ -193,11 +202,13 @@ void classify_patch_scalar(const Ray& ray, const RayFrame& frame, std::span<cons
   const RayConstants c = ray_constants(ray, frame);
   ScaleLanes range;
   for (std::size_t i = 0; i < nv4; i += 4) screen_points(c, axis, where + i, points + i, range);
-  if (!(patch_lanes::edges_exact(range) & frame.premise.moderate_range & !frame.premise.tiny)) {
-    // No triangle the screen could decide without its own checks: the scalar path.
+  if (!patch_lanes::edges_exact(range)) {
+    // A scale range too wide to vouch for every B - A and C - A: each triangle's own check,
+    // on the scalar path.
     classify_patch_scalar(ray, frame, tris, ids, frames, out, stats);
     return;
   }
+  ++lane_patches;
   FramesAtFirstUse lazy(ray, frame, frames, nv);
   for (std::size_t t0 = 0; t0 < n; t0 += 4) {
     const ScreenPoint* v[3][4];
@@ -263,5 +274,7 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchId
                    Stats& stats) {
   classify_each(ray, tris, ids, OracleBuild::lanes, out, stats);
 }
+
+std::uint64_t lane_patches_screened() { return lane_patches; }
 
 }  // namespace wtcheck::oracle

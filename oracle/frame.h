@@ -283,9 +283,9 @@ PairResult classify_general(const Ray& ray, const Triangle& tri, const RayFrame&
                             const VertexFrame* const v[3], const Enc e[3], bool edges_exact, Stats& stats);
 
 // The oracle's two builds: one value at a time, or in four-double lanes where the CPU has
-// AVX2 (`oracle_lanes_available`, oracle.h). The public entry points take the lanes where
-// they can; `lanes` falls back to `scalar` where the CPU has no AVX2. The two give the
-// same results.
+// AVX2 (`oracle_lanes_available`, oracle.h). `classify(ray, tri, stats)` and
+// `classify_each(ray, tris, ids, out, stats)` take the lanes where they can; `lanes` falls
+// back to `scalar` where the CPU has no AVX2. The two give the same results.
 enum class OracleBuild { scalar, lanes };
 // A lone pair's decision (`classify(ray, tri, stats)`), its band a lane per vertex and per
 // edge in the lanes build (oracle/band_lanes.h).
@@ -294,6 +294,10 @@ PairResult classify_lone(const Ray& ray, const Triangle& tri, OracleBuild build,
 // vertices and then four triangles at a time in the lanes build (oracle/patch_lanes.h).
 void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchIds& ids, OracleBuild build,
                    std::span<PairResult> out, Stats& stats);
+// How many patches this thread has screened in lanes so far (the others took the scalar
+// path: a small patch, no AVX2, the scalar build asked for, or a ray or scale range the
+// screen cannot use).
+std::uint64_t lane_patches_screened();
 
 // An enclosure of t = (a . n) / (d . n) in double under the default rounding mode, for a
 // pair whose differences a = A - o, B - A and C - A are exact in double (docs/band.md,

@@ -1,8 +1,8 @@
 // The screen over a patch (oracle/classify_each.cpp) in lanes, for functions built for
 // AVX2: four vertices at a time, then four triangles at a time. Each lane does the
-// scalar screen's arithmetic operation by operation (band_box, the premise's vertex
-// stage, float_scale, band_summary, screen_cross, band_det in oracle/band.h and
-// oracle/frame.h), so a triangle the lanes decide has the scalar screen's signs, bit for
+// scalar screen's arithmetic operation by operation (band_box, band_summary, screen_cross
+// and band_det in oracle/band.h; the premise's vertex stage in oracle/premise_stages.h;
+// float_scale, close_to_origin and exact_difference in oracle/frame.h), so a triangle the lanes decide has the scalar screen's signs, bit for
 // bit (tests/test_patch_lanes.cpp). What a vertex's lanes keep is what the screen reads
 // of it; a triangle the screen leaves gets whole frames afterwards.
 #pragma once
@@ -27,7 +27,7 @@ using lanes::F4;
 using lanes::I4;
 
 // What the screen reads of a vertex: its box's x and y midpoints and its summary, with a
-// NaN for `mu` where the vertex is not plain (plain_vertex). A NaN summary makes both of
+// NaN for `mu` where the vertex is not plain (plain_vertex). A NaN `mu` makes both of
 // the vertex's edges' radii NaN, which fix no sign, so the screen leaves every triangle
 // of a vertex that is not plain, as the scalar screen does by plain_pair.
 struct ScreenPoint {

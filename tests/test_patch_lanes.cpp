@@ -32,8 +32,8 @@ struct CornerLanes {
 // The lanes' points of a triangle's corners against screen_vertex of each corner's frame,
 // bit for bit (a -0 and a +0 differ here): x and y, and the summary where the vertex is
 // plain, a NaN `mu` where it is not; and the scale ranges' verdict against ScaleRange's.
-// "" where they agree.
-[[gnu::target("avx2")]] std::string screen_points_differ(const Ray& ray, const Triangle& tri) {
+// Counts the plain vertices of lanes 0-2 into `plain`. "" where they agree.
+[[gnu::target("avx2")]] std::string screen_points_differ(const Ray& ray, const Triangle& tri, std::uint64_t& plain) {
   const oracle::RayFrame f = oracle::make_ray_frame(ray);
   const pl::RayConstants c = pl::ray_constants(ray, f);
   const int axis[3] = {f.ax.kx, f.ax.ky, f.ax.kz};
@@ -53,6 +53,7 @@ struct CornerLanes {
       if (!std::isnan(out[l].v[2])) return "mu of a vertex that is not plain" + lane;
       continue;
     }
+    plain += l < 3;
     if (!same_bits(out[l].v[2], sv.summary.mu)) return "mu" + lane;
     if (!same_bits(out[l].v[3], sv.summary.rho2)) return "rho2" + lane;
   }
@@ -62,24 +63,29 @@ struct CornerLanes {
 
 TEST(PatchLanes, ScreenPointsAreTheScalarScreenVertices) {
   if (!oracle::oracle_lanes_available()) GTEST_SKIP() << "this CPU has no AVX2: the patch runs its scalar build only";
-  std::uint64_t pairs = 0;
+  std::uint64_t vertices = 0, plain = 0;
   for_each_generator_pair(31, [&](const Ray& ray, const Triangle& tri, const std::string& where) {
-    ++pairs;
-    ASSERT_EQ(screen_points_differ(ray, tri), "") << where;
+    vertices += 3;
+    ASSERT_EQ(screen_points_differ(ray, tri, plain), "") << where;
   });
+  EXPECT_GT(plain, vertices * 9 / 10);  // most of the generators' vertices are plain
+  const std::uint64_t generator_plain = plain;
   for_each_special_pair(80000, [&](const Ray& ray, const Triangle& tri, int n) {
-    ++pairs;
-    ASSERT_EQ(screen_points_differ(ray, tri), "") << "special pair " << n;
+    ASSERT_EQ(screen_points_differ(ray, tri, plain), "") << "special pair " << n;
   });
-  EXPECT_GT(pairs, 80000u);
+  // Both kinds among the special vertices.
+  EXPECT_GT(plain - generator_plain, 20000u);
+  EXPECT_LT(plain - generator_plain, 220000u);
 }
 
 // Four triangles of one ray through the lanes' triangle screen against the scalar screen
 // of each (screen_edge, fixed_opposite_signs), lane l from `tris[l]`: the same verdict,
-// and where every vertex is plain the same signs. Counts the triangles it decided into
-// `decided`, those with a vertex that is not plain into `not_plain`. "" where they agree.
+// and where every vertex is plain the same signs. Counts the first `lanes` triangles it
+// decided into `decided`, those with a vertex that is not plain into `not_plain`. "" where
+// they agree.
 [[gnu::target("avx2")]] std::string screened_triangles_differ(const Ray& ray, const Triangle* const tris[4],
-                                                             std::uint64_t& decided, std::uint64_t& not_plain) {
+                                                             int lanes, std::uint64_t& decided,
+                                                             std::uint64_t& not_plain) {
   const oracle::RayFrame f = oracle::make_ray_frame(ray);
   const pl::RayConstants c = pl::ray_constants(ray, f);
   const int axis[3] = {f.ax.kx, f.ax.ky, f.ax.kz};
@@ -107,9 +113,9 @@ TEST(PatchLanes, ScreenPointsAreTheScalarScreenVertices) {
     const bool applies = oracle::fixed_opposite_signs(e, plain, s, det);
     const std::string lane = " of lane " + std::to_string(l);
     if (((d.applies >> l) & 1u) != unsigned(applies)) return "the verdict" + lane;
-    decided += applies;
+    decided += applies & (l < lanes);
     if (!plain) {
-      ++not_plain;
+      not_plain += l < lanes;
       continue;
     }
     for (int k = 0; k < 3; ++k)
@@ -121,26 +127,30 @@ TEST(PatchLanes, ScreenPointsAreTheScalarScreenVertices) {
 
 TEST(PatchLanes, ScreenedTrianglesAreTheScalarScreen) {
   if (!oracle::oracle_lanes_available()) GTEST_SKIP() << "this CPU has no AVX2: the patch runs its scalar build only";
-  std::uint64_t groups = 0, decided = 0, not_plain = 0;
+  std::uint64_t mesh_pairs = 0, mesh_decided = 0, decided = 0, not_plain = 0;
   for (const GeneratorInfo& g : all_generators())
     for (std::uint64_t i = 0; i < 300; ++i) {
       const Case c = g.make(37, i);
       const std::size_t n = c.triangles.size();
+      const bool mesh = std::string(g.name) == "closed_small";
       for (std::size_t t0 = 0; t0 < n; t0 += 4) {
         const Triangle* tris[4];
         for (std::size_t l = 0; l < 4; ++l) tris[l] = &c.triangles[std::min(t0 + l, n - 1)];
-        ++groups;
-        ASSERT_EQ(screened_triangles_differ(c.ray, tris, decided, not_plain), "")
+        const int lanes = int(std::min<std::size_t>(4, n - t0));
+        std::uint64_t& into = mesh ? mesh_decided : decided;
+        ASSERT_EQ(screened_triangles_differ(c.ray, tris, lanes, into, not_plain), "")
             << g.name << " case " << i << " triangle " << t0;
+        mesh_pairs += mesh ? std::uint64_t(lanes) : 0u;
       }
     }
+  EXPECT_GT(mesh_decided, mesh_pairs * 9 / 10);  // the screen decides most of a mesh's pairs
+  EXPECT_GT(decided, 0u);
+  const std::uint64_t generator_not_plain = not_plain;
   for_each_special_pair(40000, [&](const Ray& ray, const Triangle& tri, int n) {
     const Triangle* tris[4] = {&tri, &tri, &tri, &tri};
-    ++groups;
-    ASSERT_EQ(screened_triangles_differ(ray, tris, decided, not_plain), "") << "special pair " << n;
+    ASSERT_EQ(screened_triangles_differ(ray, tris, 1, decided, not_plain), "") << "special pair " << n;
   });
-  EXPECT_GT(decided, groups);      // most of a mesh's triangles are decided by the screen
-  EXPECT_GT(not_plain, 10000u);    // and many special ones have a vertex that is not plain
+  EXPECT_GT(not_plain - generator_not_plain, 5000u);  // many special pairs have a vertex that is not plain
 }
 
 // A patch of nine triangles around the pair's vertex 0 (a fan), its rim from the pair's
@@ -180,14 +190,14 @@ void expect_same_patch(const Ray& ray, const std::vector<Triangle>& tris, const 
 
 TEST(PatchLanes, PatchesDecideAsTheScalarPatch) {
   if (!oracle::oracle_lanes_available()) GTEST_SKIP() << "this CPU has no AVX2: the patch runs its scalar build only";
-  std::uint64_t screened = 0;
+  const std::uint64_t lanes_before = oracle::lane_patches_screened();
   for (const GeneratorInfo& g : all_generators())
     for (std::uint64_t i = 0; i < 300; ++i) {
       const Case c = g.make(41, i);
-      screened += c.triangles.size() >= 8;
       expect_same_patch(c.ray, c.triangles, std::string(g.name) + " case " + std::to_string(i));
     }
-  EXPECT_GT(screened, 300u);  // patches large enough for the screen
+  // Every closed_small case and most fans are screened in lanes, not on the scalar path.
+  EXPECT_GT(oracle::lane_patches_screened() - lanes_before, 500u);
   // A ray whose range is not moderate (tnear 2^-140): the screen decides none of its pairs
   // (plain_pair), and the paper's premise fails on some.
   const GeneratorInfo* mesh = find_generator("closed_small");
@@ -197,7 +207,10 @@ TEST(PatchLanes, PatchesDecideAsTheScalarPatch) {
     c.ray.tnear = 0x1p-140f;
     expect_same_patch(c.ray, c.triangles, "closed_small case " + std::to_string(i) + " with tnear 2^-140");
   }
+  // Fans of nine triangles and eleven vertices: a last group of one triangle, and of three
+  // vertices and a spare lane.
   std::uint64_t fans = 0;
+  const std::uint64_t fans_before = oracle::lane_patches_screened();
   for_each_special_pair(20000, [&](const Ray& ray, const Triangle& tri, int n) {
     const std::vector<Triangle> fan = fan_around(tri);
     if (fan.empty()) return;
@@ -205,6 +218,7 @@ TEST(PatchLanes, PatchesDecideAsTheScalarPatch) {
     expect_same_patch(ray, fan, "fan around special pair " + std::to_string(n));
   });
   EXPECT_GT(fans, 10000u);
+  EXPECT_GT(oracle::lane_patches_screened() - fans_before, fans / 8);  // a fair share of them in lanes
 }
 
 }  // namespace
