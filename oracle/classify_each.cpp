@@ -221,9 +221,7 @@ void classify_patch_scalar(const Ray& ray, const RayFrame& frame, std::span<cons
       const std::size_t t = t0 + l;
       if ((d.applies >> l) & 1u) {
         ++stats.pairs;
-        const unsigned signs = ((d.pos[0] >> l) & 1u) | ((d.pos[1] >> l) & 1u) << 1 | ((d.pos[2] >> l) & 1u) << 2 |
-                               ((d.det_pos >> l) & 1u) << 3;
-        ::new (static_cast<void*>(&out[t])) PairResult(kOppositeMiss.r[signs]);
+        ::new (static_cast<void*>(&out[t])) PairResult(kOppositeMiss.r[d.sign_pattern(unsigned(l))]);
         continue;
       }
       const VertexFrame* pv[3];

@@ -179,6 +179,14 @@ struct Decision {
   unsigned applies = 0;
   unsigned pos[3] = {}, neg[3] = {};
   unsigned det_pos = 0, det_neg = 0;
+  // Lane l's signs as the index of kOppositeMiss (below), for a lane the screen decided:
+  // the four masks side by side, four bits apart, and lane l's bits (at l, l + 4, l + 8,
+  // l + 12) brought to bits 9 to 12 by one multiplication, whose partial products never
+  // share a bit.
+  unsigned sign_pattern(unsigned l) const {
+    const unsigned w = pos[0] | pos[1] << 4 | pos[2] << 8 | det_pos << 12;
+    return (((w >> l) & 0x1111u) * 0x249u >> 9) & 0xfu;
+  }
 };
 WTCHECK_AVX2 unsigned lane_bits(const lanes::MD4& m) { return unsigned(__builtin_ia32_movmskpd256(D4(m))); }
 WTCHECK_AVX2 Decision screen_triangles(const ScreenPoint* const v[3][4]) {

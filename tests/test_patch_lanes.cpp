@@ -153,6 +153,23 @@ TEST(PatchLanes, ScreenedTrianglesAreTheScalarScreen) {
   EXPECT_GT(not_plain - generator_not_plain, 5000u);  // many special pairs have a vertex that is not plain
 }
 
+// The index of a decided lane's result, on every combination of four masks: bit k is
+// lane l's bit of edge k's positive mask, bit 3 its bit of the determinant's.
+TEST(PatchLanes, SignPatternIsEachLanesBits) {
+  for (unsigned w = 0; w < (1u << 16); ++w) {
+    pl::Decision d;
+    d.pos[0] = w & 0xfu;
+    d.pos[1] = (w >> 4) & 0xfu;
+    d.pos[2] = (w >> 8) & 0xfu;
+    d.det_pos = (w >> 12) & 0xfu;
+    for (unsigned l = 0; l < 4; ++l) {
+      const unsigned expected = ((d.pos[0] >> l) & 1u) | ((d.pos[1] >> l) & 1u) << 1 | ((d.pos[2] >> l) & 1u) << 2 |
+                                ((d.det_pos >> l) & 1u) << 3;
+      ASSERT_EQ(d.sign_pattern(l), expected) << "masks " << w << " lane " << l;
+    }
+  }
+}
+
 // A patch of nine triangles around the pair's vertex 0 (a fan), its rim from the pair's
 // other two vertices: enough triangles for the screen, with the pair's magnitudes. Empty
 // where a rim vertex is not finite (the oracle takes finite vertices only).
