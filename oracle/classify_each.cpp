@@ -181,8 +181,9 @@ void classify_patch_scalar(const Ray& ray, const RayFrame& frame, std::span<cons
                                                  const PatchIds& ids, VertexFrame* const frames,
                                                  std::span<PairResult> out, Stats& stats) {
   using namespace patch_lanes;
-  // A ray whose range or shear constants are not plain leaves no pair to the screen.
-  if (!(frame.premise.moderate_range & !frame.premise.tiny)) {
+  // A ray whose range or shear constants are not plain (plain_pair's part of the ray)
+  // leaves no pair to the screen.
+  if (!plain_pair(frame, true, true)) {
     classify_patch_scalar(ray, frame, tris, ids, frames, out, stats);
     return;
   }
