@@ -1,6 +1,5 @@
 #include "oracle/band.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "geometry/shear_axes.h"
@@ -85,9 +84,12 @@ Band compute_band(const Ray& ray, const BandVertex* const v[3], const Enc e[3], 
     const Enc dk{det.m, (det.r + err_det) * kGrow};
     if (sign(dk) != 0) {
       const double tl = T.m - T.r, th = T.m + T.r, dl = dk.m - dk.r, dh = dk.m + dk.r;
-      const double q[4] = {tl / dl, tl / dh, th / dl, th / dh};
-      double lo = q[0], hi = q[0];
-      for (double x : q) lo = std::min(lo, x), hi = std::max(hi, x);
+      // The least and the greatest of the four corner quotients, picked by the signs (the
+      // determinant's is fixed): a rounded quotient is monotonic in each operand, so the
+      // picked ones are the least and the greatest of the four computed.
+      const bool dpos = dl > 0;
+      const double lo = dpos ? tl / (tl >= 0 ? dh : dl) : th / (th >= 0 ? dh : dl);
+      const double hi = dpos ? th / (th >= 0 ? dl : dh) : tl / (tl >= 0 ? dl : dh);
       // Outward: the quotients above round by at most u, the kernel's final steps by 3 eps.
       const double widen = 3 * kEps + 4 * kU;
       b.t_lo = lo - widen * std::fabs(lo) - kEta;

@@ -73,10 +73,10 @@ class FramesAtFirstUse {
 }  // namespace
 
 PairResult classify_unscreened(const Ray& ray, const Triangle& tri, const RayFrame& frame,
-                               const VertexFrame* const v[3], bool edges_exact, Stats& stats) {
+                               const VertexFrame* const v[3], bool edges_exact, Stats& stats, EdgeSignMemo* memo) {
   const Enc e[3] = {band_edge(v[2]->band, v[1]->band), band_edge(v[0]->band, v[2]->band),
                     band_edge(v[1]->band, v[0]->band)};
-  return classify(ray, tri, frame, v, e, edges_exact, stats);
+  return classify(ray, tri, frame, v, e, edges_exact, stats, memo);
 }
 
 void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<PairResult> out, Stats& stats) {
@@ -113,10 +113,12 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<Pai
       }
       index[3 * t + std::size_t(i)] = table[s];
     }
+  EdgeSignMemo memo;
   for (std::size_t t = 0; t < tris.size(); ++t) {
     const VertexFrame* const pv[3] = {&frames[std::size_t(index[3 * t])], &frames[std::size_t(index[3 * t + 1])],
                                       &frames[std::size_t(index[3 * t + 2])]};
-    ::new (static_cast<void*>(&out[t])) PairResult(classify(ray, tris[t], frame, pv, stats));
+    ::new (static_cast<void*>(&out[t]))
+        PairResult(classify_unscreened(ray, tris[t], frame, pv, edges_exact(tris[t], pv), stats, &memo));
   }
 }
 
@@ -161,6 +163,7 @@ void classify_patch_scalar(const Ray& ray, const RayFrame& frame, std::span<cons
     const ScreenVertex* const psv[3] = {&sv[vid[0]], &sv[vid[1]], &sv[vid[2]]};
     screen[t] = screen_opposite_miss(frame, pv, psv, all_edges_exact || edges_exact(tris[t], pv));
   }
+  EdgeSignMemo memo;
   for (std::size_t t = 0; t < tris.size(); ++t) {
     if (screen[t].applies) {
       ++stats.pairs;
@@ -170,7 +173,7 @@ void classify_patch_scalar(const Ray& ray, const RayFrame& frame, std::span<cons
     const VertexFrame* pv[3];
     vertices_of(t, pv);
     ::new (static_cast<void*>(&out[t]))
-        PairResult(classify_unscreened(ray, tris[t], frame, pv, screen[t].edges_exact, stats));
+        PairResult(classify_unscreened(ray, tris[t], frame, pv, screen[t].edges_exact, stats, &memo));
   }
 }
 
@@ -211,6 +214,7 @@ void classify_patch_scalar(const Ray& ray, const RayFrame& frame, std::span<cons
   }
   ++lane_patches;
   FramesAtFirstUse lazy(ray, frame, frames, nv);
+  EdgeSignMemo memo;
   for (std::size_t t0 = 0; t0 < n; t0 += 4) {
     const ScreenPoint* v[3][4];
     for (std::size_t l = 0; l < 4; ++l) {
@@ -218,6 +222,13 @@ void classify_patch_scalar(const Ray& ray, const RayFrame& frame, std::span<cons
       for (int i = 0; i < 3; ++i) v[i][l] = &points[std::size_t(vid[std::size_t(i)])];
     }
     const Decision d = screen_triangles(v);
+    if (d.applies == 0xfu && t0 + 4 <= n) {
+      // Four decided triangles, the common case: their results without a branch each.
+      stats.pairs += 4;
+      for (unsigned l = 0; l < 4; ++l)
+        ::new (static_cast<void*>(&out[t0 + l])) PairResult(kOppositeMiss.r[d.sign_pattern(l)]);
+      continue;
+    }
     for (std::size_t l = 0; l < 4 && t0 + l < n; ++l) {
       const std::size_t t = t0 + l;
       if ((d.applies >> l) & 1u) {
@@ -228,7 +239,8 @@ void classify_patch_scalar(const Ray& ray, const RayFrame& frame, std::span<cons
       const VertexFrame* pv[3];
       lazy.of(tris[t], ids.vertex[t], pv);
       // Every B - A and C - A of the patch is exact (the scale ranges).
-      ::new (static_cast<void*>(&out[t])) PairResult(classify_unscreened(ray, tris[t], frame, pv, true, stats));
+      ::new (static_cast<void*>(&out[t]))
+          PairResult(classify_unscreened(ray, tris[t], frame, pv, true, stats, &memo));
     }
   }
 }
@@ -256,10 +268,12 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, const PatchId
     // A small patch, pair by pair, each frame made at its first use: its pairs are mostly
     // near the ray, where the screen would seldom decide.
     FramesAtFirstUse lazy(ray, frame, frames, nv);
+    EdgeSignMemo memo;
     for (std::size_t t = 0; t < tris.size(); ++t) {
       const VertexFrame* pv[3];
       lazy.of(tris[t], ids.vertex[t], pv);
-      ::new (static_cast<void*>(&out[t])) PairResult(classify(ray, tris[t], frame, pv, stats));
+      ::new (static_cast<void*>(&out[t]))
+          PairResult(classify_unscreened(ray, tris[t], frame, pv, edges_exact(tris[t], pv), stats, &memo));
     }
     return;
   }

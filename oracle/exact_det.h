@@ -19,28 +19,43 @@ namespace wtcheck::oracle::exact_det {
 // Inputs as integers of one common scale: x = m * 2^e exactly with an integer m. When
 // the inputs of a determinant span few enough bits (the usual case: coordinates of one
 // scene), its value is computed exactly in 128-bit integers, much faster than an
-// expansion.
-struct Bits {
-  int lowest = 1 << 20, highest = -(1 << 20);  // lowest set bit, one past the highest, over the nonzero inputs
-  void add(double x) {
-    if (x == 0.0) return;
-    const std::uint64_t b = std::bit_cast<std::uint64_t>(x);
-    const int e = int((b >> 52) & 0x7ff) - 1075;  // normal: x = M 2^e, 2^52 <= M < 2^53
-    const std::uint64_t M = (b & ((std::uint64_t(1) << 52) - 1)) | (std::uint64_t(1) << 52);
-    lowest = std::min(lowest, e + std::countr_zero(M));
-    highest = std::max(highest, e + 53);
+// expansion. Each input is taken apart once, without a branch: its odd integer part and
+// the exponents of its lowest set bit and of one past its highest.
+struct Parts {
+  std::int64_t odd = 0;  // x = odd * 2^low, odd an odd integer below 2^53 in magnitude (0 for x = 0)
+  int low = 0, high = 0;  // a zero's are out of reach of every normal input's: min and max skip it
+};
+inline Parts parts_of(double x) {
+  const std::uint64_t b = std::bit_cast<std::uint64_t>(x);
+  const int e = int((b >> 52) & 0x7ff) - 1075;  // normal: x = M 2^e, 2^52 <= M < 2^53
+  const std::uint64_t M = (b & ((std::uint64_t(1) << 52) - 1)) | (std::uint64_t(1) << 52);
+  const int tz = std::countr_zero(M);
+  const bool zero = (b << 1) == 0;
+  const std::int64_t odd = std::int64_t(M >> tz);
+  Parts p;
+  p.odd = zero ? 0 : (b >> 63) ? -odd : odd;
+  p.low = zero ? (1 << 20) : e + tz;
+  p.high = zero ? -(1 << 20) : e + 53;
+  return p;
+}
+// N inputs at the scale of the lowest set bit among them: `span()` bits at most, each
+// value x / 2^lowest an integer below 2^span() in magnitude (every input normal or 0).
+template <int N>
+struct CommonScale {
+  std::int64_t v[N];
+  int lowest = 1 << 20, highest = -(1 << 20);
+  explicit CommonScale(const double (&x)[N]) {
+    Parts p[N];
+    for (int i = 0; i < N; ++i) {
+      p[i] = parts_of(x[i]);
+      lowest = p[i].low < lowest ? p[i].low : lowest;
+      highest = p[i].high > highest ? p[i].high : highest;
+    }
+    // Only where the span is small enough to be used are the shifts below 64.
+    if (span() > 62) return;
+    for (int i = 0; i < N; ++i) v[i] = p[i].odd == 0 ? 0 : p[i].odd * (std::int64_t(1) << (p[i].low - lowest));
   }
   int span() const { return highest - lowest; }  // <= 0 when every input is 0
-  // x / 2^lowest, an integer of magnitude below 2^span() (x normal).
-  std::int64_t scaled(double x) const {
-    if (x == 0.0) return 0;
-    const std::uint64_t b = std::bit_cast<std::uint64_t>(x);
-    const int e = int((b >> 52) & 0x7ff) - 1075;
-    const std::uint64_t M = (b & ((std::uint64_t(1) << 52) - 1)) | (std::uint64_t(1) << 52);
-    const int tz = std::countr_zero(M);
-    const std::int64_t m = std::int64_t((M >> tz) << (e + tz - lowest));
-    return (b >> 63) ? -m : m;
-  }
 };
 
 inline int sign_of(__int128 v) { return v > 0 ? 1 : v < 0 ? -1 : 0; }
@@ -135,10 +150,8 @@ inline std::optional<int> cross2(double ax, double ay, double bx, double by) {
   const double p = ax * by, q = ay * bx;
   if (const int s = sign_of(p - q, kFilter * (std::fabs(p) + std::fabs(q)))) return s;
   // Integers below 2^62: each product below 2^124, their difference below 2^125.
-  Bits bits;
-  for (double x : {ax, ay, bx, by}) bits.add(x);
-  if (bits.span() <= 62)
-    return sign_of(__int128(bits.scaled(ax)) * bits.scaled(by) - __int128(bits.scaled(ay)) * bits.scaled(bx));
+  const CommonScale<4> m({ax, ay, bx, by});
+  if (m.span() <= 62) return sign_of(__int128(m.v[0]) * m.v[3] - __int128(m.v[1]) * m.v[2]);
   return cross2_expansion(ax, ay, bx, by);
 }
 
@@ -158,11 +171,9 @@ inline std::optional<int> det3(const double a[3], const double b[3], const doubl
   }
   if (const int s = sign_of(value, kFilter * magnitude)) return s;
   // Integers below 2^41: each triple product below 2^123, the six of them below 2^126.
-  Bits bits;
-  for (int k = 0; k < 3; ++k) bits.add(a[k]), bits.add(b[k]), bits.add(c[k]);
-  if (bits.span() <= 41) {
-    std::int64_t A[3], B[3], C[3];
-    for (int k = 0; k < 3; ++k) A[k] = bits.scaled(a[k]), B[k] = bits.scaled(b[k]), C[k] = bits.scaled(c[k]);
+  const CommonScale<9> m({a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]});
+  if (m.span() <= 41) {
+    const std::int64_t *A = m.v, *B = m.v + 3, *C = m.v + 6;
     __int128 v = 0;
     for (int i = 0; i < 3; ++i) {
       const int j = (i + 1) % 3, k = (i + 2) % 3;

@@ -267,20 +267,56 @@ inline ScreenVertex screen_vertex(const VertexFrame& v) { return {band_summary(v
   r.facing_robust = true;
   return r;
 }
+// The exact edge signs the triangles of one patch have computed under one ray, by the
+// frames of the edge's two ends (a patch has one frame per vertex): the two triangles of a
+// shared edge compute its exact sign once. An edge's sign is that of det[D, a - o, b - o],
+// which swapping its ends negates exactly. Up to kCapacity edges are kept; more are
+// computed each time.
+class EdgeSignMemo {
+ public:
+  // The sign of the edge from `a` to `b`: the one kept, else `exact()`, kept.
+  template <class Exact>
+  int sign(const VertexFrame* a, const VertexFrame* b, const Exact& exact) {
+    const bool swapped = b < a;
+    const VertexFrame* const lo = swapped ? b : a;
+    const VertexFrame* const hi = swapped ? a : b;
+    for (int i = 0; i < n_; ++i)
+      if (lo_[i] == lo && hi_[i] == hi) return swapped ? -sign_[i] : sign_[i];
+    const int s = exact();
+    if (n_ < kCapacity) {
+      lo_[n_] = lo;
+      hi_[n_] = hi;
+      sign_[n_++] = std::int8_t(swapped ? -s : s);
+    }
+    return s;
+  }
+  int kept() const { return n_; }
+  static constexpr int kCapacity = 32;
+
+ private:
+  const VertexFrame* lo_[kCapacity];
+  const VertexFrame* hi_[kCapacity];
+  std::int8_t sign_[kCapacity];
+  int n_ = 0;
+};
+
 // The decision for a pair the screen leaves: the shortcut on the band's own enclosures,
-// else the general decision.
+// else the general decision. `memo`, where given, shares exact edge signs between the
+// triangles of the patch it belongs to.
 PairResult classify_unscreened(const Ray& ray, const Triangle& tri, const RayFrame& frame,
-                               const VertexFrame* const v[3], bool edges_exact, Stats& stats);
+                               const VertexFrame* const v[3], bool edges_exact, Stats& stats,
+                               EdgeSignMemo* memo = nullptr);
 
 // The decision from the frames and the triangle's three edge enclosures, e[k] for the
 // edge opposite vertex k (band_edge(v[k + 2], v[k + 1])); `edges_exact`: B - A and C - A
 // are exact in double. Equal to `classify(ray, tri, frame, v, stats)`.
 PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
-                    const Enc e[3], bool edges_exact, Stats& stats);
+                    const Enc e[3], bool edges_exact, Stats& stats, EdgeSignMemo* memo = nullptr);
 // The same without the shortcut for robust misses by opposite signs (oracle.cpp), which
 // the tests hold it to.
 PairResult classify_general(const Ray& ray, const Triangle& tri, const RayFrame& frame,
-                            const VertexFrame* const v[3], const Enc e[3], bool edges_exact, Stats& stats);
+                            const VertexFrame* const v[3], const Enc e[3], bool edges_exact, Stats& stats,
+                            EdgeSignMemo* memo = nullptr);
 
 // The oracle's two builds: one value at a time, or in four-double lanes where the CPU has
 // AVX2 (`oracle_lanes_available`, oracle.h). `classify(ray, tri, stats)` and

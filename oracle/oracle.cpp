@@ -106,7 +106,7 @@ bool signs_from_band(const Band& band, Signs& s) {
 // U + V + W = -|1/Dz| d.n). Only undecided signs cost an exact predicate, and only they
 // need the differences themselves.
 bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* const v[3], bool edges_exact,
-                    const Band& band, Signs& s) {
+                    const Band& band, Signs& s, EdgeSignMemo* memo) {
   if (!v[0]->offset_exact || !v[1]->offset_exact || !v[2]->offset_exact || !edges_exact) return false;
   if (signs_from_band(band, s)) return true;
   const double D[3] = {ray.dir[0], ray.dir[1], ray.dir[2]};
@@ -133,7 +133,9 @@ bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* cons
       s.e[k] = band.robust[k];
       continue;
     }
-    s.e[k] = sign_det3(D, off[kEnds[k][0]], off[kEnds[k][1]]);
+    const int a = kEnds[k][0], b = kEnds[k][1];
+    const auto exact = [&] { return sign_det3(D, off[a], off[b]); };
+    s.e[k] = memo ? memo->sign(v[a], v[b], exact) : exact();
   }
   return true;
 }
@@ -377,13 +379,13 @@ bool robust_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3], 
 // The shortcut, else the general decision (inlined into both entry points below).
 [[gnu::always_inline]] inline PairResult decide(const Ray& ray, const Triangle& tri, const RayFrame& frame,
                                                 const VertexFrame* const v[3], const Enc e[3], bool edges_exact,
-                                                Stats& stats) {
+                                                Stats& stats, EdgeSignMemo* memo) {
   std::int8_t s[3], det;
   if (robust_opposite_miss(frame, v, e, edges_exact, s, det)) {
     ++stats.pairs;
     return opposite_miss_result(s, det);
   }
-  return classify_general(ray, tri, frame, v, e, edges_exact, stats);
+  return classify_general(ray, tri, frame, v, e, edges_exact, stats, memo);
 }
 
 // A lone pair from whole frames, completed from the band's parts already made (new
@@ -398,7 +400,7 @@ bool robust_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3], 
   const VertexFrame* const pv[3] = {&v[0], &v[1], &v[2]};
   const bool exact = edges_exact(tri, pv);
   return ruled_out ? classify_general(ray, tri, frame, pv, e, exact, stats)
-                   : decide(ray, tri, frame, pv, e, exact, stats);
+                   : decide(ray, tri, frame, pv, e, exact, stats, nullptr);
 }
 
 // A plain pair whose band fixes its three edge signs and its determinant's (a robust hit,
@@ -473,8 +475,8 @@ const bool kLanes = cpu_has_avx2();
 }  // namespace
 
 PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
-                    const Enc e[3], bool edges_exact, Stats& stats) {
-  return decide(ray, tri, frame, v, e, edges_exact, stats);
+                    const Enc e[3], bool edges_exact, Stats& stats, EdgeSignMemo* memo) {
+  return decide(ray, tri, frame, v, e, edges_exact, stats, memo);
 }
 
 bool oracle_lanes_available() { return kLanes; }
@@ -492,18 +494,18 @@ PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, 
                     Stats& stats) {
   const Enc e[3] = {band_edge(v[2]->band, v[1]->band), band_edge(v[0]->band, v[2]->band),
                     band_edge(v[1]->band, v[0]->band)};
-  return decide(ray, tri, frame, v, e, edges_exact(tri, v), stats);
+  return decide(ray, tri, frame, v, e, edges_exact(tri, v), stats, nullptr);
 }
 
 PairResult classify_general(const Ray& ray, const Triangle& tri, const RayFrame& frame, const VertexFrame* const v[3],
-                            const Enc e[3], bool edges_exact, Stats& stats) {
+                            const Enc e[3], bool edges_exact, Stats& stats, EdgeSignMemo* memo) {
   ++stats.pairs;
   const PremiseVertex* const pv[3] = {&v[0]->premise, &v[1]->premise, &v[2]->premise};
-  const Premise premise = paper_premise(ray, tri, frame.premise, pv);
+  const Premise premise = paper_premise(ray, frame.premise, pv);
   const BandVertex* const bv[3] = {&v[0]->band, &v[1]->band, &v[2]->band};
   const Band b = compute_band(ray, bv, e, premise.holds());
   Signs s;
-  const bool differences_exact = signs_filtered(ray, tri, v, edges_exact, b, s);
+  const bool differences_exact = signs_filtered(ray, tri, v, edges_exact, b, s, memo);
   if (!differences_exact) {
     ++stats.exact_path;
     s = signs_exact(ray, tri);

@@ -13,34 +13,10 @@ namespace {
 
 using namespace premise_detail;
 
-// The float operations of the replay, in two versions. `Screen` only notes whether a
-// product, quotient or cast of nonzero operands came out below FLT_MIN (exact subnormal
-// results included): a handful of instructions per operation, enough to clear almost
-// every pair. `Exact` decides IEEE underflow (tiny and inexact) by checking the result
-// against double, where a product of two floats is exact and a quotient's remainder test
-// `q * b == a` is exact too; it runs only on pairs the screen did not clear. Overflow
-// needs no per-operation test: an infinity (or the NaN it makes) reaches one of the
-// results that `paper_premise` checks at the end. `Screen` is in premise_stages.h.
-struct Exact {
-  bool underflow = false;
-  float mul(float a, float b) {
-    const float p = a * b;
-    underflow |= finite(a) && finite(b) && a != 0.0f && b != 0.0f && tiny(p) && double(p) != double(a) * double(b);
-    return p;
-  }
-  float div(float a, float b) {
-    const float q = a / b;
-    underflow |= finite(a) && finite(b) && a != 0.0f && b != 0.0f && tiny(q) && double(q) * double(b) != double(a);
-    return q;
-  }
-  float cast(double w) {
-    const float f = float(w);
-    underflow |= std::isfinite(w) && w != 0.0 && tiny(f) && double(f) != w;
-    return f;
-  }
-  static bool finite(float x) { return std::isfinite(x); }
-  static bool tiny(float x) { return std::fabs(x) < FLT_MIN; }
-};
+// The float operations of the replay come in two versions (premise_stages.h): `Screen`
+// only notes whether a product, quotient or cast of nonzero operands came out below
+// FLT_MIN (exact subnormal results included), enough to clear almost every pair; `Exact`
+// decides IEEE underflow, on the stages the screen did not clear.
 
 // Appendix A's float computation of the pair through the operations of `Ops`, in the
 // three stages that depend on the ray alone, on one vertex and on the whole triangle.
@@ -90,7 +66,8 @@ bool full_replay(const Ray& ray, const Triangle& tri, Ops& f) {
   return triangle_stage(ray, pv, f);
 }
 
-// Whether some operation of the whole replay underflowed, exactly (the slow path).
+// Whether some operation of the whole replay underflowed, exactly: the reference's check,
+// every stage at once.
 bool exact_underflow(const Ray& ray, const Triangle& tri) {
   Exact f;
   full_replay(ray, tri, f);
@@ -99,16 +76,24 @@ bool exact_underflow(const Ray& ray, const Triangle& tri) {
 
 }  // namespace
 
-Premise paper_premise(const Ray& ray, const Triangle& tri, const PremiseRay& s, const PremiseVertex* const v[3]) {
+Premise paper_premise(const Ray& ray, const PremiseRay& s, const PremiseVertex* const v[3]) {
   Premise p;
+  // The ray's and the vertices' stages were checked exactly where their screens fired.
+  const bool stages = s.underflow | v[0]->underflow | v[1]->underflow | v[2]->underflow;
   if (s.moderate_range && v[0]->moderate && v[1]->moderate && v[2]->moderate) {
     // The triangle stage cannot leave the normal range; only the earlier stages can.
-    if (s.tiny || v[0]->tiny || v[1]->tiny || v[2]->tiny) p.underflow = exact_underflow(ray, tri);
+    p.underflow = stages;
     return p;
   }
   Screen screen;
   p.overflow = !triangle_stage(ray, v, screen);
-  if (screen.tiny || s.tiny || v[0]->tiny || v[1]->tiny || v[2]->tiny) p.underflow = exact_underflow(ray, tri);
+  bool triangle = false;
+  if (screen.tiny) {
+    Exact exact;
+    triangle_stage(ray, v, exact);
+    triangle = exact.underflow;
+  }
+  p.underflow = stages | triangle;
   return p;
 }
 

@@ -39,6 +39,34 @@ struct Screen {
   }
 };
 
+// `Exact` decides IEEE underflow (tiny and inexact) by checking the result against
+// double, where a product of two floats is exact and a quotient's remainder test
+// `q * b == a` is exact too; it runs only on the stages the screen did not clear. Its
+// results are the screen's, and it flags an operation only where the screen does. Each
+// condition is evaluated whole (no branch on its parts): the values are tiny, their
+// tests unpredictable. Overflow needs no per-operation test: an infinity (or the NaN it
+// makes) reaches one of the results that `paper_premise` checks at the end.
+struct Exact {
+  bool underflow = false;
+  float mul(float a, float b) {
+    const float p = a * b;
+    underflow |= finite(a) & finite(b) & (a != 0.0f) & (b != 0.0f) & tiny(p) & (double(p) != double(a) * double(b));
+    return p;
+  }
+  float div(float a, float b) {
+    const float q = a / b;
+    underflow |= finite(a) & finite(b) & (a != 0.0f) & (b != 0.0f) & tiny(q) & (double(q) * double(b) != double(a));
+    return q;
+  }
+  float cast(double w) {
+    const float f = float(w);
+    underflow |= std::isfinite(w) & (w != 0.0) & tiny(f) & (double(f) != w);
+    return f;
+  }
+  static bool finite(float x) { return std::isfinite(x); }
+  static bool tiny(float x) { return std::fabs(x) < FLT_MIN; }
+};
+
 // The moderate range of the triangle stage's inputs: a nonzero magnitude in
 // [2^-16, 2^16] (docs/band.md, "A moderate triangle"). When every sheared coordinate of
 // the three vertices and the ray's tnear and finite tfar are zero or moderate, no
@@ -90,6 +118,11 @@ inline PremiseRay premise_ray(const Ray& ray, const ShearAxes& ax) {
   Screen screen;
   PremiseRay r = shear_stage(ray, ax, screen);
   r.tiny = screen.tiny;
+  if (r.tiny) {
+    Exact exact;
+    shear_stage(ray, ax, exact);
+    r.underflow = exact.underflow;
+  }
   r.moderate_range = moderate_range(ray);
   return r;
 }
@@ -99,6 +132,11 @@ inline PremiseVertex premise_vertex(const Ray& ray, const ShearAxes& ax, const P
   Screen screen;
   PremiseVertex v = vertex_stage(ray, ax, s, p, screen);
   v.tiny = screen.tiny;
+  if (v.tiny) {
+    Exact exact;
+    vertex_stage(ray, ax, s, p, exact);
+    v.underflow = exact.underflow;
+  }
   v.moderate = moderate(v.x) && moderate(v.y) && moderate(v.z);
   return v;
 }

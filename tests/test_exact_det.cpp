@@ -103,6 +103,32 @@ TEST(ExactDet, Cross2AndDot2SignsAreExact) {
   EXPECT_GT(double_wrong, 100);
 }
 
+// Zeros among the inputs take no part in their common scale: a zero's exponents are out
+// of reach, and its integer is 0. Narrow inputs (the 128-bit integers) with one to nine
+// zeros, among them rows that are zero and a determinant that is zero by them alone.
+TEST(ExactDet, ZeroInputsTakeNoPartInTheScale) {
+  Inputs in;
+  int zeros = 0, nonzero = 0;
+  for (int it = 0; it < 100000; ++it) {
+    double m[9];
+    for (double& x : m) x = in.diff(-6, 6);
+    const int zeroed = 1 + it % 9;
+    for (int z = 0; z < zeroed; ++z) m[(it / 9 + 4 * z) % 9] = 0.0;
+    if (it % 5 == 0)
+      for (int k = 0; k < 3; ++k) m[k] = m[3 + k];  // a repeated row among the zeros
+    const double a[3] = {m[0], m[1], m[2]}, b[3] = {m[3], m[4], m[5]}, c[3] = {m[6], m[7], m[8]};
+    const int exact = sign_of(exact_det3(a, b, c));
+    ASSERT_EQ(ed::det3(a, b, c).value(), exact) << "iteration " << it;
+    ASSERT_EQ(ed::cross2(m[0], m[1], m[3], m[4]).value(),
+              sign_of(Rational(m[0]) * Rational(m[4]) - Rational(m[1]) * Rational(m[3])))
+        << "iteration " << it;
+    zeros += exact == 0;
+    nonzero += exact != 0;
+  }
+  EXPECT_GT(zeros, 30000);
+  EXPECT_GT(nonzero, 30000);
+}
+
 TEST(ExactDet, OutsideTheRangeItDeclines) {
   const double one[3] = {1, 0, 0}, two[3] = {0, 1, 0};
   for (double bad : {0x1p-201, 0x1p201, double(INFINITY), double(NAN), 0x1p-1074}) {

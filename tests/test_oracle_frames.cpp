@@ -40,7 +40,7 @@ oracle::Premise staged_premise(const Ray& ray, const Triangle& tri) {
   oracle::PremiseVertex v[3];
   for (int i = 0; i < 3; ++i) v[i] = oracle::make_vertex_frame(ray, f, tri[i]).premise;
   const oracle::PremiseVertex* const pv[3] = {&v[0], &v[1], &v[2]};
-  return oracle::paper_premise(ray, tri, f.premise, pv);
+  return oracle::paper_premise(ray, f.premise, pv);
 }
 
 TEST(OracleFrames, SharedVertexFramesDecideEveryPairAsAlone) {
@@ -258,6 +258,37 @@ TEST(OracleFrames, ModerateRangeShortcutHoldsAtItsEnds) {
   EXPECT_FALSE(oracle::make_vertex_frame(ray, oracle::make_ray_frame(ray), tiny[0]).premise.moderate);
   EXPECT_TRUE(oracle::paper_premise(ray, tiny).underflow);
   EXPECT_TRUE(staged_premise(ray, tiny).underflow);
+}
+
+// Each stage is checked exactly on its own: a ray stage, a vertex stage or a triangle stage
+// that alone underflows makes the pair leave the premise, its sheared vertices moderate or
+// not. The direction's minor component 2^-130 is an exact quotient (no underflow at the ray
+// stage); its product with a vertex's z of 24 significant bits is not.
+TEST(OracleFrames, AStageThatAloneUnderflowsLeavesThePremise) {
+  const Ray ray{Vec3f(0, 0, 0), Vec3f(0x1p-130f, 0, 1), 0.0f, INFINITY};
+  const float z = 0x1.555556p-2f;
+  const Triangle moderate{{Vec3f(0.5f, 0.25f, z), Vec3f(-0.5f, 0.25f, 1), Vec3f(0, -0.5f, 1)}};
+  const oracle::RayFrame f = oracle::make_ray_frame(ray);
+  EXPECT_TRUE(f.premise.tiny);
+  EXPECT_FALSE(f.premise.underflow);
+  const oracle::VertexFrame a = oracle::make_vertex_frame(ray, f, moderate[0]);
+  const oracle::VertexFrame b = oracle::make_vertex_frame(ray, f, moderate[1]);
+  EXPECT_TRUE(a.premise.moderate && b.premise.moderate);
+  EXPECT_TRUE(a.premise.underflow);   // 2^-130 z rounds
+  EXPECT_FALSE(b.premise.underflow);  // 2^-130 exactly: tiny, not an underflow
+  EXPECT_TRUE(oracle::paper_premise(ray, moderate).underflow);
+  EXPECT_EQ(staged_premise(ray, moderate), oracle::paper_premise(ray, moderate));
+  oracle::Stats stats;
+  EXPECT_TRUE(oracle::classify(ray, moderate, stats).premise.underflow);
+  // The same triangle with that vertex's z a power of two: no stage underflows.
+  const Triangle exact{{Vec3f(0.5f, 0.25f, 0.25f), moderate[1], moderate[2]}};
+  EXPECT_TRUE(oracle::paper_premise(ray, exact).holds());
+  EXPECT_EQ(staged_premise(ray, exact), oracle::paper_premise(ray, exact));
+  // A ray stage that underflows: 2^-130 / 3 rounds.
+  const Ray inexact{Vec3f(0, 0, 0), Vec3f(0x1p-130f, 0, 3), 0.0f, INFINITY};
+  EXPECT_TRUE(oracle::make_ray_frame(inexact).premise.underflow);
+  EXPECT_TRUE(oracle::paper_premise(inexact, exact).underflow);
+  EXPECT_EQ(staged_premise(inexact, exact), oracle::paper_premise(inexact, exact));
 }
 
 // The screen (oracle/band.h): on every generator's pairs, and on random boxes over the
