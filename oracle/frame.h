@@ -290,7 +290,6 @@ class EdgeSignMemo {
     }
     return s;
   }
-  int kept() const { return n_; }
   static constexpr int kCapacity = 32;
 
  private:

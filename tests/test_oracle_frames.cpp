@@ -260,6 +260,30 @@ TEST(OracleFrames, ModerateRangeShortcutHoldsAtItsEnds) {
   EXPECT_TRUE(staged_premise(ray, tiny).underflow);
 }
 
+// The memo computes an edge's exact sign once, gives the reversed edge its negation, and
+// past its capacity computes each sign again (never a wrong one).
+TEST(OracleFrames, EdgeSignMemoComputesAnEdgeOnceAndNegatesItReversed) {
+  constexpr int kEdges = oracle::EdgeSignMemo::kCapacity + 8;
+  std::vector<oracle::VertexFrame> frames(kEdges + 1);
+  oracle::EdgeSignMemo memo;
+  int calls = 0;
+  const auto sign_of_edge = [](int i) { return i % 3 - 1; };
+  for (int i = 0; i < kEdges; ++i) {
+    const auto exact = [&] { return ++calls, sign_of_edge(i); };
+    EXPECT_EQ(memo.sign(&frames[std::size_t(i)], &frames[std::size_t(i) + 1], exact), sign_of_edge(i));
+  }
+  EXPECT_EQ(calls, kEdges);
+  for (int i = 0; i < kEdges; ++i) {
+    const auto exact = [&] { return ++calls, -sign_of_edge(i); };
+    EXPECT_EQ(memo.sign(&frames[std::size_t(i) + 1], &frames[std::size_t(i)], exact), -sign_of_edge(i)) << i;
+    EXPECT_EQ(memo.sign(&frames[std::size_t(i)], &frames[std::size_t(i) + 1], [&] { return ++calls, sign_of_edge(i); }),
+              sign_of_edge(i))
+        << i;
+  }
+  // The edges past the capacity were computed again, both ways.
+  EXPECT_EQ(calls, kEdges + 2 * (kEdges - oracle::EdgeSignMemo::kCapacity));
+}
+
 // Each stage is checked exactly on its own: a ray stage, a vertex stage or a triangle stage
 // that alone underflows makes the pair leave the premise, its sheared vertices moderate or
 // not. The direction's minor component 2^-130 is an exact quotient (no underflow at the ray
