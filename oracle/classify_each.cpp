@@ -226,14 +226,14 @@ void classify_patch_scalar(const Ray& ray, const RayFrame& frame, std::span<cons
       // Four decided triangles, the common case: their results without a branch each.
       stats.pairs += 4;
       for (unsigned l = 0; l < 4; ++l)
-        ::new (static_cast<void*>(&out[t0 + l])) PairResult(kOppositeMiss.r[d.sign_pattern(l)]);
+        store_opposite_miss(&out[t0 + l], d.sign_pattern(l));
       continue;
     }
     for (std::size_t l = 0; l < 4 && t0 + l < n; ++l) {
       const std::size_t t = t0 + l;
       if ((d.applies >> l) & 1u) {
         ++stats.pairs;
-        ::new (static_cast<void*>(&out[t])) PairResult(kOppositeMiss.r[d.sign_pattern(unsigned(l))]);
+        store_opposite_miss(&out[t], d.sign_pattern(unsigned(l)));
         continue;
       }
       const VertexFrame* pv[3];

@@ -43,6 +43,8 @@ inline bool robustly(RobustSign r, int s) { return r != RobustSign::undecided &&
 // -1, 0 or +1 (0: undecided), for files and messages.
 inline int to_int(RobustSign r) { return int(r); }
 
+// 32 bytes: a decided pair's result is one wide store, and the judge reads a pair's
+// result from one half of a cache line. The flags are one bit each.
 struct PairResult {
   Category category = Category::outside;
   // Exact signs of the paper's edge functions U, V, W (the edges opposite
@@ -52,21 +54,23 @@ struct PairResult {
   RobustSign edge_robust[3] = {RobustSign::undecided, RobustSign::undecided, RobustSign::undecided};
   // +1: the ray meets the front face (U + V + W > 0); -1: the back face; 0: parallel/degenerate.
   std::int8_t facing = 0;
-  bool facing_robust = false;  // no perturbation inside the band flips `facing`
+  bool facing_robust : 1 = false;  // no perturbation inside the band flips `facing`
   // The (tnear, tfar) decision cannot flip inside the band (decided only for pairs that
   // are not robust misses by two opposite edge signs).
-  bool range_robust = false;
+  bool range_robust : 1 = false;
+  bool in_band : 1 = false;       // the two-sided decision can flip inside the band
+  bool in_band_cull : 1 = false;  // the front-face-only decision can flip inside the band
+  // Whether t_lo and t_hi below hold an enclosure.
+  bool t_bounded : 1 = false;
   // Whether the paper's float computation of this pair stays in the normal range
   // (oracle/premise.h). Outside it the band is the vertex perturbation alone.
   Premise premise;
-  bool in_band = false;       // the two-sided decision can flip inside the band
-  bool in_band_cull = false;  // the front-face-only decision can flip inside the band
-  float t = 0.0f;             // exact t rounded to nearest float; set for hits only
+  float t = 0.0f;  // exact t rounded to nearest float; set for hits only
   // An enclosure of the t a watertight-family kernel reports for this pair (its
   // Section 3.3 perturbation plus float evaluation; docs/band.md); valid when t_bounded.
-  bool t_bounded = false;
   double t_lo = 0.0, t_hi = 0.0;
 };
+static_assert(sizeof(PairResult) == 32);
 
 struct Stats {
   std::uint64_t pairs = 0;

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <immintrin.h>
+#include <type_traits>
 
 #include "geometry/lanes.h"
 #include "geometry/ray.h"
@@ -221,6 +222,14 @@ struct OppositeMissResults {
   }
 };
 inline const OppositeMissResults kOppositeMiss;
+
+// Result `pattern` of the table into `out` (storage for a result), as one 32-byte load and
+// store: a result is trivially copyable, and copied whole it is the table's.
+static_assert(sizeof(PairResult) == 32 && std::is_trivially_copyable_v<PairResult>);
+WTCHECK_AVX2 void store_opposite_miss(PairResult* out, unsigned pattern) {
+  const __m256i r = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(&kOppositeMiss.r[pattern]));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), r);
+}
 
 #undef WTCHECK_AVX2
 
