@@ -43,8 +43,8 @@ inline bool robustly(RobustSign r, int s) { return r != RobustSign::undecided &&
 // -1, 0 or +1 (0: undecided), for files and messages.
 inline int to_int(RobustSign r) { return int(r); }
 
-// 32 bytes: a decided pair's result is one wide store, and the judge reads a pair's
-// result from one half of a cache line. The flags are one bit each.
+// 32 bytes, its flags one bit each: the patch screen copies a decided pair's result with
+// one 32-byte load and store (oracle/patch_lanes.h, which asserts the size).
 struct PairResult {
   Category category = Category::outside;
   // Exact signs of the paper's edge functions U, V, W (the edges opposite
@@ -70,7 +70,6 @@ struct PairResult {
   // Section 3.3 perturbation plus float evaluation; docs/band.md); valid when t_bounded.
   double t_lo = 0.0, t_hi = 0.0;
 };
-static_assert(sizeof(PairResult) == 32);
 
 struct Stats {
   std::uint64_t pairs = 0;
