@@ -158,10 +158,14 @@ inline std::optional<int> cross2(double ax, double ay, double bx, double by) {
 // sign(ax * bx + ay * by).
 inline std::optional<int> dot2(double ax, double ay, double bx, double by) { return cross2(ax, ay, -by, bx); }
 
-// sign det[a, b, c] (rows a, b, c) = sign a . (b x c).
-inline std::optional<int> det3(const double a[3], const double b[3], const double c[3]) {
-  for (int k = 0; k < 3; ++k)
-    if (!in_range(a[k]) || !in_range(b[k]) || !in_range(c[k])) return std::nullopt;
+// Whether every input of det[a, b, c] is in range (the steps below need it).
+inline bool det3_in_range(const double a[3], const double b[3], const double c[3]) {
+  bool in = true;
+  for (int k = 0; k < 3; ++k) in &= in_range(a[k]) & in_range(b[k]) & in_range(c[k]);
+  return in;
+}
+// The filter's sign of det[a, b, c], inputs in range; `nullopt` where it cannot decide.
+inline std::optional<int> det3_filtered(const double a[3], const double b[3], const double c[3]) {
   double value = 0.0, magnitude = 0.0;
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3, k = (i + 2) % 3;
@@ -170,6 +174,11 @@ inline std::optional<int> det3(const double a[3], const double b[3], const doubl
     magnitude += std::fabs(a[i]) * (std::fabs(p) + std::fabs(q));
   }
   if (const int s = sign_of(value, kFilter * magnitude)) return s;
+  return std::nullopt;
+}
+// The sign of det[a, b, c] past the filter, inputs in range: in 128-bit integers or as an
+// expansion.
+inline int det3_unfiltered(const double a[3], const double b[3], const double c[3]) {
   // Integers below 2^41: each triple product below 2^123, the six of them below 2^126.
   const CommonScale<9> m({a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]});
   if (m.span() <= 41) {
@@ -182,6 +191,25 @@ inline std::optional<int> det3(const double a[3], const double b[3], const doubl
     return sign_of(v);
   }
   return det3_expansion(a, b, c);
+}
+
+// sign det[a, b, c] (rows a, b, c) = sign a . (b x c).
+inline std::optional<int> det3(const double a[3], const double b[3], const double c[3]) {
+  if (!det3_in_range(a, b, c)) return std::nullopt;
+  if (const std::optional<int> s = det3_filtered(a, b, c)) return s;
+  return det3_unfiltered(a, b, c);
+}
+
+// Whether a and b are parallel (a x b = 0 exactly; a zero vector is parallel to every
+// vector): each component of the cross product by cross2. `nullopt` outside the range.
+inline std::optional<bool> parallel(const double a[3], const double b[3]) {
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    const std::optional<int> s = cross2(a[j], a[k], b[j], b[k]);
+    if (!s) return std::nullopt;
+    if (*s != 0) return false;
+  }
+  return true;
 }
 
 }  // namespace wtcheck::oracle::exact_det

@@ -270,8 +270,9 @@ inline ScreenVertex screen_vertex(const VertexFrame& v) { return {band_summary(v
 // The exact edge signs the triangles of one patch have computed under one ray, by the
 // frames of the edge's two ends (a patch has one frame per vertex): the two triangles of a
 // shared edge compute its exact sign once. An edge's sign is that of det[D, a - o, b - o],
-// which swapping its ends negates exactly. Up to kCapacity edges are kept; more are
-// computed each time.
+// which swapping its ends negates exactly. It also keeps, for the vertices asked about,
+// whether the ray's line goes through them: then every edge at the vertex has the sign 0.
+// Up to kCapacity edges and vertices are kept; more are computed each time.
 class EdgeSignMemo {
  public:
   // The sign of the edge from `a` to `b`: the one kept, else `exact()`, kept.
@@ -290,6 +291,19 @@ class EdgeSignMemo {
     }
     return s;
   }
+  // Whether the ray's line goes through the vertex of frame `v` (its offset from the origin
+  // parallel to the direction, exactly): the one kept, else `through()`, kept.
+  template <class Through>
+  bool on_line(const VertexFrame* v, const Through& through) {
+    for (int i = 0; i < vertices_; ++i)
+      if (vertex_[i] == v) return on_line_[i];
+    const bool on = through();
+    if (vertices_ < kCapacity) {
+      vertex_[vertices_] = v;
+      on_line_[vertices_++] = on;
+    }
+    return on;
+  }
   static constexpr int kCapacity = 32;
 
  private:
@@ -297,6 +311,9 @@ class EdgeSignMemo {
   const VertexFrame* hi_[kCapacity];
   std::int8_t sign_[kCapacity];
   int n_ = 0;
+  const VertexFrame* vertex_[kCapacity];
+  bool on_line_[kCapacity];
+  int vertices_ = 0;
 };
 
 // The decision for a pair the screen leaves: the shortcut on the band's own enclosures,

@@ -134,8 +134,21 @@ bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* cons
       continue;
     }
     const int a = kEnds[k][0], b = kEnds[k][1];
-    const auto exact = [&] { return sign_det3(D, off[a], off[b]); };
-    s.e[k] = memo ? memo->sign(v[a], v[b], exact) : exact();
+    if (!memo) {
+      s.e[k] = sign_det3(D, off[a], off[b]);
+      continue;
+    }
+    // In a patch: where the filter cannot decide, an end the ray's line goes through (a
+    // ray exactly through a shared vertex) makes the sign 0 without the exact step:
+    // det[D, a - o, b - o] = 0 when a - o is parallel to D.
+    s.e[k] = memo->sign(v[a], v[b], [&] {
+      if (!exact_det::det3_in_range(D, off[a], off[b])) return sign_det3(D, off[a], off[b]);
+      if (const std::optional<int> f = exact_det::det3_filtered(D, off[a], off[b])) return *f;
+      const auto through = [&](int i) {
+        return memo->on_line(v[i], [&] { return exact_det::parallel(D, off[i]).value_or(false); });
+      };
+      return through(a) || through(b) ? 0 : exact_det::det3_unfiltered(D, off[a], off[b]);
+    });
   }
   return true;
 }

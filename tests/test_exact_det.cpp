@@ -129,6 +129,43 @@ TEST(ExactDet, ZeroInputsTakeNoPartInTheScale) {
   EXPECT_GT(nonzero, 30000);
 }
 
+// Parallel vectors, exactly: a multiple of the direction by a power of two or by an exact
+// float product, with zeros among the components, is parallel; one ulp off in any one
+// component, or two of the cross product's components zero but not the third, is not.
+TEST(ExactDet, ParallelIsExactCrossProductZero) {
+  Inputs in;
+  int parallel = 0, not_parallel = 0;
+  for (int it = 0; it < 100000; ++it) {
+    double d[3], p[3];
+    for (int k = 0; k < 3; ++k) d[k] = double(float(in.fl(-20, 20)));
+    if (it % 3 == 0) d[it % 9 / 3] = 0.0;
+    const double s = double(float(in.fl(-10, 10)));  // a float: d[k] * s is exact in double
+    for (int k = 0; k < 3; ++k) p[k] = d[k] * s;
+    // One ulp off (a zero component becomes 1: a nudged zero is out of range).
+    const auto off = [&](double x) { return x == 0.0 ? 1.0 : in.nudge(x); };
+    const int kind = it % 4;
+    if (kind == 1) p[it % 3] = off(p[it % 3]);
+    if (kind == 2) p[it % 3] += d[it % 3] == 0.0 ? 1.0 : 0.0;  // off the line where d is 0
+    if (kind == 3) p[(it + 1) % 3] = off(p[(it + 1) % 3]), p[(it + 2) % 3] = off(p[(it + 2) % 3]);
+    Rational c[3];
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3, k = (i + 2) % 3;
+      c[i] = Rational(d[j]) * Rational(p[k]) - Rational(d[k]) * Rational(p[j]);
+    }
+    const bool exact = c[0] == 0 && c[1] == 0 && c[2] == 0;
+    ASSERT_EQ(ed::parallel(d, p).value(), exact) << "iteration " << it;
+    parallel += exact;
+    not_parallel += !exact;
+  }
+  EXPECT_GT(parallel, 30000);
+  EXPECT_GT(not_parallel, 30000);
+  // Two components of the cross product zero, the third not: (0, 0, 1) x (1, 0, 5).
+  const double z[3] = {0, 0, 1}, q[3] = {1, 0, 5};
+  EXPECT_FALSE(ed::parallel(z, q).value());
+  const double zero[3] = {0, 0, 0};
+  EXPECT_TRUE(ed::parallel(z, zero).value());
+}
+
 TEST(ExactDet, OutsideTheRangeItDeclines) {
   const double one[3] = {1, 0, 0}, two[3] = {0, 1, 0};
   for (double bad : {0x1p-201, 0x1p201, double(INFINITY), double(NAN), 0x1p-1074}) {
