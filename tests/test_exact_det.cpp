@@ -129,9 +129,9 @@ TEST(ExactDet, ZeroInputsTakeNoPartInTheScale) {
   EXPECT_GT(nonzero, 30000);
 }
 
-// Parallel vectors, exactly: a multiple of the direction by a power of two or by an exact
-// float product, with zeros among the components, is parallel; one ulp off in any one
-// component, or two of the cross product's components zero but not the third, is not.
+// Parallel vectors, exactly: a float direction times a float (each product exact in
+// double), with zeros among the components, is parallel; one ulp off in one or two
+// components, or two of the cross product's components zero but not the third, is not.
 TEST(ExactDet, ParallelIsExactCrossProductZero) {
   Inputs in;
   int parallel = 0, not_parallel = 0;
