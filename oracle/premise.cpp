@@ -85,10 +85,17 @@ Premise paper_premise(const Ray& ray, const PremiseRay& s, const PremiseVertex* 
     p.underflow = stages;
     return p;
   }
+  if (stages & s.bounded_range & v[0]->bounded & v[1]->bounded & v[2]->bounded) {
+    // Outside the premise already, and the triangle stage cannot overflow.
+    p.underflow = true;
+    return p;
+  }
   Screen screen;
   p.overflow = !triangle_stage(ray, v, screen);
+  // Where an earlier stage underflowed, the pair is outside the premise whatever the
+  // triangle stage does: only its overflow is still to be known.
   bool triangle = false;
-  if (screen.tiny) {
+  if (screen.tiny & !stages) {
     Exact exact;
     triangle_stage(ray, v, exact);
     triangle = exact.underflow;

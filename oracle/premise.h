@@ -32,19 +32,22 @@ Premise paper_premise(const Ray& ray, const Triangle& tri);
 // result; where a stage's screen fires, that stage is checked exactly (an operation whose
 // result is not tiny did not underflow, and each stage's values are the same under the
 // screen and the exact check). The triangle stage is skipped when its inputs are all of
-// moderate magnitude, where it cannot leave the normal range (docs/band.md); the result
-// equals `paper_premise(ray, tri)`.
+// moderate magnitude, where it cannot leave the normal range, and when an earlier stage
+// underflowed and its inputs are all at most 2^16 in magnitude, where it cannot overflow
+// (docs/band.md); the result equals `paper_premise(ray, tri)`.
 struct PremiseRay {
   float Sx = 0, Sy = 0, Sz = 0;  // the kernel's float shear constants
   bool tiny = false;
   bool underflow = false;  // some operation of the stage underflowed (checked only where tiny)
   bool moderate_range = false;  // tnear and a finite tfar are 0 or of magnitude in [2^-16, 2^16]
+  bool bounded_range = false;  // tnear and a finite tfar are of magnitude at most 2^16
 };
 struct PremiseVertex {
   float x = 0, y = 0, z = 0;  // the kernel's float sheared vertex
   bool tiny = false;
   bool underflow = false;  // some operation of the stage underflowed (checked only where tiny)
   bool moderate = false;  // x, y and z are each 0 or of magnitude in [2^-16, 2^16]
+  bool bounded = false;  // x, y and z are each of magnitude at most 2^16
 };
 // premise_ray(ray, axes) and premise_vertex(ray, axes, ray stage, p) make the first two
 // stages: oracle/premise_stages.h.

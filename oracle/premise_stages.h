@@ -83,6 +83,12 @@ inline bool moderate_range(const Ray& ray) {
   return moderate(ray.tnear) & (std::isinf(ray.tfar) | moderate(ray.tfar));
 }
 
+// A magnitude of at most 2^16 (zero and tiny values included; a NaN or an infinity is
+// not bounded): when every input of the triangle stage is, none of its operations can
+// overflow (docs/band.md, "A moderate triangle").
+inline bool bounded(float v) { return magnitude_bits(v) <= std::bit_cast<std::uint32_t>(kModerateHigh); }
+inline bool bounded_range(const Ray& ray) { return bounded(ray.tnear) & (std::isinf(ray.tfar) | bounded(ray.tfar)); }
+
 // Appendix A's float computation of the pair through the operations of `Ops`: the
 // stages that depend on the ray alone and on one vertex (the triangle's is in
 // premise.cpp).
@@ -124,6 +130,7 @@ inline PremiseRay premise_ray(const Ray& ray, const ShearAxes& ax) {
     r.underflow = exact.underflow;
   }
   r.moderate_range = moderate_range(ray);
+  r.bounded_range = bounded_range(ray);
   return r;
 }
 
@@ -138,6 +145,7 @@ inline PremiseVertex premise_vertex(const Ray& ray, const ShearAxes& ax, const P
     v.underflow = exact.underflow;
   }
   v.moderate = moderate(v.x) && moderate(v.y) && moderate(v.z);
+  v.bounded = bounded(v.x) & bounded(v.y) & bounded(v.z);
   return v;
 }
 

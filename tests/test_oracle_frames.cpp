@@ -315,6 +315,36 @@ TEST(OracleFrames, AStageThatAloneUnderflowsLeavesThePremise) {
   EXPECT_EQ(staged_premise(inexact, exact), oracle::paper_premise(inexact, exact));
 }
 
+// A pair an earlier stage has put outside the premise still has its triangle stage's
+// overflow found: the stage is skipped only where all of its inputs are at most 2^16 in
+// magnitude.
+TEST(OracleFrames, AnUnderflowedPairStillHasItsOverflowFound) {
+  const Ray ray{Vec3f(0, 0, 0), Vec3f(0x1p-130f, 0, 1), 0.0f, INFINITY};
+  const float z = 0x1.555556p-2f;  // 2^-130 z rounds: this vertex's stage underflows
+  const Triangle huge{{Vec3f(0.5f, 0.25f, z), Vec3f(0x1p100f, 0x1p100f, 1), Vec3f(-0x1p100f, 0x1p100f, 1)}};
+  const oracle::RayFrame f = oracle::make_ray_frame(ray);
+  EXPECT_TRUE(oracle::make_vertex_frame(ray, f, huge[0]).premise.underflow);
+  EXPECT_FALSE(oracle::make_vertex_frame(ray, f, huge[1]).premise.bounded);
+  const oracle::Premise full = oracle::paper_premise(ray, huge);
+  EXPECT_TRUE(full.underflow);
+  EXPECT_TRUE(full.overflow);  // the edge products are near 2^200
+  EXPECT_EQ(staged_premise(ray, huge), full);
+  oracle::Stats stats;
+  EXPECT_TRUE(oracle::classify(ray, huge, stats).premise.overflow);
+  // At the bound, 2^16, nothing can overflow, and the skipped stage reports none.
+  const Triangle bounded{{huge[0], Vec3f(0x1p16f, 0x1p16f, 1), Vec3f(-0x1p16f, 0x1p16f, 1)}};
+  EXPECT_TRUE(oracle::make_vertex_frame(ray, f, bounded[1]).premise.bounded);
+  const oracle::Premise at_bound = oracle::paper_premise(ray, bounded);
+  EXPECT_TRUE(at_bound.underflow);
+  EXPECT_FALSE(at_bound.overflow);
+  EXPECT_EQ(staged_premise(ray, bounded), at_bound);
+  // A ray range beyond the bound takes the triangle stage: tfar |det| overflows.
+  const Ray far{ray.org, ray.dir, 0.0f, 0x1p120f};
+  EXPECT_FALSE(oracle::make_ray_frame(far).premise.bounded_range);
+  EXPECT_TRUE(oracle::paper_premise(far, bounded).overflow);
+  EXPECT_EQ(staged_premise(far, bounded), oracle::paper_premise(far, bounded));
+}
+
 // The screen (oracle/band.h): on every generator's pairs, and on random boxes over the
 // magnitudes the band produces, an edge's screened midpoint is band_edge's bit for bit
 // and its radius no smaller, and so is the determinant's.
