@@ -355,5 +355,9 @@ std::uint64_t lane_patches_screened();
 // pair whose differences a = A - o, B - A and C - A are exact in double (docs/band.md,
 // "The exact t"); [-1, 1] when d . n or a . n may be 0 or their bounds are too wide.
 std::pair<double, double> t_enclosure(const Ray& ray, const Triangle& tri);
+// The same for a ray whose line goes through vertex `vertex` of a triangle whose plane it
+// does not lie in (two edge signs 0, docs/band.md): t = (p_k - o_k) / D_k, on the axis of
+// D's largest component, whose difference must be exact in double.
+std::pair<double, double> vertex_t_enclosure(const Ray& ray, const Triangle& tri, int vertex);
 
 }  // namespace wtcheck::oracle

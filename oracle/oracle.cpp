@@ -294,7 +294,11 @@ PairResult decide_from_band(const Ray& ray, const Triangle& tri, const BandVerte
       r.t = lo;
       return lo == hi;
     };
-    if (!(differences_exact && rounds_to_one_float(t_enclosure(ray, tri))) &&
+    // At a vertex, the ray meets it: the vertex opposite the one nonzero edge sign.
+    const int vertex = s.e[0] != 0 ? 0 : s.e[1] != 0 ? 1 : 2;
+    if (!(differences_exact && rounds_to_one_float(r.category == Category::vertex
+                                                       ? vertex_t_enclosure(ray, tri, vertex)
+                                                       : t_enclosure(ray, tri))) &&
         !rounds_to_one_float(t_interval(ray, tri))) {
       ++stats.exact_t;
       r.t = round_to_float(exact_t(ray, tri));
@@ -368,6 +372,17 @@ std::pair<double, double> t_enclosure(const Ray& ray, const Triangle& tri) {
   // the 6u covers the rounding of ra, rd, the radius and the two ends.
   const double t = an / dn;
   const double w = ((2 * (ra + rd) + 6 * u) * std::fabs(t)) * (1 + 0x1p-48);
+  return {t - w, t + w};
+}
+
+std::pair<double, double> vertex_t_enclosure(const Ray& ray, const Triangle& tri, int vertex) {
+  const float ad[3] = {std::fabs(ray.dir[0]), std::fabs(ray.dir[1]), std::fabs(ray.dir[2])};
+  const int k = ad[0] >= ad[1] && ad[0] >= ad[2] ? 0 : ad[1] >= ad[2] ? 1 : 2;
+  // The quotient is the exact t rounded once, within half an ulp of it; |t| 2^-52 is at
+  // least an ulp and exact (t is 0 or above 2^-300 in magnitude), and t -/+ it round to
+  // no nearer than an ulp away.
+  const double t = (double(tri[vertex][k]) - double(ray.org[k])) / double(ray.dir[k]);
+  const double w = std::fabs(t) * 0x1p-52;
   return {t - w, t + w};
 }
 

@@ -111,6 +111,53 @@ TEST(CrossCheck, DoubleEnclosureOfTHoldsTheExactT) {
               (unsigned long long)sixteenth_missed);
 }
 
+// The enclosure of t at a vertex the ray goes through holds the exact t on every vertex
+// hit of the adversarial cases whose differences are exact; the vertex is the one whose
+// barycentric coordinate is not 0.
+TEST(CrossCheck, VertexEnclosureOfTHoldsTheExactT) {
+  const std::uint64_t n = crosscheck_cases() / 10;
+  std::uint64_t vertex_hits = 0, held = 0;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const Case c = testing::adversarial_case(13, i);
+    for (const Triangle& tri : c.triangles) {
+      const crosscheck::BoostVerdict b = crosscheck::classify(c.ray, tri);
+      if (b.category != "vertex") continue;
+      const int v = b.bary_sign[0] != 0 ? 0 : b.bary_sign[1] != 0 ? 1 : 2;
+      bool exact = true;
+      for (int k = 0; k < 3; ++k) {
+        double d;
+        exact &= oracle::exact_difference(tri[v][k], c.ray.org[k], d);
+      }
+      if (!exact) continue;
+      ++vertex_hits;
+      const auto [lo, hi] = oracle::vertex_t_enclosure(c.ray, tri, v);
+      held += crosscheck::Rational(lo) <= b.t && b.t <= crosscheck::Rational(hi);
+    }
+  }
+  EXPECT_GT(vertex_hits, n / 20);
+  EXPECT_EQ(held, vertex_hits);
+  // The adversarial rays aimed at a vertex mostly have a t the double quotient gives
+  // exactly; these have t = m / j, which it rounds: the ray (j, 2j, 3j) from the origin
+  // through the vertex m (1, 2, 3).
+  std::uint64_t rounded = 0, rounded_held = 0;
+  for (int j : {3, 7, 11, 13, 49})
+    for (int m = 1; m <= 60; ++m) {
+      const float fm = float(m);
+      const Ray ray{Vec3f(0, 0, 0), Vec3f(float(j), float(2 * j), float(3 * j)), 0.0f, INFINITY};
+      const Vec3f p(fm, 2 * fm, 3 * fm);
+      const Triangle tri{{p, Vec3f(fm + 1, 2 * fm, 3 * fm), Vec3f(fm, 2 * fm + 1, 3 * fm)}};
+      const crosscheck::BoostVerdict b = crosscheck::classify(ray, tri);
+      ASSERT_EQ(b.category, "vertex") << "m " << m << " j " << j;
+      const auto [lo, hi] = oracle::vertex_t_enclosure(ray, tri, 0);
+      rounded += m % j != 0;
+      rounded_held += (m % j != 0) & (crosscheck::Rational(lo) <= b.t) & (b.t <= crosscheck::Rational(hi));
+    }
+  EXPECT_GT(rounded, 250u);
+  EXPECT_EQ(rounded_held, rounded);
+  std::printf("vertex t enclosures %llu, and %llu of a rounded t\n", (unsigned long long)vertex_hits,
+              (unsigned long long)rounded);
+}
+
 // The judge's path (CaseFacts: vertex frames shared through the patch topology, and the
 // screen over larger patches) against the Boost classifier on every generator's cases,
 // closed meshes and fans included: they must agree on every pair. Pairs of the shape the
