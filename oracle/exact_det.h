@@ -144,15 +144,21 @@ constexpr double kFilter = 0x1p-48;
 
 inline int sign_of(double value, double bound) { return value > bound ? 1 : value < -bound ? -1 : 0; }
 
-// sign(ax * by - ay * bx).
-inline std::optional<int> cross2(double ax, double ay, double bx, double by) {
-  if (!in_range(ax) || !in_range(ay) || !in_range(bx) || !in_range(by)) return std::nullopt;
-  const double p = ax * by, q = ay * bx;
-  if (const int s = sign_of(p - q, kFilter * (std::fabs(p) + std::fabs(q)))) return s;
+// The sign of ax * by - ay * bx where the two rounded products are equal.
+inline int cross2_tied(double ax, double ay, double bx, double by) {
   // Integers below 2^62: each product below 2^124, their difference below 2^125.
   const CommonScale<4> m({ax, ay, bx, by});
   if (m.span() <= 62) return sign_of(__int128(m.v[0]) * m.v[3] - __int128(m.v[1]) * m.v[2]);
   return cross2_expansion(ax, ay, bx, by);
+}
+// sign(ax * by - ay * bx). Rounding is monotonic, so where the rounded products differ
+// (neither underflows nor overflows in range), the exact ones differ the same way: only a
+// tie takes the exact step.
+inline std::optional<int> cross2(double ax, double ay, double bx, double by) {
+  if (!in_range(ax) || !in_range(ay) || !in_range(bx) || !in_range(by)) return std::nullopt;
+  const double p = ax * by, q = ay * bx;
+  if (p != q) return p > q ? 1 : -1;
+  return cross2_tied(ax, ay, bx, by);
 }
 
 // sign(ax * bx + ay * by).
