@@ -396,12 +396,28 @@ namespace {
 // band's signs alone: this is the general decision below (`classify_general`) followed
 // through for them, which tests/test_oracle_frames.cpp checks pair by pair.
 //
-// The shortcut's test (fixed_opposite_signs on the band's own enclosures): on success `s`
-// holds the three edge signs and `det` the determinant's.
+// The shortcut's test (fixed_opposite_signs on the band's own enclosures, whether or not
+// the pair is plain): on success `s` holds the three edge signs and `det` the
+// determinant's, and `plain` whether the pair is plain.
 bool robust_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3], const Enc e[3], bool edges_exact,
-                          std::int8_t s[3], std::int8_t& det) {
-  return fixed_opposite_signs(
-      e, plain_pair(frame, plain_vertex(*v[0]) & plain_vertex(*v[1]) & plain_vertex(*v[2]), edges_exact), s, det);
+                          std::int8_t s[3], std::int8_t& det, bool& plain) {
+  plain = plain_pair(frame, plain_vertex(*v[0]) & plain_vertex(*v[1]) & plain_vertex(*v[2]), edges_exact);
+  return fixed_opposite_signs(e, true, s, det);
+}
+
+// The same miss for a pair that is not plain. The general decision's band fixes the same
+// signs (its edges are `e`), whatever the premise, and its result is the shortcut's but
+// for the pair's premise. Where a difference is not exact in double, the general decision
+// takes its signs from exact rationals (the same signs: the band's contain the exact
+// values) and counts that in `exact_path`; so does this.
+[[gnu::noinline]] PairResult opposite_miss_not_plain(const Ray& ray, const RayFrame& frame,
+                                                     const VertexFrame* const v[3], bool edges_exact,
+                                                     const std::int8_t s[3], std::int8_t det, Stats& stats) {
+  const PremiseVertex* const pv[3] = {&v[0]->premise, &v[1]->premise, &v[2]->premise};
+  PairResult r = opposite_miss_result(s, det);
+  r.premise = paper_premise(ray, frame.premise, pv);
+  stats.exact_path += !(v[0]->offset_exact & v[1]->offset_exact & v[2]->offset_exact & edges_exact);
+  return r;
 }
 
 // The shortcut, else the general decision (inlined into both entry points below).
@@ -409,9 +425,11 @@ bool robust_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3], 
                                                 const VertexFrame* const v[3], const Enc e[3], bool edges_exact,
                                                 Stats& stats, EdgeSignMemo* memo) {
   std::int8_t s[3], det;
-  if (robust_opposite_miss(frame, v, e, edges_exact, s, det)) {
+  bool plain;
+  if (robust_opposite_miss(frame, v, e, edges_exact, s, det, plain)) {
     ++stats.pairs;
-    return opposite_miss_result(s, det);
+    if (plain) return opposite_miss_result(s, det);
+    return opposite_miss_not_plain(ray, frame, v, edges_exact, s, det, stats);
   }
   return classify_general(ray, tri, frame, v, e, edges_exact, stats, memo);
 }
