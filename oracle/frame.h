@@ -121,8 +121,7 @@ inline bool close_to_origin(int s, int org_scale) {
 // stall on). The offset from the origin is exact by the scales where they are close
 // enough (nearly always), by TwoSum otherwise. `vertex_frame_with` completes a band box
 // already made.
-[[gnu::always_inline]] inline VertexFrame vertex_frame_with(const Ray& ray, const RayFrame& f, const Vec3f& p,
-                                                       const BandVertex& band) {
+inline VertexFrame vertex_frame_with(const Ray& ray, const RayFrame& f, const Vec3f& p, const BandVertex& band) {
   const std::uint8_t scale[3] = {float_scale(p[0]), float_scale(p[1]), float_scale(p[2])};
   bool close = true;
   for (int k = 0; k < 3; ++k) close &= close_to_origin(scale[k], f.org_scale[k]);
