@@ -85,7 +85,8 @@ Premise paper_premise(const Ray& ray, const PremiseRay& s, const PremiseVertex* 
     p.underflow = stages;
     return p;
   }
-  if (stages & s.bounded_range & v[0]->bounded & v[1]->bounded & v[2]->bounded) {
+  const auto bounded_vertex = [](const PremiseVertex& w) { return bounded(w.x) & bounded(w.y) & bounded(w.z); };
+  if (stages & bounded_range(ray) & bounded_vertex(*v[0]) & bounded_vertex(*v[1]) & bounded_vertex(*v[2])) {
     // Outside the premise already, and the triangle stage cannot overflow.
     p.underflow = true;
     return p;

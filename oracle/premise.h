@@ -40,14 +40,12 @@ struct PremiseRay {
   bool tiny = false;
   bool underflow = false;  // some operation of the stage underflowed (checked only where tiny)
   bool moderate_range = false;  // tnear and a finite tfar are 0 or of magnitude in [2^-16, 2^16]
-  bool bounded_range = false;  // tnear and a finite tfar are of magnitude at most 2^16
 };
 struct PremiseVertex {
   float x = 0, y = 0, z = 0;  // the kernel's float sheared vertex
   bool tiny = false;
   bool underflow = false;  // some operation of the stage underflowed (checked only where tiny)
   bool moderate = false;  // x, y and z are each 0 or of magnitude in [2^-16, 2^16]
-  bool bounded = false;  // x, y and z are each of magnitude at most 2^16
 };
 // premise_ray(ray, axes) and premise_vertex(ray, axes, ray stage, p) make the first two
 // stages: oracle/premise_stages.h.

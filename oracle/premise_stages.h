@@ -130,7 +130,6 @@ inline PremiseRay premise_ray(const Ray& ray, const ShearAxes& ax) {
     r.underflow = exact.underflow;
   }
   r.moderate_range = moderate_range(ray);
-  r.bounded_range = bounded_range(ray);
   return r;
 }
 
@@ -145,7 +144,6 @@ inline PremiseVertex premise_vertex(const Ray& ray, const ShearAxes& ax, const P
     v.underflow = exact.underflow;
   }
   v.moderate = moderate(v.x) && moderate(v.y) && moderate(v.z);
-  v.bounded = bounded(v.x) & bounded(v.y) & bounded(v.z);
   return v;
 }
 

@@ -324,7 +324,7 @@ TEST(OracleFrames, AnUnderflowedPairStillHasItsOverflowFound) {
   const Triangle huge{{Vec3f(0.5f, 0.25f, z), Vec3f(0x1p100f, 0x1p100f, 1), Vec3f(-0x1p100f, 0x1p100f, 1)}};
   const oracle::RayFrame f = oracle::make_ray_frame(ray);
   EXPECT_TRUE(oracle::make_vertex_frame(ray, f, huge[0]).premise.underflow);
-  EXPECT_FALSE(oracle::make_vertex_frame(ray, f, huge[1]).premise.bounded);
+  EXPECT_GT(oracle::make_vertex_frame(ray, f, huge[1]).premise.x, 0x1p16f);
   const oracle::Premise full = oracle::paper_premise(ray, huge);
   EXPECT_TRUE(full.underflow);
   EXPECT_TRUE(full.overflow);  // the edge products are near 2^200
@@ -333,14 +333,13 @@ TEST(OracleFrames, AnUnderflowedPairStillHasItsOverflowFound) {
   EXPECT_TRUE(oracle::classify(ray, huge, stats).premise.overflow);
   // At the bound, 2^16, nothing can overflow, and the skipped stage reports none.
   const Triangle bounded{{huge[0], Vec3f(0x1p16f, 0x1p16f, 1), Vec3f(-0x1p16f, 0x1p16f, 1)}};
-  EXPECT_TRUE(oracle::make_vertex_frame(ray, f, bounded[1]).premise.bounded);
+  EXPECT_EQ(oracle::make_vertex_frame(ray, f, bounded[1]).premise.x, 0x1p16f);
   const oracle::Premise at_bound = oracle::paper_premise(ray, bounded);
   EXPECT_TRUE(at_bound.underflow);
   EXPECT_FALSE(at_bound.overflow);
   EXPECT_EQ(staged_premise(ray, bounded), at_bound);
   // A ray range beyond the bound takes the triangle stage: tfar |det| overflows.
   const Ray far{ray.org, ray.dir, 0.0f, 0x1p120f};
-  EXPECT_FALSE(oracle::make_ray_frame(far).premise.bounded_range);
   EXPECT_TRUE(oracle::paper_premise(far, bounded).overflow);
   EXPECT_EQ(staged_premise(far, bounded), oracle::paper_premise(far, bounded));
 }
