@@ -124,6 +124,21 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<Pai
 
 namespace {
 
+// Each vertex id's position in `tris` into `where`: from the ids' corners where given
+// (fewer than the triangles' corners: a closed mesh has about half as many vertices as
+// triangles), else from the last corner of each id.
+void vertex_positions(std::span<const Triangle> tris, const PatchIds& ids, const Vec3f** where) {
+  if (!ids.corner.empty()) {
+    for (std::size_t id = 0; id < std::size_t(ids.vertices); ++id) {
+      const std::size_t c = std::size_t(ids.corner[id]);
+      where[id] = &tris[c / 3][c % 3];
+    }
+    return;
+  }
+  for (std::size_t t = 0; t < tris.size(); ++t)
+    for (int i = 0; i < 3; ++i) where[ids.vertex[t][std::size_t(i)]] = &tris[t][i];
+}
+
 // A patch of kScreenedPatch triangles or more, one value at a time: the frames in one
 // straight pass over the ids, each from any of its uses (equal bits share an id; made at
 // first use, a mesh's vertex order makes the flag unpredictable), with what the screen
@@ -143,8 +158,7 @@ void classify_patch_scalar(const Ray& ray, const RayFrame& frame, std::span<cons
   const Vec3f** const where = position.data();
   ScreenVertex* const sv = screen_vertices.data();
   ScreenedMiss* const screen = screened.data();
-  for (std::size_t t = 0; t < tris.size(); ++t)
-    for (int i = 0; i < 3; ++i) where[ids.vertex[t][std::size_t(i)]] = &tris[t][i];
+  vertex_positions(tris, ids, where);
   ScaleRange scales;
   for (std::size_t id = 0; id < nv; ++id) {
     ::new (static_cast<void*>(&frames[id])) VertexFrame(make_vertex_frame(ray, frame, *where[id]));
@@ -198,8 +212,7 @@ void classify_patch_scalar(const Ray& ray, const RayFrame& frame, std::span<cons
   if (screen_points_of.size() < nv4) screen_points_of.resize(nv4);
   const Vec3f** const where = position.data();
   ScreenPoint* const points = screen_points_of.data();
-  for (std::size_t t = 0; t < n; ++t)
-    for (int i = 0; i < 3; ++i) where[ids.vertex[t][std::size_t(i)]] = &tris[t][i];
+  vertex_positions(tris, ids, where);
   // The last group's spare lanes repeat the last vertex (its scales change no range).
   for (std::size_t id = nv; id < nv4; ++id) where[id] = where[nv - 1];
   const int axis[3] = {frame.ax.kx, frame.ax.ky, frame.ax.kz};

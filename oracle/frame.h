@@ -272,7 +272,10 @@ inline ScreenVertex screen_vertex(const VertexFrame& v) { return {band_summary(v
 // shared edge compute its exact sign once. An edge's sign is that of det[D, a - o, b - o],
 // which swapping its ends negates exactly. It also keeps, for the vertices asked about,
 // whether the ray's line goes through them: then every edge at the vertex has the sign 0.
-// Up to kCapacity edges and vertices are kept; more are computed each time.
+// The last kCapacity edges are kept (the two triangles of a shared edge are mostly
+// decided one soon after the other: a fan's spoke, a strip's rung), searched newest first
+// and only where a 64-bit filter of the edges kept so far has the edge's bit; up to
+// kCapacity vertices are kept, more are computed each time.
 class EdgeSignMemo {
  public:
   // The sign of the edge from `a` to `b`: the one kept, else `exact()`, kept.
@@ -281,14 +284,20 @@ class EdgeSignMemo {
     const bool swapped = b < a;
     const VertexFrame* const lo = swapped ? b : a;
     const VertexFrame* const hi = swapped ? a : b;
-    for (int i = 0; i < n_; ++i)
-      if (lo_[i] == lo && hi_[i] == hi) return swapped ? -sign_[i] : sign_[i];
-    const int s = exact();
-    if (n_ < kCapacity) {
-      lo_[n_] = lo;
-      hi_[n_] = hi;
-      sign_[n_++] = std::int8_t(swapped ? -s : s);
+    const std::uint64_t bit = filter_bit(lo, hi);
+    if (seen_ & bit) {
+      const int kept = n_ < kCapacity ? n_ : kCapacity;
+      for (int j = 1; j <= kept; ++j) {
+        const int i = (n_ - j) & (kCapacity - 1);
+        if (lo_[i] == lo && hi_[i] == hi) return swapped ? -sign_[i] : sign_[i];
+      }
     }
+    const int s = exact();
+    const int i = n_++ & (kCapacity - 1);
+    lo_[i] = lo;
+    hi_[i] = hi;
+    sign_[i] = std::int8_t(swapped ? -s : s);
+    seen_ |= bit;
     return s;
   }
   // Whether the ray's line goes through the vertex of frame `v` (its offset from the origin
@@ -304,9 +313,17 @@ class EdgeSignMemo {
     }
     return on;
   }
-  static constexpr int kCapacity = 32;
+  static constexpr int kCapacity = 32;  // a power of two
+  static_assert((kCapacity & (kCapacity - 1)) == 0);
 
  private:
+  // A bit of 64 for an edge: a bit not set in `seen_` means the edge was never kept.
+  static std::uint64_t filter_bit(const VertexFrame* lo, const VertexFrame* hi) {
+    const std::uint64_t h = (std::uint64_t(reinterpret_cast<std::uintptr_t>(lo)) * 0x9E3779B97F4A7C15ull) ^
+                            std::uint64_t(reinterpret_cast<std::uintptr_t>(hi));
+    return 1ull << ((h * 0xBF58476D1CE4E5B9ull) >> 58);
+  }
+  std::uint64_t seen_ = 0;
   const VertexFrame* lo_[kCapacity];
   const VertexFrame* hi_[kCapacity];
   std::int8_t sign_[kCapacity];

@@ -129,18 +129,23 @@ WTCHECK_AVX2 void screen_points(const RayConstants& c, const int axis[3], const 
   const F4 px = (f[0] - c.of[0]) - tiny_mul(splat<F4>(c.premise.Sx), Zf, tiny);
   const F4 py = (f[1] - c.of[1]) - tiny_mul(splat<F4>(c.premise.Sy), Zf, tiny);
   const F4 pz = tiny_mul(splat<F4>(c.premise.Sz), Zf, tiny);
-  // The offsets' exactness, and the scales.
+  // The offsets' exactness, and the scales. TwoSum decides only a lane the scales leave
+  // (`close` or TwoSum), so it runs only where a lane is not close.
   I4 close = I4{} - 1;
-  lanes::MD4 twosum = D4{} == D4{};
   for (int k = 0; k < 3; ++k) {
     const I4 s = scale(f[k]);
     const I4 d = s - c.org_scale[k];
     close &= (d >= -kExactScaleGap) & (d <= kExactScaleGap) & (s != 255);
-    twosum &= exact_difference(widen(f[k]), splat<D4>(c.o[k]));
     range.lo[k] = s < range.lo[k] ? s : range.lo[k];
     range.hi[k] = s > range.hi[k] ? s : range.hi[k];
   }
-  const I4 plain = (close | narrow(twosum)) & moderate(px) & moderate(py) & moderate(pz) & ~tiny;
+  I4 exact = close;
+  if (__builtin_ia32_movmskps(F4(close)) != 0xf) {
+    lanes::MD4 twosum = D4{} == D4{};
+    for (int k = 0; k < 3; ++k) twosum &= exact_difference(widen(f[k]), splat<D4>(c.o[k]));
+    exact |= narrow(twosum);
+  }
+  const I4 plain = exact & moderate(px) & moderate(py) & moderate(pz) & ~tiny;
   const lanes::MD4 plain_d = __builtin_convertvector(plain, lanes::MD4) != 0;
   const D4 mu_or_nan = plain_d ? mu : splat<D4>(__builtin_nan(""));
   D4 r[4] = {box.x.m, box.y.m, mu_or_nan, rho2};

@@ -105,10 +105,17 @@ TEST(OracleFrames, PatchIdsAndTheOppositeMissShortcutDecideAsTheGeneralPath) {
       const Case c = g.make(5, i);
       PatchTopology topo;
       analyze_patch(c.triangles, {}, topo);
-      std::vector<oracle::PairResult> by_ids(c.triangles.size());
-      oracle::Stats s1, s2;
+      std::vector<oracle::PairResult> by_ids(c.triangles.size()), by_corners(c.triangles.size());
+      oracle::Stats s1, s2, s3;
       oracle::classify_each(c.ray, c.triangles, oracle::PatchIds{topo.vertex_id, int(topo.vertex_use.size())}, by_ids,
                             s1);
+      // The judge's ids, each vertex found by its first corner.
+      oracle::classify_each(c.ray, c.triangles,
+                            oracle::PatchIds{topo.vertex_id, int(topo.vertex_use.size()), topo.vertex_corner},
+                            by_corners, s3);
+      EXPECT_EQ(s3.pairs, s1.pairs);
+      EXPECT_EQ(s3.exact_path, s1.exact_path);
+      EXPECT_EQ(s3.exact_t, s1.exact_t);
       const oracle::RayFrame f = oracle::make_ray_frame(c.ray);
       for (std::size_t t = 0; t < c.triangles.size(); ++t) {
         const Triangle& tri = c.triangles[t];
@@ -124,6 +131,7 @@ TEST(OracleFrames, PatchIdsAndTheOppositeMissShortcutDecideAsTheGeneralPath) {
         const oracle::PairResult general = oracle::classify_general(c.ray, tri, f, pv, e, exact, s2);
         const std::string where = std::string(g.name) + " case " + std::to_string(i) + " triangle " + std::to_string(t);
         expect_same(by_ids[t], general, where);
+        expect_same(by_corners[t], general, where + " (by corners)");
         expect_same(oracle::classify(c.ray, tri, f, pv, e, exact, s2), general, where);
         const auto& r = general;
         bool opposite = false, fixed = true;
@@ -261,27 +269,31 @@ TEST(OracleFrames, ModerateRangeShortcutHoldsAtItsEnds) {
 }
 
 // The memo computes an edge's exact sign once, gives the reversed edge its negation, and
-// past its capacity computes each sign again (never a wrong one).
+// keeps the newest kCapacity edges: an older one is computed again (never a wrong sign).
 TEST(OracleFrames, EdgeSignMemoComputesAnEdgeOnceAndNegatesItReversed) {
-  constexpr int kEdges = oracle::EdgeSignMemo::kCapacity + 8;
+  constexpr int kCapacity = oracle::EdgeSignMemo::kCapacity, kOld = 8, kEdges = kCapacity + kOld;
   std::vector<oracle::VertexFrame> frames(kEdges + 1);
   oracle::EdgeSignMemo memo;
   int calls = 0;
   const auto sign_of_edge = [](int i) { return i % 3 - 1; };
-  for (int i = 0; i < kEdges; ++i) {
-    const auto exact = [&] { return ++calls, sign_of_edge(i); };
-    EXPECT_EQ(memo.sign(&frames[std::size_t(i)], &frames[std::size_t(i) + 1], exact), sign_of_edge(i));
+  const auto edge = [&](int i, bool reversed, int computed) {
+    const auto exact = [&] { return ++calls, computed; };
+    const oracle::VertexFrame *a = &frames[std::size_t(i)], *b = &frames[std::size_t(i) + 1];
+    return reversed ? memo.sign(b, a, exact) : memo.sign(a, b, exact);
+  };
+  for (int i = 0; i < kEdges; ++i) EXPECT_EQ(edge(i, false, sign_of_edge(i)), sign_of_edge(i));
+  EXPECT_EQ(calls, kEdges);
+  // The newest kCapacity, either way round: kept (a computation would give 7).
+  for (int i = kOld; i < kEdges; ++i) {
+    EXPECT_EQ(edge(i, true, 7), -sign_of_edge(i)) << i;
+    EXPECT_EQ(edge(i, false, 7), sign_of_edge(i)) << i;
   }
   EXPECT_EQ(calls, kEdges);
-  for (int i = 0; i < kEdges; ++i) {
-    const auto exact = [&] { return ++calls, -sign_of_edge(i); };
-    EXPECT_EQ(memo.sign(&frames[std::size_t(i) + 1], &frames[std::size_t(i)], exact), -sign_of_edge(i)) << i;
-    EXPECT_EQ(memo.sign(&frames[std::size_t(i)], &frames[std::size_t(i) + 1], [&] { return ++calls, sign_of_edge(i); }),
-              sign_of_edge(i))
-        << i;
-  }
-  // The edges past the capacity were computed again, both ways.
-  EXPECT_EQ(calls, kEdges + 2 * (kEdges - oracle::EdgeSignMemo::kCapacity));
+  // The oldest were let go: computed again, each once, and kept again.
+  for (int i = 0; i < kOld; ++i) EXPECT_EQ(edge(i, true, -sign_of_edge(i)), -sign_of_edge(i)) << i;
+  EXPECT_EQ(calls, kEdges + kOld);
+  for (int i = 0; i < kOld; ++i) EXPECT_EQ(edge(i, false, 7), sign_of_edge(i)) << i;
+  EXPECT_EQ(calls, kEdges + kOld);
 }
 
 // Each stage is checked exactly on its own: a ray stage, a vertex stage or a triangle stage

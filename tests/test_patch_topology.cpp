@@ -24,8 +24,8 @@ Bits bits_of(const Vec3f& v) {
   return {std::bit_cast<std::uint32_t>(v[0]), std::bit_cast<std::uint32_t>(v[1]), std::bit_cast<std::uint32_t>(v[2])};
 }
 
-// The topology by definition: ids in order of first use, pairs of uses of proper edges
-// by different triangles.
+// The topology by definition: ids in order of first use (each id's first corner kept),
+// pairs of uses of proper edges by different triangles.
 PatchTopology reference(const std::vector<Triangle>& tris, const std::vector<char>& include) {
   PatchTopology p;
   const std::size_t n = tris.size();
@@ -37,7 +37,10 @@ PatchTopology reference(const std::vector<Triangle>& tris, const std::vector<cha
     if (!included(t)) continue;
     for (int c = 0; c < 3; ++c) {
       const auto [it, added] = vertex.try_emplace(bits_of(tris[t][c]), int(vertex.size()));
-      if (added) p.vertex_use.push_back(0);
+      if (added) {
+        p.vertex_use.push_back(0);
+        p.vertex_corner.push_back(int(3 * t) + c);
+      }
       p.vertex_id[t][std::size_t(c)] = it->second;
       ++p.vertex_use[std::size_t(it->second)];
     }
@@ -89,6 +92,7 @@ void expect_same(const PatchTopology& got, const PatchTopology& want) {
   EXPECT_EQ(got.edge_id, want.edge_id);
   EXPECT_EQ(got.edge_use, want.edge_use);
   EXPECT_EQ(got.vertex_use, want.vertex_use);
+  EXPECT_EQ(got.vertex_corner, want.vertex_corner);
   EXPECT_EQ(got.edge_slots, want.edge_slots);
   auto sorted = [](std::vector<std::array<int, 2>> v) {
     std::sort(v.begin(), v.end());

@@ -11,7 +11,7 @@ void CaseFacts::classify(const Case& c, oracle::Stats& stats) {
   oracle_size_ = c.triangles.size();
   if (oracle_.size() < oracle_size_) oracle_.resize(oracle_size_);
   const PatchTopology& p = context_.all;
-  const oracle::PatchIds ids{p.vertex_id, int(p.vertex_use.size())};
+  const oracle::PatchIds ids{p.vertex_id, int(p.vertex_use.size()), p.vertex_corner};
   oracle::classify_each(c.ray, c.triangles, ids, results(), stats);
 }
 

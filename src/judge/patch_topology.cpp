@@ -165,6 +165,7 @@ void analyze(std::span<const Triangle> tris, std::span<const char> include, Patc
   p.edge_id.assign(n, {-1, -1, -1});
   p.edge_use.clear();
   p.vertex_use.clear();
+  p.vertex_corner.clear();
   p.edge_slots.clear();
   std::size_t corners = 0;
   for (std::size_t t = 0; t < n; ++t) corners += included(t) ? 3 : 0;
@@ -175,7 +176,10 @@ void analyze(std::span<const Triangle> tris, std::span<const char> include, Patc
     for (int c = 0; c < 3; ++c) {
       bool added = false;
       const int id = scratch.vertices.find_or_add(key_of(tris[t][c]), added);
-      if (added) p.vertex_use.push_back(0);
+      if (added) {
+        p.vertex_use.push_back(0);
+        p.vertex_corner.push_back(int(3 * t + std::size_t(c)));
+      }
       p.vertex_id[t][c] = id;
       ++p.vertex_use[std::size_t(id)];
     }
@@ -237,6 +241,8 @@ void restrict_patch(const PatchTopology& all, std::span<const char> include, Pat
   p.vertex_id.assign(n, {-1, -1, -1});
   p.edge_id.assign(n, {-1, -1, -1});
   p.vertex_use.assign(all.vertex_use.size(), 0);
+  // A vertex's corner holds its bits whether or not its triangle is included.
+  p.vertex_corner = all.vertex_corner;
   p.edge_use.assign(all.edge_use.size(), 0);
   p.edge_slots.assign(all.edge_slots.size(), {-1, -1});
   for (std::size_t t = 0; t < n; ++t) {

@@ -18,6 +18,7 @@ struct PatchTopology {
   std::vector<std::array<int, 3>> edge_id;    // per triangle, per edge (-1: excluded)
   std::vector<int> edge_use;                  // triangles using each edge
   std::vector<int> vertex_use;                // corners at each vertex
+  std::vector<int> vertex_corner;             // the first corner (3 * triangle + c) of each vertex
   // For each edge, the first two slots (in slot order) that use it; -1 when fewer.
   std::vector<std::array<int, 2>> edge_slots;
   // The shared-edge matching: every pair of uses {a, b} (a < b) of one proper edge by two
