@@ -129,9 +129,10 @@ namespace {
 // triangles), else from the last corner of each id.
 void vertex_positions(std::span<const Triangle> tris, const PatchIds& ids, const Vec3f** where) {
   if (!ids.corner.empty()) {
+    // In 32 bits (a corner is an int): the division by 3 is then one multiplication.
     for (std::size_t id = 0; id < std::size_t(ids.vertices); ++id) {
-      const std::size_t c = std::size_t(ids.corner[id]);
-      where[id] = &tris[c / 3][c % 3];
+      const std::uint32_t c = std::uint32_t(ids.corner[id]), t = c / 3u;
+      where[id] = &tris[t][int(c - 3u * t)];
     }
     return;
   }
