@@ -129,8 +129,8 @@ WTCHECK_AVX2 void screen_points(const RayConstants& c, const int axis[3], const 
   const F4 px = (f[0] - c.of[0]) - tiny_mul(splat<F4>(c.premise.Sx), Zf, tiny);
   const F4 py = (f[1] - c.of[1]) - tiny_mul(splat<F4>(c.premise.Sy), Zf, tiny);
   const F4 pz = tiny_mul(splat<F4>(c.premise.Sz), Zf, tiny);
-  // The offsets' exactness, and the scales. TwoSum decides only a lane the scales leave
-  // (`close` or TwoSum), so it runs only where a lane is not close.
+  // The offsets' exactness, and the scales. A lane's offset is exact where its scales are
+  // close or else by TwoSum, which therefore runs only for a group with a lane not close.
   I4 close = I4{} - 1;
   for (int k = 0; k < 3; ++k) {
     const I4 s = scale(f[k]);
