@@ -124,11 +124,11 @@ void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<Pai
 
 namespace {
 
-// Each vertex id's position in `tris` into `where`: from the ids' corners where given
-// (fewer than the triangles' corners: a closed mesh has about half as many vertices as
-// triangles), else from the last corner of each id.
+// Each vertex id's position in `tris` into `where`: from the ids' corners where there is
+// one per id (fewer than the triangles' corners: a closed mesh has about half as many
+// vertices as triangles), else from the last corner of each id.
 void vertex_positions(std::span<const Triangle> tris, const PatchIds& ids, const Vec3f** where) {
-  if (!ids.corner.empty()) {
+  if (ids.corner.size() == std::size_t(ids.vertices)) {
     // In 32 bits (a corner is an int): the division by 3 is then one multiplication.
     for (std::size_t id = 0; id < std::size_t(ids.vertices); ++id) {
       const std::uint32_t c = std::uint32_t(ids.corner[id]), t = c / 3u;

@@ -102,8 +102,9 @@ PairResult classify(const Ray& ray, const Triangle& tri, const RayFrame& frame, 
 void classify_each(const Ray& ray, std::span<const Triangle> tris, std::span<PairResult> out, Stats& stats);
 // A patch's vertices already identified, as a patch topology identifies them:
 // `vertex[i][c]` is corner c of triangle i, equal bits share an id, and ids run from 0
-// to `vertices - 1`. `corner`, where given, names a corner of each id (3 * triangle + c;
-// a patch topology's first uses), so that no triangle is visited to find the vertices.
+// to `vertices - 1`. `corner`, where it has an entry per id, names a corner of each id
+// (3 * triangle + c; a patch topology's first uses), so that no triangle is visited to
+// find the vertices.
 struct PatchIds {
   std::span<const std::array<int, 3>> vertex;
   int vertices = 0;
