@@ -151,14 +151,19 @@ inline int cross2_tied(double ax, double ay, double bx, double by) {
   if (m.span() <= 62) return sign_of(__int128(m.v[0]) * m.v[3] - __int128(m.v[1]) * m.v[2]);
   return cross2_expansion(ax, ay, bx, by);
 }
-// sign(ax * by - ay * bx). Rounding is monotonic, so where the rounded products differ
+// sign(ax * by - ay * bx), every input in range (the caller's check, of these alone or of
+// many inputs at once). Rounding is monotonic, so where the rounded products differ
 // (neither underflows nor overflows in range), the exact ones differ the same way: only a
 // tie takes the exact step.
-inline std::optional<int> cross2(double ax, double ay, double bx, double by) {
-  if (!in_range(ax) || !in_range(ay) || !in_range(bx) || !in_range(by)) return std::nullopt;
+inline int cross2_in_range(double ax, double ay, double bx, double by) {
   const double p = ax * by, q = ay * bx;
   if (p != q) return p > q ? 1 : -1;
   return cross2_tied(ax, ay, bx, by);
+}
+// The same, checking the range: `nullopt` outside it.
+inline std::optional<int> cross2(double ax, double ay, double bx, double by) {
+  if (!in_range(ax) || !in_range(ay) || !in_range(bx) || !in_range(by)) return std::nullopt;
+  return cross2_in_range(ax, ay, bx, by);
 }
 
 // sign(ax * bx + ay * by).
@@ -170,6 +175,10 @@ inline bool det3_in_range(const double a[3], const double b[3], const double c[3
   for (int k = 0; k < 3; ++k) in &= in_range(a[k]) & in_range(b[k]) & in_range(c[k]);
   return in;
 }
+// Whether every input of det[a, b, c] is in range where b and c are differences of two
+// finite floats, exact in double: each of those is 0 or a multiple of 2^-149 (the last bit
+// of a subnormal float) below 2^129 in magnitude, always in range, so only a is checked.
+inline bool differences_in_range(const double a[3]) { return in_range(a[0]) & in_range(a[1]) & in_range(a[2]); }
 // The filter's sign of det[a, b, c], inputs in range; `nullopt` where it cannot decide.
 inline std::optional<int> det3_filtered(const double a[3], const double b[3], const double c[3]) {
   double value = 0.0, magnitude = 0.0;

@@ -39,11 +39,23 @@ constexpr std::string_view kNames[kCategoryCount] = {
 
 int sgn(CGAL::Orientation o) { return int(o); }
 
-// sign det[a, b, c]: oracle/exact_det.h, or CGAL's predicate on (0, a, b, c) outside its range.
-int sign_det3(const double a[3], const double b[3], const double c[3]) {
-  if (const std::optional<int> s = exact_det::det3(a, b, c)) return *s;
+// sign det[a, b, c] by CGAL's predicate on (0, a, b, c): for inputs outside the range of
+// oracle/exact_det.h.
+int sign_det3_cgal(const double a[3], const double b[3], const double c[3]) {
   const P3 O(0, 0, 0);
   return sgn(CGAL::orientation(O, P3(a[0], a[1], a[2]), P3(b[0], b[1], b[2]), P3(c[0], c[1], c[2])));
+}
+// sign det[a, b, c] where b and c are differences of two finite floats, exact in double:
+// oracle/exact_det.h's stages, whose range only a can leave (differences_in_range), else
+// CGAL's predicate. The stages are called one by one, not through exact_det::det3: an
+// optional passed on from one inlined call to the next went through the stack, and its
+// wide reload of two narrow stores stalled on store forwarding.
+int sign_det3_differences(const double a[3], const double b[3], const double c[3]) {
+  if (exact_det::differences_in_range(a)) {
+    if (const std::optional<int> s = exact_det::det3_filtered(a, b, c)) return *s;
+    return exact_det::det3_unfiltered(a, b, c);
+  }
+  return sign_det3_cgal(a, b, c);
 }
 
 // sign(a.x b.y - a.y b.x) and sign(a . b): oracle/exact_det.h, or CGAL's predicates.
@@ -118,7 +130,7 @@ bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* cons
       e1[k] = double(tri[1][k]) - double(tri[0][k]);
       e2[k] = double(tri[2][k]) - double(tri[0][k]);
     }
-    s.dn = sign_det3(D, e1, e2);
+    s.dn = sign_det3_differences(D, e1, e2);
   }
   s.degenerate = s.dn == 0 && CGAL::collinear(P3(tri[0][0], tri[0][1], tri[0][2]),
                                               P3(tri[1][0], tri[1][1], tri[1][2]),
@@ -126,6 +138,7 @@ bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* cons
   // The vertices minus the origin, exact (offset_exact).
   double off[3][3];
   vertex_offsets(ray, tri, off);
+  const bool d_in_range = exact_det::differences_in_range(D);
   // The edge opposite vertex k runs between the other two (U: C to B).
   constexpr int kEnds[3][2] = {{2, 1}, {0, 2}, {1, 0}};
   for (int k = 0; k < 3; ++k) {
@@ -135,14 +148,14 @@ bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* cons
     }
     const int a = kEnds[k][0], b = kEnds[k][1];
     if (!memo) {
-      s.e[k] = sign_det3(D, off[a], off[b]);
+      s.e[k] = sign_det3_differences(D, off[a], off[b]);
       continue;
     }
     // In a patch: where the filter cannot decide, an end the ray's line goes through (a
     // ray exactly through a shared vertex) makes the sign 0 without the exact step:
     // det[D, a - o, b - o] = 0 when a - o is parallel to D.
     s.e[k] = memo->sign(v[a], v[b], [&] {
-      if (!exact_det::det3_in_range(D, off[a], off[b])) return sign_det3(D, off[a], off[b]);
+      if (!d_in_range) return sign_det3_cgal(D, off[a], off[b]);
       if (const std::optional<int> f = exact_det::det3_filtered(D, off[a], off[b])) return *f;
       const auto through = [&](int i) {
         return memo->on_line(v[i], [&] { return exact_det::parallel(D, off[i]).value_or(false); });
@@ -156,7 +169,7 @@ bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* cons
 // sign(a . n) = sign det[A - o, B - o, C - o]: an exact predicate on the input points.
 int sign_an(const Ray& ray, const Triangle& tri) {
   double off[3][3];
-  if (vertex_offsets(ray, tri, off)) return sign_det3(off[0], off[1], off[2]);
+  if (vertex_offsets(ray, tri, off)) return sign_det3_differences(off[0], off[1], off[2]);
   return sgn(CGAL::orientation(P3(ray.org[0], ray.org[1], ray.org[2]), P3(tri[0][0], tri[0][1], tri[0][2]),
                                P3(tri[1][0], tri[1][1], tri[1][2]), P3(tri[2][0], tri[2][1], tri[2][2])));
 }
@@ -229,14 +242,24 @@ bool origin_outside_boxes_hull(const BandVertex* const v[3]) {
       for (double y : ys) pts[n++] = P2(x, y);
   }
   if (lo[0] > 0 || hi[0] < 0 || lo[1] > 0 || hi[1] < 0) return true;
-  // (A corner at the origin is in its box: decided above.)
+  // (A corner at the origin is in its box: decided above.) The corners' range is checked
+  // once for every predicate below (a dot product's inputs are a cross product's, one
+  // negated).
+  bool in_range = true;
+  for (int j = 0; j < n; ++j) in_range &= exact_det::in_range(pts[j].x()) & exact_det::in_range(pts[j].y());
+  const auto cross = [in_range](const P2& a, const P2& b) {
+    return in_range ? exact_det::cross2_in_range(a.x(), a.y(), b.x(), b.y()) : sign_cross2(a, b);
+  };
+  const auto dot = [in_range](const P2& a, const P2& b) {
+    return in_range ? exact_det::cross2_in_range(a.x(), a.y(), -b.y(), b.x()) : sign_dot2(a, b);
+  };
   int e = 0;
   for (int j = 1; j < n; ++j)
-    if (sign_cross2(pts[e], pts[j]) < 0) e = j;
+    if (cross(pts[e], pts[j]) < 0) e = j;
   for (int j = 0; j < n; ++j) {
-    const int o = sign_cross2(pts[e], pts[j]);
+    const int o = cross(pts[e], pts[j]);
     if (o < 0) return false;
-    if (o == 0 && sign_dot2(pts[e], pts[j]) < 0) return false;
+    if (o == 0 && dot(pts[e], pts[j]) < 0) return false;
   }
   return true;
 }
