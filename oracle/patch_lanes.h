@@ -180,36 +180,37 @@ WTCHECK_AVX2 PointLanes point_lanes(const ScreenPoint* const q[4]) {
 
 // The screen's decision on four triangles, lane i from corner points `v[c][i]`: bit i of
 // `applies` where fixed_opposite_signs holds on the screened edges (the pair's plainness
-// besides its vertices' is the caller's), and each sign as a positive and a negative bit.
+// besides its vertices' is the caller's), and each lane's positive signs as the index of
+// its result. Both are made in the lanes, with one mask moved out of them.
 struct Decision {
   unsigned applies = 0;
-  unsigned pos[3] = {}, neg[3] = {};
-  unsigned det_pos = 0, det_neg = 0;
-  // Lane l's signs as the index of kOppositeMiss (below), for a lane the screen decided:
-  // the four masks side by side, four bits apart, and lane l's bits (at l, l + 4, l + 8,
-  // l + 12) brought to bits 9 to 12 by one multiplication, whose partial products never
-  // share a bit.
-  unsigned sign_pattern(unsigned l) const {
-    const unsigned w = pos[0] | pos[1] << 4 | pos[2] << 8 | det_pos << 12;
-    return (((w >> l) & 0x1111u) * 0x249u >> 9) & 0xfu;
-  }
+  // Lane l's index of kOppositeMiss (below): bit k where edge k is positive (k < 3), bit 3
+  // where the determinant is. Meaningful for a lane the screen decided, whose signs are
+  // all fixed (a sign not positive is then negative).
+  std::int64_t pattern[4] = {};
+  unsigned sign_pattern(unsigned l) const { return unsigned(pattern[l]); }
 };
 WTCHECK_AVX2 unsigned lane_bits(const lanes::MD4& m) { return unsigned(__builtin_ia32_movmskpd256(D4(m))); }
 WTCHECK_AVX2 Decision screen_triangles(const ScreenPoint* const v[3][4]) {
+  using lanes::MD4;
   const PointLanes a = point_lanes(v[0]), b = point_lanes(v[1]), c = point_lanes(v[2]);
   // Edge k runs from vertex k + 2 to vertex k + 1 (screen_opposite_miss's order).
   const EncOf<D4> e[3] = {screen_cross(c.x, c.y, c.s, b.x, b.y, b.s), screen_cross(a.x, a.y, a.s, c.x, c.y, c.s),
                           screen_cross(b.x, b.y, b.s, a.x, a.y, a.s)};
-  Decision d;
+  MD4 pos[3], neg[3];
   for (int k = 0; k < 3; ++k) {
-    d.pos[k] = lane_bits(e[k].m - e[k].r > 0.0);
-    d.neg[k] = lane_bits(e[k].m + e[k].r < 0.0);
+    pos[k] = e[k].m - e[k].r > 0.0;
+    neg[k] = e[k].m + e[k].r < 0.0;
   }
   const EncOf<D4> det = band_det(e);
-  d.det_pos = lane_bits(det.m - det.r > 0.0);
-  d.det_neg = lane_bits(det.m + det.r < 0.0);
-  d.applies = (d.pos[0] | d.pos[1] | d.pos[2]) & (d.neg[0] | d.neg[1] | d.neg[2]) & (d.pos[0] | d.neg[0]) &
-              (d.pos[1] | d.neg[1]) & (d.pos[2] | d.neg[2]) & (d.det_pos | d.det_neg);
+  const MD4 det_pos = det.m - det.r > 0.0, det_neg = det.m + det.r < 0.0;
+  const MD4 applies = (pos[0] | pos[1] | pos[2]) & (neg[0] | neg[1] | neg[2]) & (pos[0] | neg[0]) &
+                      (pos[1] | neg[1]) & (pos[2] | neg[2]) & (det_pos | det_neg);
+  Decision d;
+  d.applies = lane_bits(applies);
+  // A mask's lane is all ones where its comparison holds.
+  const MD4 pattern = (pos[0] & 1) | (pos[1] & 2) | (pos[2] & 4) | (det_pos & 8);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(d.pattern), __m256i(pattern));
   return d;
 }
 

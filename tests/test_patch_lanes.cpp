@@ -118,9 +118,12 @@ TEST(PatchLanes, ScreenPointsAreTheScalarScreenVertices) {
       not_plain += l < lanes;
       continue;
     }
+    // The result's index: bit k where edge k is positive, bit 3 where the determinant is.
+    const unsigned pattern = d.sign_pattern(unsigned(l));
     for (int k = 0; k < 3; ++k)
-      if (int((d.pos[k] >> l) & 1u) - int((d.neg[k] >> l) & 1u) != s[k]) return "edge " + std::to_string(k) + lane;
-    if (int((d.det_pos >> l) & 1u) - int((d.det_neg >> l) & 1u) != det) return "the determinant" + lane;
+      if (((pattern >> k) & 1u) != unsigned(s[k] > 0)) return "edge " + std::to_string(k) + lane;
+    if (((pattern >> 3) & 1u) != unsigned(det > 0)) return "the determinant" + lane;
+    if (pattern > 15u) return "the index" + lane;
   }
   return "";
 }
@@ -151,23 +154,6 @@ TEST(PatchLanes, ScreenedTrianglesAreTheScalarScreen) {
     ASSERT_EQ(screened_triangles_differ(ray, tris, 1, decided, not_plain), "") << "special pair " << n;
   });
   EXPECT_GT(not_plain - generator_not_plain, 5000u);  // many special pairs have a vertex that is not plain
-}
-
-// The index of a decided lane's result, on every combination of four masks: bit k is
-// lane l's bit of edge k's positive mask, bit 3 its bit of the determinant's.
-TEST(PatchLanes, SignPatternIsEachLanesBits) {
-  for (unsigned w = 0; w < (1u << 16); ++w) {
-    pl::Decision d;
-    d.pos[0] = w & 0xfu;
-    d.pos[1] = (w >> 4) & 0xfu;
-    d.pos[2] = (w >> 8) & 0xfu;
-    d.det_pos = (w >> 12) & 0xfu;
-    for (unsigned l = 0; l < 4; ++l) {
-      const unsigned expected = ((d.pos[0] >> l) & 1u) | ((d.pos[1] >> l) & 1u) << 1 | ((d.pos[2] >> l) & 1u) << 2 |
-                                ((d.det_pos >> l) & 1u) << 3;
-      ASSERT_EQ(d.sign_pattern(l), expected) << "masks " << w << " lane " << l;
-    }
-  }
 }
 
 // A patch of nine triangles around the pair's vertex 0 (a fan), its rim from the pair's
