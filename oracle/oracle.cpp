@@ -111,21 +111,21 @@ bool signs_from_band(const Band& band, Signs& s) {
   return true;
 }
 
-// Filtered predicates on exact double points; false when some difference is inexact
-// (a vertex minus the origin, or B - A or C - A: `edges_exact`). A sign the band already
-// fixes is taken from it: the band's enclosures contain the unperturbed sheared values,
-// whose signs are those of the world-space predicates (U = |1/Dz| det[d, c, b], and
-// U + V + W = -|1/Dz| d.n). Only undecided signs cost an exact predicate, and only they
-// need the differences themselves.
-bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* const v[3], bool edges_exact,
-                    const Band& band, Signs& s, EdgeSignMemo* memo) {
-  if (!v[0]->offset_exact || !v[1]->offset_exact || !v[2]->offset_exact || !edges_exact) return false;
-  if (signs_from_band(band, s)) return true;
+// The signs from filtered predicates on exact double points, for a pair whose vertices minus
+// the origin and B - A, C - A are exact in double. A sign the band already fixes is taken
+// from it: the band's enclosures contain the unperturbed sheared values, whose signs are
+// those of the world-space predicates (U = |1/Dz| det[d, c, b], and U + V + W =
+// -|1/Dz| d.n). Only undecided signs cost an exact predicate, and only they need the
+// differences themselves. `memo`, where given, shares edge signs between the triangles of
+// a patch by the vertices' frames `v` (which only it reads).
+void signs_of_exact_differences(const Ray& ray, const Triangle& tri, const VertexFrame* const v[3], const Band& band,
+                                Signs& s, EdgeSignMemo* memo) {
+  if (signs_from_band(band, s)) return;
   const double D[3] = {ray.dir[0], ray.dir[1], ray.dir[2]};
   if (band.det_sign != 0) {
     s.dn = -band.det_sign;
   } else {
-    double e1[3], e2[3];  // exact (edges_exact)
+    double e1[3], e2[3];  // exact
     for (int k = 0; k < 3; ++k) {
       e1[k] = double(tri[1][k]) - double(tri[0][k]);
       e2[k] = double(tri[2][k]) - double(tri[0][k]);
@@ -135,7 +135,7 @@ bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* cons
   s.degenerate = s.dn == 0 && CGAL::collinear(P3(tri[0][0], tri[0][1], tri[0][2]),
                                               P3(tri[1][0], tri[1][1], tri[1][2]),
                                               P3(tri[2][0], tri[2][1], tri[2][2]));
-  // The vertices minus the origin, exact (offset_exact).
+  // The vertices minus the origin, exact.
   double off[3][3];
   vertex_offsets(ray, tri, off);
   const bool d_in_range = exact_det::differences_in_range(D);
@@ -163,6 +163,15 @@ bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* cons
       return through(a) || through(b) ? 0 : exact_det::det3_unfiltered(D, off[a], off[b]);
     });
   }
+}
+
+// The same from the frames, checking the differences first: false, with `s` untouched,
+// when some difference is inexact (a vertex minus the origin, or B - A or C - A:
+// `edges_exact`).
+bool signs_filtered(const Ray& ray, const Triangle& tri, const VertexFrame* const v[3], bool edges_exact,
+                    const Band& band, Signs& s, EdgeSignMemo* memo) {
+  if (!v[0]->offset_exact || !v[1]->offset_exact || !v[2]->offset_exact || !edges_exact) return false;
+  signs_of_exact_differences(ray, tri, v, band, s, memo);
   return true;
 }
 
@@ -472,26 +481,25 @@ bool robust_opposite_miss(const RayFrame& frame, const VertexFrame* const v[3], 
                    : decide(ray, tri, frame, pv, e, exact, stats, nullptr);
 }
 
-// A plain pair whose band fixes its three edge signs and its determinant's (a robust hit,
-// mostly), decided without frames: a plain pair is inside the paper's premise by its
-// moderate-range shortcut (paper_premise), its differences are exact, and its signs are
-// the band's (signs_filtered), so this is classify_general without the replay.
-[[gnu::noinline]] PairResult classify_fixed(const Ray& ray, const Triangle& tri, const BandVertex b[3],
+// A plain pair the shortcut leaves, decided without frames: a plain pair is inside the
+// paper's premise by its moderate-range shortcut (paper_premise) and its differences are
+// exact, so this is classify_general without the replay, its signs the band's where it
+// fixes them (a robust hit, mostly) and exact predicates on the differences elsewhere.
+[[gnu::noinline]] PairResult classify_plain(const Ray& ray, const Triangle& tri, const BandVertex b[3],
                                             const Enc e[3], Stats& stats) {
   ++stats.pairs;
   const BandVertex* const bv[3] = {&b[0], &b[1], &b[2]};
   const Band band = compute_band(ray, bv, e, true);
   Signs s;
-  [[maybe_unused]] const bool fixed = signs_from_band(band, s);
-  assert(fixed);  // the same enclosures fixed them in the caller
+  signs_of_exact_differences(ray, tri, nullptr, band, s, nullptr);
   return decide_from_band(ray, tri, bv, Premise{}, band, s, true, stats);
 }
 
 // A lone pair once its band is made (`e` its edges, `moderate` whether its nine boxes are,
-// `boxes()` the boxes themselves, made only off the shortcut): where the band fixes every
-// sign and the inputs and the boxes show the pair plain (`lone_pair_plain`), the shortcut
-// or the decision without frames; else the decision from whole frames, which tries the
-// shortcut again from the replay where the signs allow it.
+// `boxes()` the boxes themselves, made only off the shortcut): where the inputs and the
+// boxes show the pair plain (`lone_pair_plain`), the shortcut or the decision without
+// frames; else the decision from whole frames, which tries the shortcut again from the
+// replay where the signs allow it.
 template <class Boxes>
 [[gnu::always_inline]] inline PairResult lone_pair(const Ray& ray, const Triangle& tri, const ShearAxes& ax,
                                                    const BandRay& s, const Enc e[3], bool moderate,
@@ -503,8 +511,8 @@ template <class Boxes>
     return opposite_miss_result(sign, det);
   }
   const std::array<BandVertex, 3> v = boxes();
+  if (plain) return classify_plain(ray, tri, v.data(), e, stats);
   const bool fixed = (sign[0] != 0) & (sign[1] != 0) & (sign[2] != 0) & (det != 0);
-  if (plain & fixed) return classify_fixed(ray, tri, v.data(), e, stats);
   const bool opposite = ((sign[0] > 0) | (sign[1] > 0) | (sign[2] > 0)) & ((sign[0] < 0) | (sign[1] < 0) | (sign[2] < 0));
   return classify_framed(ray, tri, ax, s, v.data(), e, !(fixed & opposite), stats);
 }
