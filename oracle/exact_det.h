@@ -208,11 +208,18 @@ inline int det3_unfiltered(const double a[3], const double b[3], const double c[
   return det3_expansion(a, b, c);
 }
 
-// sign det[a, b, c] (rows a, b, c) = sign a . (b x c).
+// sign det[a, b, c] (rows a, b, c) = sign a . (b x c), inputs in range (the caller's
+// check): the filter, then the exact step. An int, not an optional: an optional passed on
+// from one inlined call to the next went through the stack, and its wide reload of two
+// narrow stores stalled on store forwarding.
+inline int det3_in_range_sign(const double a[3], const double b[3], const double c[3]) {
+  if (const std::optional<int> s = det3_filtered(a, b, c)) return *s;
+  return det3_unfiltered(a, b, c);
+}
+// The same, checking the range: `nullopt` outside it.
 inline std::optional<int> det3(const double a[3], const double b[3], const double c[3]) {
   if (!det3_in_range(a, b, c)) return std::nullopt;
-  if (const std::optional<int> s = det3_filtered(a, b, c)) return s;
-  return det3_unfiltered(a, b, c);
+  return det3_in_range_sign(a, b, c);
 }
 
 // Whether a and b are parallel (a x b = 0 exactly; a zero vector is parallel to every

@@ -46,15 +46,10 @@ int sign_det3_cgal(const double a[3], const double b[3], const double c[3]) {
   return sgn(CGAL::orientation(O, P3(a[0], a[1], a[2]), P3(b[0], b[1], b[2]), P3(c[0], c[1], c[2])));
 }
 // sign det[a, b, c] where b and c are differences of two finite floats, exact in double:
-// oracle/exact_det.h's stages, whose range only a can leave (differences_in_range), else
-// CGAL's predicate. The stages are called one by one, not through exact_det::det3: an
-// optional passed on from one inlined call to the next went through the stack, and its
-// wide reload of two narrow stores stalled on store forwarding.
+// oracle/exact_det.h, whose range only a can leave (differences_in_range), else CGAL's
+// predicate.
 int sign_det3_differences(const double a[3], const double b[3], const double c[3]) {
-  if (exact_det::differences_in_range(a)) {
-    if (const std::optional<int> s = exact_det::det3_filtered(a, b, c)) return *s;
-    return exact_det::det3_unfiltered(a, b, c);
-  }
+  if (exact_det::differences_in_range(a)) return exact_det::det3_in_range_sign(a, b, c);
   return sign_det3_cgal(a, b, c);
 }
 
