@@ -74,8 +74,11 @@ int run(const ReplayOptions& o) {
   }
   // A case cut from a scene also replays the traversal over its saved leaves.
   const auto kind = c.scene ? traversal_from_string(c.scene->traversal) : std::nullopt;
-  const auto effect = c.scene ? effect_from_string(c.scene->effect) : std::nullopt;
-  if (c.scene && !effect) throw InputError(o.file, "scene.effect", "unknown effect " + quote_input(c.scene->effect));
+  std::optional<EffectKind> effect;
+  if (c.scene) {
+    effect = effect_from_string(c.scene->effect);
+    if (!effect) throw InputError(o.file, "scene.effect", "unknown effect " + quote_input(c.scene->effect));
+  }
   // A hit_parity case needs every hit on the whole scene (its side comes from the whole
   // mesh), a secondary_visibility case its primary ray first: they replay there only.
   const bool leaf_replay = kind && *effect != EffectKind::hit_parity && *effect != EffectKind::secondary_visibility;
