@@ -81,7 +81,9 @@ std::string paper_table(const ReportDoc<PaperTable>& d) {
     md += "| " + md_cell(k) + " |";
     for (const PaperTableCell& c : cells) {
       const PaperTableRow* r = find_config(c, k);
-      md += " " + (r ? group_digits(r->leaks) + (r->paper.empty() ? "" : " [" + md_cell(r->paper) + "]") : "-") + " |";
+      md += ' ';
+      md += r ? group_digits(r->leaks) + (r->paper.empty() ? "" : " [" + md_cell(r->paper) + "]") : "-";
+      md += " |";
     }
     md += "\n";
   }

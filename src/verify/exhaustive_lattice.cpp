@@ -298,7 +298,9 @@ GridCounts count_grid(const GridSpec& s, const std::vector<PatchKey>& keys) {
 }
 
 std::string vec_str(const IVec& v) {
-  return "(" + std::to_string(v[0]) + "," + std::to_string(v[1]) + "," + std::to_string(v[2]) + ")";
+  std::string s = "(";
+  s += std::to_string(v[0]) + "," + std::to_string(v[1]) + "," + std::to_string(v[2]) + ")";
+  return s;
 }
 
 std::string describe_grid(ExhaustiveGrid g, const GridSpec& s, const GridCounts& c) {
