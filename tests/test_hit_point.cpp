@@ -27,8 +27,9 @@ TEST(HitPointBound, HoldsExactlyOnEveryHitAndTheControlWithoutTheTTermFails) {
     // The check can fail: the halved box misses p* on some hits, and so does the box without
     // t's error wherever t is computed in float.
     EXPECT_GT(c.data.at("half_box_violations").get<std::uint64_t>(), 0u) << c.result;
-    if (c.id != "hit_point_bound/moller_trumbore_double")
+    if (c.id != "hit_point_bound/moller_trumbore_double") {
       EXPECT_GT(c.data.at("control_violations").get<std::uint64_t>(), 0u) << c.result;
+    }
     EXPECT_LE(c.data.at("max_ratio").get<double>(), 1.0);
     EXPECT_GT(c.data.at("max_ratio").get<double>(), 0.0);
     EXPECT_EQ(to_string(c.status), "holds");
