@@ -139,7 +139,8 @@ struct Expansion {
 
 // Relative error of a short sum of products evaluated in double, generously: a sum of k
 // products errs by at most gamma(k + 1) of the sum of their magnitudes (u = 2^-53); 2^-48
-// covers k <= 6 with room for the rounding of the bound itself.
+// covers k <= 6 with room for the rounding of the bound itself (for det3_filter_terms,
+// Gappa proves 28u of the computed magnitude).
 constexpr double kFilter = 0x1p-48;
 
 inline int sign_of(double value, double bound) { return value > bound ? 1 : value < -bound ? -1 : 0; }
@@ -179,16 +180,26 @@ inline bool det3_in_range(const double a[3], const double b[3], const double c[3
 // finite floats, exact in double: each of those is 0 or a multiple of 2^-149 (the last bit
 // of a subnormal float) below 2^129 in magnitude, always in range, so only a is checked.
 inline bool differences_in_range(const double a[3]) { return in_range(a[0]) & in_range(a[1]) & in_range(a[2]); }
-// The filter's sign of det[a, b, c], inputs in range; `nullopt` where it cannot decide.
-inline std::optional<int> det3_filtered(const double a[3], const double b[3], const double c[3]) {
+// The filter's double value of det[a, b, c] and the magnitude that bounds its error:
+// |value - det| <= 2^-48 magnitude for inputs in range (src/verify/gappa/det3_filter.g
+// proves it, with 28u in place of 2^-48 = 32u).
+struct FilterTerms {
   double value = 0.0, magnitude = 0.0;
+};
+inline FilterTerms det3_filter_terms(const double a[3], const double b[3], const double c[3]) {
+  FilterTerms f;
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3, k = (i + 2) % 3;
     const double p = b[j] * c[k], q = b[k] * c[j];
-    value += a[i] * (p - q);
-    magnitude += std::fabs(a[i]) * (std::fabs(p) + std::fabs(q));
+    f.value += a[i] * (p - q);
+    f.magnitude += std::fabs(a[i]) * (std::fabs(p) + std::fabs(q));
   }
-  if (const int s = sign_of(value, kFilter * magnitude)) return s;
+  return f;
+}
+// The filter's sign of det[a, b, c], inputs in range; `nullopt` where it cannot decide.
+inline std::optional<int> det3_filtered(const double a[3], const double b[3], const double c[3]) {
+  const FilterTerms f = det3_filter_terms(a, b, c);
+  if (const int s = sign_of(f.value, kFilter * f.magnitude)) return s;
   return std::nullopt;
 }
 // The sign of det[a, b, c] past the filter, inputs in range: in 128-bit integers or as an

@@ -125,7 +125,7 @@ target_link_libraries(wtcheck_bench PUBLIC wtcheck::campaign wtcheck::scene wtch
 # `wtcheck verify`: the claims ledger (generators, scenes, exact rationals, Gappa).
 add_library(wtcheck_verify_claims STATIC verify/pair_claims.cpp verify/exact_shear.cpp verify/rounding_claims.cpp verify/scene_claims.cpp
   verify/gappa_runner.cpp verify/user_kernel_claims.cpp verify/ledger_notes.cpp verify/single_hit_claims.cpp
-  verify/hit_point_claims.cpp)
+  verify/hit_point_claims.cpp verify/filter_claims.cpp)
 add_library(wtcheck::verify_claims ALIAS wtcheck_verify_claims)
 target_link_libraries(wtcheck_verify_claims PUBLIC wtcheck::judge wtcheck::campaign wtcheck::verify_exhaustive wtcheck::scene wtcheck::generators wtcheck::io
   wtcheck::oracle nlohmann_json::nlohmann_json fmt::fmt Boost::headers gmp Threads::Threads)

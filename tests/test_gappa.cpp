@@ -34,6 +34,7 @@ const std::vector<std::string> kScripts = {
     "appendix_b_round_to_nearest.g",
     "appendix_b_error_term.g",
     "counterexamples.g",
+    "det3_filter.g",
 };
 
 struct GappaResult {
@@ -139,6 +140,16 @@ TEST(GappaNegative, ShearBoundWithHalfTheAbsoluteTermIsNotProved) {
 TEST(GappaNegative, RoundingWorkaroundDownToTwoToTheMinus127IsNotProved) {
   const fs::path p = write_variant("appendix_b_rounding.g", "{ a in [4194305b-149, 1b127]",
                                    "{ a in [1b-127, 1b127] /\\ b in [-1b127, -4194305b-149]");
+  const GappaResult r = run_gappa(p);
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "Error")) << r.output;
+  fs::remove(p);
+}
+
+// The oracle's determinant filter without the no-underflow hypothesis on one product: false,
+// the script's own example has the ratio -2^-15.
+TEST(GappaNegative, DeterminantFilterWithoutNoUnderflowHypothesisIsNotProved) {
+  const fs::path p = write_variant("det3_filter.g", "# H2 no underflow in b1 c2", "");
   const GappaResult r = run_gappa(p);
   EXPECT_NE(r.code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "Error")) << r.output;

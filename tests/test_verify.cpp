@@ -164,12 +164,13 @@ TEST_F(Verify, WritesALedgerWithEveryClaimAndItsEvidence) {
   }
   for (const char* id : {"sign_conservative", "anticommutativity", "fallback_exact", "det_zero_degenerate", "shear_bound",
                          "shear_range", "rounding_workaround", "conservative_traversal", "table2_zero_leaks",
-                         "fallback_rate", "conservative_cost", "interval_enclosure", "exhaustive_low_precision"})
+                         "fallback_rate", "conservative_cost", "interval_enclosure", "exact_sign_filter",
+                         "exhaustive_low_precision"})
     EXPECT_TRUE(ids.count(id)) << id;
   // Claim 5 is proved by Gappa (scripts/setup.sh installs it) and holds on every case.
   for (const auto& c : j["claims"])
-    if (c["id"] == "shear_bound") {
-      EXPECT_EQ(c["status"], "proved") << c["method"];
+    if (c["id"] == "shear_bound" || c["id"] == "exact_sign_filter") {
+      EXPECT_EQ(c["status"], "proved") << c["id"] << ": " << c["method"];
     }
   EXPECT_TRUE(std::filesystem::exists(dir() / "v" / "claims.md"));
   EXPECT_FALSE(std::filesystem::exists(dir() / "v.partial"));

@@ -14,6 +14,7 @@
 #include "io/input_error.h"
 #include "reports/claims_report.h"
 #include "verify/exhaustive.h"
+#include "verify/filter_claims.h"
 #include "verify/gappa_runner.h"
 #include "verify/ledger_notes.h"
 #include "verify/pair_claims.h"
@@ -88,6 +89,7 @@ int run(const VerifyOptions& o) {
   std::cerr << "verify: hit-point error bounds, exact hit points...\n";
   for (Claim& c : check_hit_point_claims(cases, rays, seed, threads, stage)) ledger.claims.push_back(std::move(c));
   ledger.claims.push_back(interval_claim());
+  ledger.claims.push_back(check_sign_filter_claim(cases, seed));
 
   // Gappa: a claim is proved only when its script is proved and no counterexample stands.
   std::cerr << "verify: Gappa proofs...\n";

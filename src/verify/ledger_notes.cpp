@@ -75,6 +75,9 @@ GappaAttachment attach_gappa_runs(std::vector<Claim>& claims, const std::vector<
        "Gappa proves Up/Dn (and up/dn) move every float a with 2^-127 < |a| <= 2^127 by a relative 2^-24 to 2^-22", false},
       {"appendix_b_round_to_nearest.g", "rounding_workaround",
        "Gappa proves Dn(round(y)) <= y <= Up(round(y)) for every real y in [2^-126, 2^127]", false},
+      {"det3_filter.g", "exact_sign_filter",
+       "Gappa proves |value - det| <= 28u of the computed magnitude (u = 2^-53) where no product underflows, inside "
+       "the filter's 2^-48 = 32u", true},
       {"appendix_b_error_term.g", "conservative_traversal",
        "Gappa: Appendix B's per-ray error term as written (distances rounded down by Dn) can fall short of "
        "5 eps (|Kxmin - Px| + max |Kz - Pz|); it proves 5 eps (1 - 2^-21) (...), which still covers the sharp "
