@@ -3,29 +3,16 @@
 // where the double filter cannot decide and the expansion does.
 #include <gtest/gtest.h>
 
-#include <boost/multiprecision/gmp.hpp>
-
 #include <cmath>
 #include <random>
 
 #include "oracle/exact_det.h"
+#include "verify/rational_det.h"
 
 namespace wtcheck {
 namespace {
 
-using Rational = boost::multiprecision::mpq_rational;
 namespace ed = oracle::exact_det;
-
-int sign_of(const Rational& q) { return q > 0 ? 1 : q < 0 ? -1 : 0; }
-
-Rational exact_det3(const double a[3], const double b[3], const double c[3]) {
-  Rational r = 0;
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3, k = (i + 2) % 3;
-    r += Rational(a[i]) * (Rational(b[j]) * Rational(c[k]) - Rational(b[k]) * Rational(c[j]));
-  }
-  return r;
-}
 
 // A float of random sign, significand and exponent in [lo, hi], as the oracle's inputs are.
 struct Inputs {
@@ -65,15 +52,15 @@ TEST(ExactDet, Det3SignIsExactOnDegenerateAndNearDegenerateInputs) {
     const std::optional<int> s = ed::det3(a, b, c);
     ASSERT_EQ(s.has_value(), in_range);
     if (!s) continue;
-    const Rational exact = exact_det3(a, b, c);
-    ASSERT_EQ(*s, sign_of(exact)) << "iteration " << it;
+    const Rational exact = rational_det3(a, b, c);
+    ASSERT_EQ(*s, rational_sign(exact)) << "iteration " << it;
     ++checked;
     zeros += exact == 0;
     near += kind < 2 && exact != 0;
     // The plain double determinant, for contrast: the inputs must be hard for it.
     double plain = 0.0;
     for (int i = 0; i < 3; ++i) plain += a[i] * (b[(i + 1) % 3] * c[(i + 2) % 3] - b[(i + 2) % 3] * c[(i + 1) % 3]);
-    double_wrong += (plain > 0 ? 1 : plain < 0 ? -1 : 0) != sign_of(exact);
+    double_wrong += (plain > 0 ? 1 : plain < 0 ? -1 : 0) != rational_sign(exact);
   }
   EXPECT_GT(checked, 150000);
   EXPECT_GT(zeros, 40000);
@@ -93,11 +80,11 @@ TEST(ExactDet, Cross2AndDot2SignsAreExact) {
     if (!(ed::in_range(ax) && ed::in_range(ay) && ed::in_range(bx) && ed::in_range(by))) continue;
     const Rational cross = Rational(ax) * Rational(by) - Rational(ay) * Rational(bx);
     const Rational dot = Rational(ax) * Rational(bx) + Rational(ay) * Rational(by);
-    ASSERT_EQ(ed::cross2(ax, ay, bx, by).value(), sign_of(cross)) << it;
-    ASSERT_EQ(ed::dot2(ax, ay, bx, by).value(), sign_of(dot)) << it;
+    ASSERT_EQ(ed::cross2(ax, ay, bx, by).value(), rational_sign(cross)) << it;
+    ASSERT_EQ(ed::dot2(ax, ay, bx, by).value(), rational_sign(dot)) << it;
     zeros += cross == 0;
     const double plain = ax * by - ay * bx;
-    double_wrong += (plain > 0 ? 1 : plain < 0 ? -1 : 0) != sign_of(cross);
+    double_wrong += (plain > 0 ? 1 : plain < 0 ? -1 : 0) != rational_sign(cross);
   }
   EXPECT_GE(zeros, 50000);
   EXPECT_GT(double_wrong, 100);
@@ -117,10 +104,10 @@ TEST(ExactDet, ZeroInputsTakeNoPartInTheScale) {
     if (it % 5 == 0)
       for (int k = 0; k < 3; ++k) m[k] = m[3 + k];  // a repeated row among the zeros
     const double a[3] = {m[0], m[1], m[2]}, b[3] = {m[3], m[4], m[5]}, c[3] = {m[6], m[7], m[8]};
-    const int exact = sign_of(exact_det3(a, b, c));
+    const int exact = rational_sign(rational_det3(a, b, c));
     ASSERT_EQ(ed::det3(a, b, c).value(), exact) << "iteration " << it;
     ASSERT_EQ(ed::cross2(m[0], m[1], m[3], m[4]).value(),
-              sign_of(Rational(m[0]) * Rational(m[4]) - Rational(m[1]) * Rational(m[3])))
+              rational_sign(Rational(m[0]) * Rational(m[4]) - Rational(m[1]) * Rational(m[3])))
         << "iteration " << it;
     zeros += exact == 0;
     nonzero += exact != 0;

@@ -116,54 +116,41 @@ TEST(GappaScripts, EveryScriptInTheFolderIsListed) {
 
 // Negative controls: each variant states something false, so no sound prover can prove it.
 // The variant keeps every hint (they stay field identities); only the claim changes.
-
-// Section 3.3 without the no-underflow hypothesis H3: false (counterexamples.g, case 1).
-TEST(GappaNegative, ShearBoundWithoutNoUnderflowHypothesisIsNotProved) {
-  const fs::path p = write_variant("shear_bound.g", "# H3 no-underflow hypothesis", "");
+void expect_not_proved(const std::string& name, const std::string& marker, const std::string& replacement) {
+  const fs::path p = write_variant(name, marker, replacement);
   const GappaResult r = run_gappa(p);
   EXPECT_NE(r.code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "Error")) << r.output;
   fs::remove(p);
+}
+
+// Section 3.3 without the no-underflow hypothesis H3: false (counterexamples.g, case 1).
+TEST(GappaNegative, ShearBoundWithoutNoUnderflowHypothesisIsNotProved) {
+  expect_not_proved("shear_bound.g", "# H3 no-underflow hypothesis", "");
 }
 
 // The subnormal-safe bound with half the absolute term, 5 eps (...) + 2^-151: false, the
 // counterexample's error is 2^-150.
 TEST(GappaNegative, ShearBoundWithHalfTheAbsoluteTermIsNotProved) {
-  const fs::path p = write_variant("shear_bound_subnormal.g", "c = 1b-126;", "c = 1b-127;");
-  const GappaResult r = run_gappa(p);
-  EXPECT_NE(r.code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "Error")) << r.output;
-  fs::remove(p);
+  expect_not_proved("shear_bound_subnormal.g", "c = 1b-126;", "c = 1b-127;");
 }
 
 // Up / Dn from 2^-127 on: false, Up(2^-127) = 2^-127 (counterexamples.g, case 2).
 TEST(GappaNegative, RoundingWorkaroundDownToTwoToTheMinus127IsNotProved) {
-  const fs::path p = write_variant("appendix_b_rounding.g", "{ a in [4194305b-149, 1b127]",
-                                   "{ a in [1b-127, 1b127] /\\ b in [-1b127, -4194305b-149]");
-  const GappaResult r = run_gappa(p);
-  EXPECT_NE(r.code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "Error")) << r.output;
-  fs::remove(p);
+  expect_not_proved("appendix_b_rounding.g", "{ a in [4194305b-149, 1b127]",
+                    "{ a in [1b-127, 1b127] /\\ b in [-1b127, -4194305b-149]");
 }
 
 // The oracle's determinant filter without the no-underflow hypothesis on one product: false,
 // the script's own example has the ratio -2^-15.
 TEST(GappaNegative, DeterminantFilterWithoutNoUnderflowHypothesisIsNotProved) {
-  const fs::path p = write_variant("det3_filter.g", "# H2 no underflow in b1 c2", "");
-  const GappaResult r = run_gappa(p);
-  EXPECT_NE(r.code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "Error")) << r.output;
-  fs::remove(p);
+  expect_not_proved("det3_filter.g", "# H2 no underflow in b1 c2", "");
 }
 
 // Appendix B's per-ray term with the paper's full 5 eps: false (counterexamples.g, case 3).
 TEST(GappaNegative, ErrorTermWithTheFullFiveEpsIsNotProved) {
-  const fs::path p = write_variant("appendix_b_error_term.g", "/\\ G / N0 >= 10485755b-45",
-                                   "  /\\ G / N0 >= 5b-24 /\\ G / N1 >= 5b-24 }");
-  const GappaResult r = run_gappa(p);
-  EXPECT_NE(r.code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "Error")) << r.output;
-  fs::remove(p);
+  expect_not_proved("appendix_b_error_term.g", "/\\ G / N0 >= 10485755b-45",
+                    "  /\\ G / N0 >= 5b-24 /\\ G / N1 >= 5b-24 }");
 }
 
 }  // namespace

@@ -3,28 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include <boost/multiprecision/gmp.hpp>
 #include <fmt/format.h>
 
 #include "generators/generator.h"
 #include "oracle/exact_det.h"
+#include "verify/rational_det.h"
 
 namespace wtcheck {
 namespace {
-
-using Rational = boost::multiprecision::mpq_rational;
-
-// The exact determinant of three rows of doubles (mpq_set_d converts a double exactly).
-Rational exact_det3(const double a[3], const double b[3], const double c[3]) {
-  Rational v = 0;
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3, k = (i + 2) % 3;
-    v += Rational(a[i]) * (Rational(b[j]) * Rational(c[k]) - Rational(b[k]) * Rational(c[j]));
-  }
-  return v;
-}
-
-int sign_of(const Rational& q) { return q > 0 ? 1 : q < 0 ? -1 : 0; }
 
 struct Tally {
   std::uint64_t determinants = 0, out_of_range = 0, answered = 0, wrong = 0, exact_zero = 0;
@@ -33,6 +19,17 @@ struct Tally {
   // The largest |value - det| over 2^-48 magnitude (1 would reach the threshold).
   double max_ratio = 0.0;
   std::string first_wrong;
+  Tally& operator+=(const Tally& o) {
+    determinants += o.determinants;
+    out_of_range += o.out_of_range;
+    answered += o.answered;
+    wrong += o.wrong;
+    exact_zero += o.exact_zero;
+    control_wrong += o.control_wrong;
+    max_ratio = std::max(max_ratio, o.max_ratio);
+    if (first_wrong.empty()) first_wrong = o.first_wrong;
+    return *this;
+  }
 };
 
 void check_one(const double a[3], const double b[3], const double c[3], Tally& t) {
@@ -43,8 +40,8 @@ void check_one(const double a[3], const double b[3], const double c[3], Tally& t
   }
   const oracle::exact_det::FilterTerms f = oracle::exact_det::det3_filter_terms(a, b, c);
   const std::optional<int> answer = oracle::exact_det::det3_filtered(a, b, c);
-  const Rational det = exact_det3(a, b, c);
-  const int exact = sign_of(det);
+  const Rational det = rational_det3(a, b, c);
+  const int exact = rational_sign(det);
   t.exact_zero += exact == 0;
   const int value_sign = f.value > 0 ? 1 : f.value < 0 ? -1 : 0;
   t.control_wrong += value_sign != exact;
@@ -97,14 +94,7 @@ Claim check_sign_filter_claim(std::uint64_t cases, std::uint64_t seed) {
     per_generator[std::string(g.name)] = {{"determinants", mine.determinants}, {"answered", mine.answered},
                                           {"wrong", mine.wrong}, {"control_wrong", mine.control_wrong},
                                           {"max_ratio", mine.max_ratio}};
-    t.determinants += mine.determinants;
-    t.out_of_range += mine.out_of_range;
-    t.answered += mine.answered;
-    t.wrong += mine.wrong;
-    t.exact_zero += mine.exact_zero;
-    t.control_wrong += mine.control_wrong;
-    t.max_ratio = std::max(t.max_ratio, mine.max_ratio);
-    if (t.first_wrong.empty()) t.first_wrong = mine.first_wrong;
+    t += mine;
   }
   Claim cl;
   cl.id = "exact_sign_filter";
