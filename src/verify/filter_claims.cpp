@@ -59,8 +59,9 @@ void check_one(const double a[3], const double b[3], const double c[3], Tally& t
   }
 }
 
-// The five determinants the oracle takes of a pair: the three edge functions
-// det[d, q - o, p - o], d . n = det[d, B - A, C - A] and a . n = det[A - o, B - A, C - A].
+// The five determinants the oracle takes of a pair, with o the origin and d the direction:
+// the three edge functions det[d, v_(k+2) - o, v_(k+1) - o], d . n = det[d, B - A, C - A]
+// and a . n = det[A - o, B - A, C - A].
 void check_pair(const Ray& ray, const Triangle& tri, Tally& t) {
   double d[3], v[3][3], e1[3], e2[3];
   for (int k = 0; k < 3; ++k) {
@@ -99,8 +100,9 @@ Claim check_sign_filter_claim(std::uint64_t cases, std::uint64_t seed) {
   Claim cl;
   cl.id = "exact_sign_filter";
   cl.section = "(oracle)";
-  cl.claim = "The oracle's double filter for the sign of a 3x3 determinant answers only with the exact sign: its value "
-             "is within 2^-48 of its computed magnitude of the exact determinant, for inputs in [2^-200, 2^200] or 0.";
+  cl.claim = "The oracle's double filter for the sign of a 3x3 determinant answers only with the exact sign: its double "
+             "value differs from the exact determinant by at most 2^-48 times its computed magnitude, for inputs that "
+             "are 0 or in [2^-200, 2^200] in magnitude.";
   cl.method = fmt::format(
       "the five determinants the oracle takes of each pair (three edge functions, d . n, a . n) on up to {} pairs of "
       "every generator: the filter's answer against the exact sign in GMP rationals; negative control: the sign of "
